@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.16)
+project(pds CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Werror)
+
+option(PDS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(PDS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs nav_msgs rosgraph_msgs
+  visualization_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs tf2_eigen message_generation rostest)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(SUNDIALS REQUIRED CONFIG)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+include(cmake/pds_messages.cmake OPTIONAL)
+
+catkin_package(CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs rosgraph_msgs visualization_msgs std_srvs
+  message_runtime)
+
+# ---- ROS-free core libraries: they link no catkin library, so no ros/ include can build. ----
+function(pds_core_library name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  list(FILTER srcs EXCLUDE REGEX ".*_node\\.cpp$|.*_ros\\.cpp$")
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+pds_core_library(pds_common)
+target_link_libraries(pds_common PUBLIC yaml-cpp)
+
+pds_core_library(pds_staging)
+target_link_libraries(pds_staging PUBLIC pds_common)
+
+pds_core_library(pds_aero)
+target_link_libraries(pds_aero PUBLIC pds_common yaml-cpp)
+
+pds_core_library(pds_dynamics)
+target_link_libraries(pds_dynamics PUBLIC pds_aero pds_staging pds_common Eigen3::Eigen
+  SUNDIALS::cvode SUNDIALS::nvecserial)
+
+pds_core_library(pds_replay)
+target_link_libraries(pds_replay PUBLIC pds_staging pds_common yaml-cpp)
+
+include(cmake/pds_analysis.cmake OPTIONAL)
+
+# ---- Batch tools (ROS-free) ----
+file(GLOB tool_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.cpp)
+foreach(src ${tool_srcs})
+  get_filename_component(tool ${src} NAME_WE)
+  add_executable(${tool} ${src})
+  target_link_libraries(${tool} PRIVATE pds_dynamics pds_replay CLI11::CLI11)
+  if(TARGET pds_analysis)
+    target_link_libraries(${tool} PRIVATE pds_analysis)
+  endif()
+  set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+
+include(cmake/pds_nodes.cmake OPTIONAL)
+
+# ---- Tests: every test/unit/test_*.cpp is one gtest linking the core. ----
+if(CATKIN_ENABLE_TESTING)
+  file(GLOB unit_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/test_*.cpp)
+  foreach(src ${unit_tests})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${name} pds_dynamics pds_replay ${GTEST_MAIN_LIBRARIES})
+    if(TARGET pds_analysis)
+      target_link_libraries(${name} pds_analysis)
+    endif()
+    target_compile_definitions(${name} PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      PDS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  endforeach()
+  include(cmake/pds_rostests.cmake OPTIONAL)
+endif()
+
+include(cmake/pds_bench.cmake OPTIONAL)

@@ -1,0 +1,161 @@
+#include "pds_dynamics/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+
+namespace pds::dynamics {
+
+namespace {
+// Anderson acceleration depth of the fixed-point iteration used with Adams.
+constexpr int kFixedPointAccelerationDepth = 0;
+constexpr int kRecoverable = 1;
+
+std::string flagName(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS
+  std::string out = name ? name : "unknown flag";
+  free(name);
+  return out;
+}
+}  // namespace
+
+struct CvodeIntegrator::Impl {
+  int n = 0;
+  Rhs rhs;
+  IntegratorSettings settings;
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  void* mem = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  SUNNonlinearSolver NLS = nullptr;
+  bool initialised = false;
+  std::exception_ptr pending;
+  double t_now = 0.0;
+  long rhs_evals_before_restart = 0;  // CVodeReInit resets the counters
+  long steps_before_restart = 0;
+
+  // Keeps C++ exceptions on this side of the C boundary (cf. Cantera FuncEval::evalNoThrow).
+  static int callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    try {
+      self->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+      const double* d = N_VGetArrayPointer(ydot);
+      for (int i = 0; i < self->n; ++i)
+        if (!std::isfinite(d[i])) return kRecoverable;  // CVODE retries with a smaller step
+      return 0;
+    } catch (...) {
+      self->pending = std::current_exception();
+      return -1;
+    }
+  }
+
+  void check(int flag, const char* what) const {
+    if (flag < 0) {
+      std::ostringstream s;
+      s << "SUNDIALS " << what << " failed with flag " << flag << " (" << flagName(flag) << ")";
+      throw IntegrationError(s.str(), t_now);
+    }
+  }
+
+  ~Impl() {
+    if (mem) CVodeFree(&mem);
+    if (NLS) SUNNonlinSolFree(NLS);
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(int n, Rhs rhs, const IntegratorSettings& settings) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.n = n;
+  m.rhs = std::move(rhs);
+  m.settings = settings;
+  if (SUNContext_Create(nullptr, &m.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
+  m.y = N_VNew_Serial(n, m.ctx);
+  const bool adams = settings.method == IntegratorSettings::Method::kAdams;
+  m.mem = CVodeCreate(adams ? CV_ADAMS : CV_BDF, m.ctx);
+  if (!m.y || !m.mem) throw std::runtime_error("CVODE allocation failed");
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::restart(double t0, const double* x0) {
+  Impl& m = *impl_;
+  std::memcpy(N_VGetArrayPointer(m.y), x0, sizeof(double) * static_cast<std::size_t>(m.n));
+  m.t_now = t0;
+  if (m.initialised) {
+    long evals = 0, steps = 0;
+    CVodeGetNumRhsEvals(m.mem, &evals);
+    CVodeGetNumSteps(m.mem, &steps);
+    m.rhs_evals_before_restart += evals;
+    m.steps_before_restart += steps;
+    m.check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
+    return;
+  }
+  m.check(CVodeInit(m.mem, &Impl::callback, t0, m.y), "CVodeInit");
+  m.check(CVodeSetUserData(m.mem, &m), "CVodeSetUserData");
+  m.check(CVodeSStolerances(m.mem, m.settings.rel_tol, m.settings.abs_tol), "CVodeSStolerances");
+  m.check(CVodeSetMaxNumSteps(m.mem, m.settings.max_steps_per_output), "CVodeSetMaxNumSteps");
+  if (m.settings.max_step_s > 0.0) m.check(CVodeSetMaxStep(m.mem, m.settings.max_step_s), "CVodeSetMaxStep");
+  if (m.settings.method == IntegratorSettings::Method::kAdams) {
+    m.NLS = SUNNonlinSol_FixedPoint(m.y, kFixedPointAccelerationDepth, m.ctx);
+    m.check(CVodeSetNonlinearSolver(m.mem, m.NLS), "CVodeSetNonlinearSolver");
+  } else {
+    m.A = SUNDenseMatrix(m.n, m.n, m.ctx);
+    m.LS = SUNLinSol_Dense(m.y, m.A, m.ctx);
+    m.check(CVodeSetLinearSolver(m.mem, m.LS, m.A), "CVodeSetLinearSolver");
+  }
+  m.initialised = true;
+}
+
+void CvodeIntegrator::advanceTo(double t_out, double t_stop, double* x_out) {
+  Impl& m = *impl_;
+  m.check(CVodeSetStopTime(m.mem, t_stop), "CVodeSetStopTime");
+  double t_ret = m.t_now;
+  const int flag = CVode(m.mem, t_out, m.y, &t_ret, CV_NORMAL);
+  if (m.pending) {
+    std::exception_ptr e = m.pending;
+    m.pending = nullptr;
+    std::rethrow_exception(e);
+  }
+  if (flag < 0) {
+    double t_fail = t_ret;
+    CVodeGetCurrentTime(m.mem, &t_fail);
+    std::ostringstream s;
+    s << "CVODE failed at t = " << t_fail << " s with " << flagName(flag);
+    throw IntegrationError(s.str(), t_fail);
+  }
+  m.t_now = t_ret;
+  std::memcpy(x_out, N_VGetArrayPointer(m.y), sizeof(double) * static_cast<std::size_t>(m.n));
+}
+
+long CvodeIntegrator::rhsEvaluations() const {
+  long n = 0;
+  CVodeGetNumRhsEvals(impl_->mem, &n);
+  return n + impl_->rhs_evals_before_restart;
+}
+
+long CvodeIntegrator::steps() const {
+  long n = 0;
+  CVodeGetNumSteps(impl_->mem, &n);
+  return n + impl_->steps_before_restart;
+}
+
+double CvodeIntegrator::lastStep() const {
+  double h = 0.0;
+  CVodeGetLastStep(impl_->mem, &h);
+  return h;
+}
+
+}  // namespace pds::dynamics

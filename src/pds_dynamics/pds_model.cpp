@@ -1,0 +1,272 @@
+#include "pds_dynamics/pds_model.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "pds_aero/confluence_moment.hpp"
+
+namespace pds::dynamics {
+
+namespace {
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using Mat38 = Eigen::Matrix<double, 3, Speed::kSize>;
+using Mat88 = Eigen::Matrix<double, Speed::kSize, Speed::kSize>;
+using Vec8 = Eigen::Matrix<double, Speed::kSize, 1>;
+
+// Gain of the term that pulls the integrated quaternion back to unit norm.
+constexpr double kQuatNormGain = 1.0;
+// Below this airspeed the rate-damping terms use this value, so a canopy at rest stays finite.
+constexpr double kMinAirspeedForDamping_mps = 1.0;
+// A staged canopy keeps at least this fraction of its span for roll inertia.
+constexpr double kMinSpanFraction = 0.1;
+
+Matrix3d skew(const Vector3d& v) {
+  Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
+struct AreaNow {
+  double area_m2, rate_m2ps;
+  int stage;
+  double stage_start_s;
+};
+
+AreaNow areaNow(const staging::StageSchedule& s, double t_s) {
+  const int k = staging::stageIndexAt(s, t_s);
+  if (k < 0) return {s.initial_area_m2, 0.0, -1, 0.0};
+  const staging::Stage& st = s.stages[static_cast<std::size_t>(k)];
+  const double prev = k == 0 ? s.initial_area_m2 : s.stages[static_cast<std::size_t>(k) - 1].area_m2;
+  const bool ramping = st.inflate_s > 0.0 && t_s < st.start_s + st.inflate_s;
+  return {staging::areaAt(s, t_s), ramping ? (st.area_m2 - prev) / st.inflate_s : 0.0, k, st.start_s};
+}
+}  // namespace
+
+PdsModel::PdsModel(const Scenario& scenario, EffectList effects)
+    : scenario_(scenario), effects_(std::move(effects)), environment_(scenario.atmosphere, scenario.wind) {
+  const VehicleParams& v = scenario_.vehicle;
+  const ParafoilParams& p = scenario_.parafoil;
+  R_pl_ = rotY(p.rigging_angle_rad);
+  R_hv_ = rotY(v.hanging_angle_rad);
+  vehicle_inertia_h_ = R_hv_ * v.inertia_kgm2.asDiagonal() * R_hv_.transpose();
+  s_p_ = R_pl_ * Vector3d(0.0, 0.0, -p.line_length_m);
+  d_h_ = Vector3d(0.0, 0.0, v.confluence_to_cg_m);
+}
+
+void PdsModel::derivatives(double t_s, const double* x, const StagingInputs& st, double* xdot) const {
+  compute(t_s, x, st, xdot, nullptr);
+}
+
+ModelSnapshot PdsModel::snapshot(double t_s, const double* x, const StagingInputs& st) const {
+  ModelSnapshot snap;
+  double xdot[State::kSize];
+  compute(t_s, x, st, xdot, &snap);
+  return snap;
+}
+
+void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, double* xdot, ModelSnapshot* snap) const {
+  const Scenario& sc = scenario_;
+  const double g = sc.gravity_mps2;
+  const Vector3d e_z(0.0, 0.0, 1.0), e_y(0.0, 1.0, 0.0);
+
+  const Vector3d r_c(x[State::kPosN], x[State::kPosN + 1], x[State::kPosN + 2]);
+  const Vector3d v_c(x[State::kVelN], x[State::kVelN + 1], x[State::kVelN + 2]);
+  const Eigen::Quaterniond quat(x[State::kQuat], x[State::kQuat + 1], x[State::kQuat + 2], x[State::kQuat + 3]);
+  const Matrix3d R_np = quat.normalized().toRotationMatrix();
+  const Vector3d w_p(x[State::kOmega], x[State::kOmega + 1], x[State::kOmega + 2]);
+  const double psi = x[State::kRelYaw], th = x[State::kRelPitch];
+  const double psi_d = x[State::kRelYawRate], th_d = x[State::kRelPitchRate];
+
+  // Staging: the study's S' (linear ramp per stage), then any effect on the area.
+  AreaNow an = areaNow(*st.realised, t_s);
+  for (const auto& e : effects_) e->modifyArea(t_s, *st.realised, an.area_m2, an.rate_m2ps);
+  const double area_m2 = std::max(an.area_m2, 0.0);
+
+  const double alt_m = -r_c.z();
+  const double rho = environment_.densityAt(alt_m);
+  const Vector3d wind = environment_.windAt(alt_m);
+
+  // Parafoil mass: structure plus enclosed air (volume grows with the inflated area). The enclosed
+  // air's weight is carried by its buoyancy, so only its inertia enters.
+  const ParafoilParams& pp = sc.parafoil;
+  const double m_air = rho * pp.enclosed_volume_per_area_m * area_m2;
+  const double m_p = pp.structural_mass_kg + m_air;
+  const double span_m = pp.span_m * std::max(area_m2 / pp.final_area_m2, kMinSpanFraction);
+  const double chord_m = pp.chord_m;
+  // Flat-plate inertia of the canopy about its own centre (span b along x-roll, chord along pitch).
+  const Vector3d I_p_diag(m_p * span_m * span_m / 12.0, m_p * chord_m * chord_m / 12.0,
+                          m_p * (span_m * span_m + chord_m * chord_m) / 12.0);
+
+  // Canopy aerodynamics at the quarter chord.
+  const Vector3d v_p = v_c + R_np * w_p.cross(s_p_);
+  const Vector3d u_air = R_np.transpose() * (v_p - wind);
+  const double V = u_air.norm();
+  const double alpha = std::atan2(u_air.z(), u_air.x());
+  const double beta = V > 0.0 ? std::asin(std::clamp(u_air.y() / V, -1.0, 1.0)) : 0.0;
+  const double qbar = 0.5 * rho * V * V;
+  bool out_of_range = false;
+  aero::AeroCoefficients c = sc.aero.at(alpha, out_of_range);
+
+  // Vehicle kinematics (needed by effects that look at the relative yaw and vehicle alpha).
+  const Matrix3d R_lh = rotZ(psi) * rotY(th);
+  const Matrix3d R_ph = R_pl_ * R_lh;
+  const Matrix3d R_hp = R_ph.transpose();
+  const Matrix3d R_nh = R_np * R_ph;
+  const Vector3d c_th(-std::sin(th), 0.0, std::cos(th));      // yaw axis (line axis) in hang axes
+  const Vector3d c_th_d(-std::cos(th), 0.0, -std::sin(th));   // d c_th / d th
+  const Vector3d w_rel = c_th * psi_d + e_y * th_d;
+  const Vector3d w_h = R_hp * w_p + w_rel;
+  const Vector3d v_v = v_c + R_nh * w_h.cross(d_h_);
+  const Vector3d va = v_v - wind;
+  const Matrix3d R_nv = R_nh * R_hv_;
+  const Vector3d u_v = R_nv.transpose() * va;
+
+  EffectContext ctx;
+  ctx.t_s = t_s;
+  ctx.stage = an.stage;
+  ctx.stage_start_s = an.stage_start_s;
+  ctx.alpha_rad = alpha;
+  ctx.vehicle_alpha_rad = std::atan2(u_v.z(), u_v.x());
+  ctx.relative_yaw_rad = psi;
+  ctx.airspeed_mps = V;
+  ctx.pitch_rate_radps = w_p.y();
+  ctx.rho_kgpm3 = rho;
+  ctx.area_m2 = area_m2;
+  ctx.chord_m = chord_m;
+  for (const auto& e : effects_) e->modifyCanopyAero(ctx, c);
+
+  const double V_damp = std::max(V, kMinAirspeedForDamping_mps);
+  const CanopyDerivatives& d = sc.derivatives;
+  const double qS = qbar * area_m2;
+  const double xz = std::hypot(u_air.x(), u_air.z());
+  const Vector3d u_hat = V > 0.0 ? Vector3d(u_air / V) : Vector3d::Zero();
+  const Vector3d lift_hat = xz > 0.0 ? Vector3d(u_air.z() / xz, 0.0, -u_air.x() / xz) : Vector3d::Zero();
+  const Vector3d F_aero_p = qS * (c.CL * lift_hat - c.CD * u_hat + d.CY_beta * beta * e_y);
+  const Vector3d M_aero_p =
+      qS * Vector3d(span_m * (d.Cl_beta * beta + d.Cl_p * w_p.x() * span_m / (2.0 * V_damp)),
+                    chord_m * (c.CM + d.Cm_q * w_p.y() * chord_m / (2.0 * V_damp)),
+                    span_m * (d.Cn_beta * beta + d.Cn_r * w_p.z() * span_m / (2.0 * V_damp)));
+
+  double m_added = 0.0, m_added_rate = 0.0;
+  for (const auto& e : effects_) e->addedMass(ctx, an.rate_m2ps, m_added, m_added_rate);
+
+  // Vehicle drag at its CG.
+  double cda = sc.vehicle.drag_area_m2;
+  for (const auto& e : effects_) e->modifyVehicleDragArea(ctx, cda);
+  const Vector3d F_drag_v = -0.5 * rho * cda * va.norm() * va;
+
+  // Kane's method: partial velocities (A: CG velocity, B: body angular velocity) on u.
+  Mat38 A_p = Mat38::Zero(), B_p = Mat38::Zero(), B_v = Mat38::Zero();
+  A_p.block<3, 3>(0, Speed::kVel).setIdentity();
+  A_p.block<3, 3>(0, Speed::kOmega) = -R_np * skew(s_p_);
+  B_p.block<3, 3>(0, Speed::kOmega).setIdentity();
+  B_v.block<3, 3>(0, Speed::kOmega) = R_hp;
+  B_v.col(Speed::kRelYawRate) = c_th;
+  B_v.col(Speed::kRelPitchRate) = e_y;
+  Mat38 A_v = -R_nh * skew(d_h_) * B_v;
+  A_v.block<3, 3>(0, Speed::kVel) += Matrix3d::Identity();
+  // Velocity-product accelerations (what the accelerations are when u-dot is zero).
+  const Vector3d a_p0 = R_np * w_p.cross(w_p.cross(s_p_));
+  const Vector3d alpha_h0 = -w_rel.cross(R_hp * w_p) + c_th_d * th_d * psi_d;
+  const Vector3d a_v0 = R_nh * (alpha_h0.cross(d_h_) + w_h.cross(w_h.cross(d_h_)));
+
+  const double m_v = sc.vehicle.mass_kg;
+  const double m_pt = m_p + m_added;  // added air moves with the canopy in translation
+  const Matrix3d& I_v = vehicle_inertia_h_;
+  const Vector3d F_p = pp.structural_mass_kg * g * e_z + R_np * F_aero_p - m_added_rate * (v_p - wind);
+  const Vector3d F_v = m_v * g * e_z + F_drag_v;
+
+  Mat88 M = m_pt * A_p.transpose() * A_p + m_v * A_v.transpose() * A_v + B_v.transpose() * I_v * B_v;
+  M.block<3, 3>(Speed::kOmega, Speed::kOmega) += I_p_diag.asDiagonal();
+  Vec8 f = A_p.transpose() * (F_p - m_pt * a_p0) + A_v.transpose() * (F_v - m_v * a_v0) +
+           B_v.transpose() * (-I_v * alpha_h0 - w_h.cross(I_v * w_h));
+  f.segment<3>(Speed::kOmega) += M_aero_p - w_p.cross(I_p_diag.cwiseProduct(w_p));
+  const JointParams& j = sc.joint;
+  f(Speed::kRelYawRate) += -j.yaw_stiffness_nm_per_rad * psi - j.yaw_damping_nms_per_rad * psi_d;
+  f(Speed::kRelPitchRate) += -j.pitch_stiffness_nm_per_rad * th - j.pitch_damping_nms_per_rad * th_d;
+
+  const Vec8 u_dot = M.llt().solve(f);
+
+  for (int i = 0; i < 3; ++i) {
+    xdot[State::kPosN + i] = v_c[i];
+    xdot[State::kVelN + i] = u_dot[Speed::kVel + i];
+    xdot[State::kOmega + i] = u_dot[Speed::kOmega + i];
+  }
+  // q-dot = 1/2 q (x) (0, omega) for body rates, plus a pull back to unit norm.
+  const double qw = x[State::kQuat], qx = x[State::kQuat + 1], qy = x[State::kQuat + 2], qz = x[State::kQuat + 3];
+  const double norm_err = kQuatNormGain * (1.0 - (qw * qw + qx * qx + qy * qy + qz * qz));
+  const double p = w_p.x(), q = w_p.y(), r = w_p.z();
+  xdot[State::kQuat] = 0.5 * (-qx * p - qy * q - qz * r) + norm_err * qw;
+  xdot[State::kQuat + 1] = 0.5 * (qw * p + qy * r - qz * q) + norm_err * qx;
+  xdot[State::kQuat + 2] = 0.5 * (qw * q - qx * r + qz * p) + norm_err * qy;
+  xdot[State::kQuat + 3] = 0.5 * (qw * r + qx * q - qy * p) + norm_err * qz;
+  xdot[State::kRelYaw] = psi_d;
+  xdot[State::kRelPitch] = th_d;
+  xdot[State::kRelYawRate] = u_dot[Speed::kRelYawRate];
+  xdot[State::kRelPitchRate] = u_dot[Speed::kRelPitchRate];
+
+  if (!snap) return;
+  ModelSnapshot& s = *snap;
+  s.t_s = t_s;
+  s.stage = an.stage;
+  s.area_m2 = area_m2;
+  s.rho_kgpm3 = rho;
+  s.parafoil_mass_kg = m_p;
+  s.parafoil_inertia_kgm2 = I_p_diag;
+  s.added_mass_kg = m_added;
+  s.R_np = R_np;
+  s.canopy_pos_ned = r_c + R_np * s_p_;
+  s.canopy_vel_ned = v_p;
+  s.omega_p_radps = w_p;
+  s.alpha_rad = alpha;
+  s.beta_rad = beta;
+  s.airspeed_mps = V;
+  s.q_pa = qbar;
+  s.coeffs = c;
+  s.aero_out_of_range = out_of_range;
+  s.cm_conf = aero::cmConfluence(c, alpha, {pp.line_length_m, pp.chord_m, pp.rigging_angle_rad});
+  s.confluence_pos_ned = r_c;
+  s.confluence_vel_ned = v_c;
+  s.R_nv = R_nv;
+  s.vehicle_pos_ned = r_c + R_nh * d_h_;
+  s.vehicle_vel_ned = v_v;
+  s.vehicle_acc_ned = A_v * u_dot + a_v0;
+  s.vehicle_specific_force_body = R_nv.transpose() * (s.vehicle_acc_ned - g * e_z);
+  s.vehicle_rates_body_radps = R_hv_.transpose() * w_h;
+  s.vehicle_alpha_rad = ctx.vehicle_alpha_rad;
+  s.vehicle_drag_area_m2 = cda;
+  s.rel_yaw_rad = psi;
+  s.rel_pitch_rad = th;
+  s.wind_ned_mps = wind;
+  s.sensed_wind_ned_mps = wind;
+  for (const auto& e : effects_) e->modifySensedWind(ctx, s.sensed_wind_ned_mps);
+  s.line_force_ned = m_v * s.vehicle_acc_ned - F_v;
+}
+
+StateVector PdsModel::initialState() const {
+  const InitialConditions& ic = scenario_.initial;
+  const Matrix3d R_nv = rotationFromEulerZyx(ic.roll_rad, ic.pitch_rad, ic.yaw_rad);
+  const Matrix3d R_nh = R_nv * R_hv_.transpose();
+  const Matrix3d R_ph = R_pl_ * rotZ(ic.rel_yaw_rad) * rotY(ic.rel_pitch_rad);
+  const Matrix3d R_np = R_nh * R_ph.transpose();
+  const Vector3d w_h = R_hv_ * ic.body_rates_radps;  // the two bodies start turning together
+  const Vector3d w_p = R_ph * w_h;
+  const Vector3d r_v(0.0, 0.0, -ic.alt_m);
+  const Vector3d r_c = r_v - R_nh * d_h_;
+  const Vector3d v_c = ic.vel_ned_mps - R_nh * w_h.cross(d_h_);
+  const Eigen::Quaterniond q(R_np);
+  StateVector x = StateVector::Zero();
+  x.segment<3>(State::kPosN) = r_c;
+  x.segment<3>(State::kVelN) = v_c;
+  x(State::kQuat) = q.w();
+  x(State::kQuat + 1) = q.x();
+  x(State::kQuat + 2) = q.y();
+  x(State::kQuat + 3) = q.z();
+  x.segment<3>(State::kOmega) = w_p;
+  x(State::kRelYaw) = ic.rel_yaw_rad;
+  x(State::kRelPitch) = ic.rel_pitch_rad;
+  return x;
+}
+
+}  // namespace pds::dynamics

@@ -1,0 +1,92 @@
+// The 8-DOF parafoil-vehicle model (the study's PDS): two rigid bodies joined at the confluence
+// point, the parafoil free in 6 DOF, the vehicle free in yaw and pitch relative to it. Equations of
+// motion by Kane's method on the generalized speeds (v_C, omega_P, rel yaw rate, rel pitch rate).
+// The right-hand side is a pure function of time, state and the realised stage schedule.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "pds_aero/aero_table.hpp"
+#include "pds_dynamics/effect.hpp"
+#include "pds_dynamics/environment.hpp"
+#include "pds_dynamics/scenario.hpp"
+#include "pds_dynamics/state_layout.hpp"
+
+namespace pds::dynamics {
+
+using StateVector = Eigen::Matrix<double, State::kSize, 1>;
+
+// Everything the outputs need at one instant, computed with the same physics as the derivatives.
+struct ModelSnapshot {
+  double t_s = 0.0;
+  int stage = -1;
+  double area_m2 = 0.0;
+  double rho_kgpm3 = 0.0;
+  double parafoil_mass_kg = 0.0;  // structure + enclosed air
+  Eigen::Vector3d parafoil_inertia_kgm2;  // about its CG, parafoil body axes (diagonal)
+  double added_mass_kg = 0.0;     // from effects
+  // Parafoil
+  Eigen::Matrix3d R_np;            // parafoil body -> NED
+  Eigen::Vector3d canopy_pos_ned;  // quarter chord
+  Eigen::Vector3d canopy_vel_ned;
+  Eigen::Vector3d omega_p_radps;
+  double alpha_rad = 0.0, beta_rad = 0.0, airspeed_mps = 0.0, q_pa = 0.0;
+  aero::AeroCoefficients coeffs;   // after effects
+  bool aero_out_of_range = false;  // alpha outside the table's breakpoints
+  double cm_conf = 0.0;
+  // Confluence point
+  Eigen::Vector3d confluence_pos_ned, confluence_vel_ned;
+  // Vehicle
+  Eigen::Matrix3d R_nv;  // vehicle body -> NED
+  Eigen::Vector3d vehicle_pos_ned, vehicle_vel_ned, vehicle_acc_ned;
+  Eigen::Vector3d vehicle_specific_force_body;  // accelerometer, body axes
+  Eigen::Vector3d vehicle_rates_body_radps;
+  double vehicle_alpha_rad = 0.0;
+  double vehicle_drag_area_m2 = 0.0;
+  double rel_yaw_rad = 0.0, rel_pitch_rad = 0.0;
+  Eigen::Vector3d wind_ned_mps;         // true wind at the vehicle
+  Eigen::Vector3d sensed_wind_ned_mps;  // what the air data system reports
+  Eigen::Vector3d line_force_ned;       // force the lines exert on the vehicle at the confluence point
+};
+
+struct StagingInputs {
+  const staging::StageSchedule* realised = nullptr;  // stages fired so far, with their fire times
+};
+
+class PdsModel {
+ public:
+  PdsModel(const Scenario& scenario, EffectList effects = {});
+
+  void derivatives(double t_s, const double* x, const StagingInputs& st, double* xdot) const;
+  ModelSnapshot snapshot(double t_s, const double* x, const StagingInputs& st) const;
+
+  // The state the scenario's initial conditions imply: the vehicle's attitude and velocity as
+  // given, the parafoil placed above it along the line axis with the rigging and hanging angles.
+  StateVector initialState() const;
+
+  const Scenario& scenario() const { return scenario_; }
+  const EffectList& effects() const { return effects_; }
+
+ private:
+  void compute(double t_s, const double* x, const StagingInputs& st, double* xdot, ModelSnapshot* snap) const;
+  Scenario scenario_;
+  EffectList effects_;
+  Environment environment_;
+  Eigen::Matrix3d R_pl_;          // line frame -> parafoil body (rigging angle)
+  Eigen::Matrix3d R_hv_;          // vehicle body -> hang frame (hanging angle)
+  Eigen::Matrix3d vehicle_inertia_h_;  // vehicle inertia about its CG, hang-frame axes
+  Eigen::Vector3d s_p_;           // confluence point -> parafoil CG (quarter chord), parafoil axes
+  Eigen::Vector3d d_h_;           // confluence point -> vehicle CG, hang-frame axes
+};
+
+// Rotation about a body axis by angle (right-handed), as the matrix whose columns are the
+// rotated frame's axes expressed in the original frame.
+Eigen::Matrix3d rotX(double a);
+Eigen::Matrix3d rotY(double a);
+Eigen::Matrix3d rotZ(double a);
+// Aerospace Z-Y-X Euler angles (yaw, pitch, roll) of a body->NED rotation, and back.
+Eigen::Vector3d eulerZyxFromRotation(const Eigen::Matrix3d& R_nb);  // (roll, pitch, yaw)
+Eigen::Matrix3d rotationFromEulerZyx(double roll, double pitch, double yaw);
+
+}  // namespace pds::dynamics

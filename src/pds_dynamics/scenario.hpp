@@ -1,0 +1,126 @@
+// A deployment scenario: everything a simulated drop needs, in SI units, checked once at load.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pds_aero/aero_table.hpp"
+#include "pds_staging/stage_schedule.hpp"
+
+namespace pds::dynamics {
+
+struct VehicleParams {
+  double mass_kg = 7250.0;
+  Eigen::Vector3d inertia_kgm2{9500.0, 42000.0, 45000.0};  // Ixx, Iyy, Izz about the CG, body axes
+  double drag_area_m2 = 14.0;                              // CD*S at zero relative yaw
+  double confluence_to_cg_m = 3.2;
+  double hanging_angle_rad = 5.0 * M_PI / 180.0;  // vehicle body pitched up from the line axis
+};
+
+struct ParafoilParams {
+  double structural_mass_kg = 300.0;  // canopy and lines, without enclosed air
+  double final_area_m2 = 508.0;
+  double span_m = 43.05;
+  double chord_m = 11.8;
+  double line_length_m = 28.0;                    // confluence point to the quarter chord
+  double rigging_angle_rad = 9.6 * M_PI / 180.0;  // chord pitched nose-down from the line normal
+  // Enclosed air volume per unit inflated area (m^3/m^2): a ram-air canopy encloses about
+  // 0.09 c^2 b (Lissaman & Brown, AIAA-93-1236), so volume/area = 0.09 c. Staging opens cells
+  // along the span, so the volume grows with the inflated area.
+  double enclosed_volume_per_area_m = 0.09 * 11.8;
+};
+
+// Lateral and damping derivatives a 6-DOF canopy needs to be stable (per rad, rates
+// nondimensionalised by b/2V for roll/yaw and c/2V for pitch).
+struct CanopyDerivatives {
+  double CY_beta = -0.5;
+  double Cl_beta = -0.1;
+  double Cl_p = -0.5;
+  double Cn_beta = 0.05;
+  double Cn_r = -0.1;
+  double Cm_q = -1.0;
+};
+
+// The vehicle's 2-DOF hinge at the confluence point: torsional stiffness and damping of the risers.
+struct JointParams {
+  double pitch_stiffness_nm_per_rad = 2.0e5;
+  double pitch_damping_nms_per_rad = 4.0e4;
+  double yaw_stiffness_nm_per_rad = 2.0e3;
+  double yaw_damping_nms_per_rad = 4.0e3;
+};
+
+struct WindProfile {
+  double steady_n_mps = 0.0;
+  double steady_e_mps = 0.0;
+  // Added to the steady wind, linearly interpolated in altitude, held beyond the ends.
+  std::vector<double> alt_m, n_mps, e_mps;
+};
+
+struct AtmosphereSpec {
+  enum class Model { kUs1976, kTable } model = Model::kUs1976;
+  std::vector<double> alt_m, rho_kgpm3;
+};
+
+// The vehicle's state at release_time_s, as a drop record gives it (aerospace conventions).
+struct InitialConditions {
+  double alt_m = 5500.0;
+  Eigen::Vector3d vel_ned_mps{0.0, 0.0, 45.0};
+  double roll_rad = 0.0, pitch_rad = 0.0, yaw_rad = 0.0;  // vehicle Z-Y-X Euler angles
+  Eigen::Vector3d body_rates_radps = Eigen::Vector3d::Zero();  // vehicle p, q, r
+  double rel_yaw_rad = 0.0;    // vehicle relative to the parafoil
+  double rel_pitch_rad = 0.0;  // vehicle CG off the line axis
+};
+
+struct IntegratorSettings {
+  enum class Method { kAdams, kBdf } method = Method::kAdams;
+  double rel_tol = 1e-7;
+  double abs_tol = 1e-7;
+  double max_step_s = 0.0;  // 0: no limit
+  long max_steps_per_output = 20000;
+};
+
+// An effect switched on in the scenario (`effects:`), by registered identifier and parameters.
+struct EffectSpec {
+  std::string id;
+  std::vector<std::pair<std::string, double>> params;
+};
+
+struct Scenario {
+  std::string name = "v132";
+  std::string source;  // file it came from, for messages
+  double release_time_s = 0.0;
+  double duration_s = 120.0;
+  double output_rate_hz = 50.0;
+  double gravity_mps2 = 9.80665;
+  VehicleParams vehicle;
+  ParafoilParams parafoil;
+  CanopyDerivatives derivatives;
+  JointParams joint;
+  WindProfile wind;
+  AtmosphereSpec atmosphere;
+  aero::AeroTable aero;
+  staging::StageSchedule schedule;
+  InitialConditions initial;
+  IntegratorSettings integrator;
+  std::vector<EffectSpec> effects;
+  // Trims of the table are reported over this range.
+  double trim_search_lo_rad = -20.0 * M_PI / 180.0;
+  double trim_search_hi_rad = 100.0 * M_PI / 180.0;
+  // The low and the high trim are told apart at this parafoil alpha.
+  double trim_split_alpha_rad = 25.0 * M_PI / 180.0;
+};
+
+// Loads a scenario YAML (format pds-scenario/1). A scenario may name a `base:` scenario file
+// (relative to itself) and override any part of it; the aero table is a file named by
+// `aero.table`, relative to the scenario that names it. Every problem is a pds::InputError
+// naming the file and key.
+Scenario loadScenario(const std::filesystem::path& path);
+// Applies a YAML overlay (same keys as a scenario) on top of `base`.
+void applyScenarioOverlay(Scenario& base, const std::filesystem::path& overlay_path);
+// Throws pds::InputError when the scenario cannot be simulated.
+void validateScenario(const Scenario& s);
+
+}  // namespace pds::dynamics

@@ -1,0 +1,301 @@
+#include <cmath>
+
+#include "pds_common/yaml_fields.hpp"
+#include "pds_dynamics/scenario.hpp"
+
+namespace pds::dynamics {
+
+namespace {
+namespace fs = std::filesystem;
+constexpr double kDegToRad = M_PI / 180.0;
+constexpr const char* kFormat = "pds-scenario/1";
+constexpr int kMaxBaseDepth = 8;
+
+// Maps merge key by key; anything else in `over` replaces what `base` had.
+YAML::Node deepMerge(const YAML::Node& base, const YAML::Node& over) {
+  if (!base || !base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    out[key] = deepMerge(out[key], kv.second);
+  }
+  return out;
+}
+
+// Loads a file and its chain of `base:` files into one tree; relative file names inside a file
+// (aero.table) are made absolute against the file that names them.
+YAML::Node loadMerged(const fs::path& path, int depth) {
+  const YamlFields f(path.string());
+  if (depth > kMaxBaseDepth) f.fail("base", "scenario bases nest deeper than 8 levels (a cycle?)");
+  YAML::Node node = f.loadFile(path.string());
+  if (!node.IsMap()) f.fail("", "expected a mapping of scenario keys");
+  if (node["aero"] && node["aero"].IsMap() && node["aero"]["table"] && node["aero"]["table"].IsScalar()) {
+    const fs::path t = node["aero"]["table"].Scalar();
+    node["aero"]["table"] = (t.is_absolute() ? t : path.parent_path() / t).lexically_normal().string();
+  }
+  if (!node["base"]) return node;
+  const fs::path base_rel = f.text(node, "base", "");
+  const fs::path base_path = base_rel.is_absolute() ? base_rel : path.parent_path() / base_rel;
+  if (!fs::exists(base_path)) f.fail("base", "base scenario '" + base_path.string() + "' does not exist");
+  YAML::Node base = loadMerged(base_path, depth + 1);
+  node.remove("base");
+  return deepMerge(base, node);
+}
+
+double deg(const YamlFields& f, const YAML::Node& n, const std::string& key, const std::string& path, double fallback_rad) {
+  const auto v = f.optionalNumber(n, key, path);
+  return v ? *v * kDegToRad : fallback_rad;
+}
+
+void readOptional(const YamlFields& f, const YAML::Node& n, const std::string& key, const std::string& path, double& dst) {
+  if (const auto v = f.optionalNumber(n, key, path)) dst = *v;
+}
+void readPositive(const YamlFields& f, const YAML::Node& n, const std::string& key, const std::string& path, double& dst) {
+  if (n[key]) dst = f.positive(n, key, path);
+}
+
+Eigen::Vector3d vec3(const YamlFields& f, const YAML::Node& n, const std::string& key, const std::string& path) {
+  const std::vector<double> v = f.numbers(n, key, path);
+  if (v.size() != 3) f.fail(YamlFields::join(path, key), "expected 3 numbers, got " + std::to_string(v.size()));
+  return {v[0], v[1], v[2]};
+}
+
+void parseVehicle(const YamlFields& f, const YAML::Node& n, VehicleParams& v) {
+  f.onlyKeys(n, {"mass_kg", "inertia_kgm2", "drag_area_m2", "confluence_to_cg_m", "hanging_angle_deg"}, "vehicle");
+  readPositive(f, n, "mass_kg", "vehicle", v.mass_kg);
+  if (n["inertia_kgm2"]) {
+    v.inertia_kgm2 = vec3(f, n, "inertia_kgm2", "vehicle");
+    if ((v.inertia_kgm2.array() <= 0.0).any()) f.fail("vehicle.inertia_kgm2", "expected three positive moments of inertia");
+  }
+  if (n["drag_area_m2"]) v.drag_area_m2 = f.nonNegative(n, "drag_area_m2", "vehicle");
+  readPositive(f, n, "confluence_to_cg_m", "vehicle", v.confluence_to_cg_m);
+  v.hanging_angle_rad = deg(f, n, "hanging_angle_deg", "vehicle", v.hanging_angle_rad);
+}
+
+void parseParafoil(const YamlFields& f, const YAML::Node& n, ParafoilParams& p) {
+  f.onlyKeys(n, {"mass_kg", "final_area_m2", "span_m", "chord_m", "line_length_m", "rigging_angle_deg",
+                 "enclosed_volume_per_area_m"}, "parafoil");
+  readPositive(f, n, "mass_kg", "parafoil", p.structural_mass_kg);
+  readPositive(f, n, "final_area_m2", "parafoil", p.final_area_m2);
+  readPositive(f, n, "span_m", "parafoil", p.span_m);
+  readPositive(f, n, "chord_m", "parafoil", p.chord_m);
+  readPositive(f, n, "line_length_m", "parafoil", p.line_length_m);
+  p.rigging_angle_rad = deg(f, n, "rigging_angle_deg", "parafoil", p.rigging_angle_rad);
+  if (n["enclosed_volume_per_area_m"]) p.enclosed_volume_per_area_m = f.nonNegative(n, "enclosed_volume_per_area_m", "parafoil");
+}
+
+void parseDerivatives(const YamlFields& f, const YAML::Node& n, CanopyDerivatives& d) {
+  const std::string p = "canopy_derivatives";
+  f.onlyKeys(n, {"CY_beta", "Cl_beta", "Cl_p", "Cn_beta", "Cn_r", "Cm_q"}, p);
+  readOptional(f, n, "CY_beta", p, d.CY_beta);
+  readOptional(f, n, "Cl_beta", p, d.Cl_beta);
+  readOptional(f, n, "Cl_p", p, d.Cl_p);
+  readOptional(f, n, "Cn_beta", p, d.Cn_beta);
+  readOptional(f, n, "Cn_r", p, d.Cn_r);
+  readOptional(f, n, "Cm_q", p, d.Cm_q);
+}
+
+void parseJoint(const YamlFields& f, const YAML::Node& n, JointParams& j) {
+  f.onlyKeys(n, {"pitch_stiffness_nm_per_rad", "pitch_damping_nms_per_rad", "yaw_stiffness_nm_per_rad",
+                 "yaw_damping_nms_per_rad"}, "joint");
+  if (n["pitch_stiffness_nm_per_rad"]) j.pitch_stiffness_nm_per_rad = f.nonNegative(n, "pitch_stiffness_nm_per_rad", "joint");
+  if (n["pitch_damping_nms_per_rad"]) j.pitch_damping_nms_per_rad = f.nonNegative(n, "pitch_damping_nms_per_rad", "joint");
+  if (n["yaw_stiffness_nm_per_rad"]) j.yaw_stiffness_nm_per_rad = f.nonNegative(n, "yaw_stiffness_nm_per_rad", "joint");
+  if (n["yaw_damping_nms_per_rad"]) j.yaw_damping_nms_per_rad = f.nonNegative(n, "yaw_damping_nms_per_rad", "joint");
+}
+
+void checkProfile(const YamlFields& f, const std::string& path, const std::vector<double>& x,
+                  const std::vector<std::vector<double>*>& ys, const std::vector<std::string>& names) {
+  if (x.empty()) f.fail(path + ".alt_m", "expected at least one altitude");
+  for (std::size_t i = 1; i < x.size(); ++i)
+    if (!(x[i] > x[i - 1])) f.fail(path + ".alt_m[" + std::to_string(i) + "]", "altitudes must strictly increase");
+  for (std::size_t k = 0; k < ys.size(); ++k)
+    if (ys[k]->size() != x.size())
+      f.fail(path + "." + names[k], "expected " + std::to_string(x.size()) + " values (one per alt_m), got " +
+                                        std::to_string(ys[k]->size()));
+}
+
+void parseWind(const YamlFields& f, const YAML::Node& n, WindProfile& w) {
+  f.onlyKeys(n, {"steady_n_mps", "steady_e_mps", "profile"}, "wind");
+  readOptional(f, n, "steady_n_mps", "wind", w.steady_n_mps);
+  readOptional(f, n, "steady_e_mps", "wind", w.steady_e_mps);
+  if (n["profile"]) {
+    const YAML::Node p = f.requireMap(n, "profile", "wind");
+    f.onlyKeys(p, {"alt_m", "n_mps", "e_mps"}, "wind.profile");
+    w.alt_m = f.numbers(p, "alt_m", "wind.profile");
+    w.n_mps = f.numbers(p, "n_mps", "wind.profile");
+    w.e_mps = f.numbers(p, "e_mps", "wind.profile");
+    checkProfile(f, "wind.profile", w.alt_m, {&w.n_mps, &w.e_mps}, {"n_mps", "e_mps"});
+  }
+}
+
+void parseAtmosphere(const YamlFields& f, const YAML::Node& n, AtmosphereSpec& a) {
+  f.onlyKeys(n, {"model", "table"}, "atmosphere");
+  const std::string model = f.text(n, "model", "atmosphere");
+  if (model == "us1976") {
+    a.model = AtmosphereSpec::Model::kUs1976;
+  } else if (model == "table") {
+    a.model = AtmosphereSpec::Model::kTable;
+    const YAML::Node t = f.requireMap(n, "table", "atmosphere");
+    a.alt_m = f.numbers(t, "alt_m", "atmosphere.table");
+    a.rho_kgpm3 = f.numbers(t, "rho_kgpm3", "atmosphere.table");
+    checkProfile(f, "atmosphere.table", a.alt_m, {&a.rho_kgpm3}, {"rho_kgpm3"});
+    for (std::size_t i = 0; i < a.rho_kgpm3.size(); ++i)
+      if (!(a.rho_kgpm3[i] > 0.0)) f.fail("atmosphere.table.rho_kgpm3[" + std::to_string(i) + "]", "expected a positive density");
+  } else {
+    f.fail("atmosphere.model", "expected 'us1976' or 'table', got '" + model + "'");
+  }
+}
+
+void parseStaging(const YamlFields& f, const YAML::Node& n, staging::StageSchedule& s) {
+  f.onlyKeys(n, {"initial_area_m2", "stages", "combine"}, "staging");
+  if (n["initial_area_m2"]) s.initial_area_m2 = f.nonNegative(n, "initial_area_m2", "staging");
+  if (n["stages"]) {
+    const YAML::Node st = n["stages"];
+    if (!st.IsSequence() || st.size() == 0) f.fail("staging.stages", "expected a non-empty list of stages");
+    s.stages.clear();
+    s.triggers.clear();
+    bool any_condition = false;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      const std::string p = "staging.stages[" + std::to_string(i) + "]";
+      f.onlyKeys(st[i], {"start_s", "area_m2", "inflate_s", "trigger"}, p);
+      staging::Stage stage{f.number(st[i], "start_s", p), f.positive(st[i], "area_m2", p), f.nonNegative(st[i], "inflate_s", p)};
+      staging::Trigger trig;
+      if (st[i]["trigger"]) {
+        const YAML::Node t = f.requireMap(st[i], "trigger", p);
+        f.onlyKeys(t, {"dynamic_pressure_below_pa"}, p + ".trigger");
+        trig.kind = staging::TriggerKind::kDynamicPressureBelow;
+        trig.q_threshold_pa = f.positive(t, "dynamic_pressure_below_pa", p + ".trigger");
+        any_condition = true;
+      }
+      s.stages.push_back(stage);
+      s.triggers.push_back(trig);
+    }
+    if (!any_condition) s.triggers.clear();
+  }
+  validateSchedule(s, f.file());
+  if (n["combine"]) {
+    const std::vector<double> firsts = f.numbers(n, "combine", "staging");
+    // Applied from the last so the 1-based stage numbers of the file keep their meaning.
+    for (auto it = firsts.rbegin(); it != firsts.rend(); ++it) {
+      const double k = *it;
+      if (k != std::floor(k) || k < 1 || k >= static_cast<double>(s.stages.size()))
+        f.fail("staging.combine", "expected stage numbers from 1 to " + std::to_string(s.stages.size() - 1) +
+                                      " (a stage combined with the one after it), got " + std::to_string(k));
+      s = staging::combineStages(s, static_cast<std::size_t>(k) - 1);
+    }
+  }
+}
+
+void parseInitial(const YamlFields& f, const YAML::Node& n, InitialConditions& ic) {
+  const std::string p = "initial";
+  f.onlyKeys(n, {"alt_m", "vel_ned_mps", "roll_deg", "pitch_deg", "yaw_deg", "body_rates_dps", "rel_yaw_deg",
+                 "rel_pitch_deg"}, p);
+  readPositive(f, n, "alt_m", p, ic.alt_m);
+  if (n["vel_ned_mps"]) ic.vel_ned_mps = vec3(f, n, "vel_ned_mps", p);
+  ic.roll_rad = deg(f, n, "roll_deg", p, ic.roll_rad);
+  ic.pitch_rad = deg(f, n, "pitch_deg", p, ic.pitch_rad);
+  ic.yaw_rad = deg(f, n, "yaw_deg", p, ic.yaw_rad);
+  if (n["body_rates_dps"]) ic.body_rates_radps = vec3(f, n, "body_rates_dps", p) * kDegToRad;
+  ic.rel_yaw_rad = deg(f, n, "rel_yaw_deg", p, ic.rel_yaw_rad);
+  ic.rel_pitch_rad = deg(f, n, "rel_pitch_deg", p, ic.rel_pitch_rad);
+}
+
+void parseIntegrator(const YamlFields& f, const YAML::Node& n, IntegratorSettings& s) {
+  const std::string p = "integrator";
+  f.onlyKeys(n, {"method", "rel_tol", "abs_tol", "max_step_s", "max_steps_per_output"}, p);
+  if (n["method"]) {
+    const std::string m = f.text(n, "method", p);
+    if (m == "adams")
+      s.method = IntegratorSettings::Method::kAdams;
+    else if (m == "bdf")
+      s.method = IntegratorSettings::Method::kBdf;
+    else
+      f.fail("integrator.method", "expected 'adams' or 'bdf', got '" + m + "'");
+  }
+  readPositive(f, n, "rel_tol", p, s.rel_tol);
+  readPositive(f, n, "abs_tol", p, s.abs_tol);
+  if (n["max_step_s"]) s.max_step_s = f.nonNegative(n, "max_step_s", p);
+  if (n["max_steps_per_output"]) s.max_steps_per_output = static_cast<long>(f.positive(n, "max_steps_per_output", p));
+}
+
+void parseEffects(const YamlFields& f, const YAML::Node& n, std::vector<EffectSpec>& effects) {
+  if (!n.IsSequence()) f.fail("effects", "expected a list of {id: NAME, params: {...}}");
+  effects.clear();
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string p = "effects[" + std::to_string(i) + "]";
+    f.onlyKeys(n[i], {"id", "params"}, p);
+    EffectSpec e;
+    e.id = f.text(n[i], "id", p);
+    if (n[i]["params"]) {
+      const YAML::Node params = f.requireMap(n[i], "params", p);
+      for (const auto& kv : params)
+        e.params.emplace_back(kv.first.as<std::string>(), f.number(kv.second, p + ".params." + kv.first.as<std::string>()));
+    }
+    effects.push_back(std::move(e));
+  }
+}
+
+void parseInto(const YamlFields& f, const YAML::Node& root, Scenario& s) {
+  f.onlyKeys(root, {"format", "name", "description", "release_time_s", "duration_s", "output_rate_hz", "gravity_mps2",
+                    "vehicle", "parafoil", "canopy_derivatives", "joint", "wind", "atmosphere", "aero", "staging",
+                    "initial", "integrator", "effects", "trim_split_alpha_deg"}, "");
+  if (root["format"]) {
+    const std::string format = f.text(root, "format", "");
+    if (format != kFormat) f.fail("format", std::string("expected '") + kFormat + "', got '" + format + "'");
+  }
+  if (root["name"]) s.name = f.text(root, "name", "");
+  readOptional(f, root, "release_time_s", "", s.release_time_s);
+  readPositive(f, root, "duration_s", "", s.duration_s);
+  readPositive(f, root, "output_rate_hz", "", s.output_rate_hz);
+  readPositive(f, root, "gravity_mps2", "", s.gravity_mps2);
+  if (root["trim_split_alpha_deg"]) s.trim_split_alpha_rad = f.number(root, "trim_split_alpha_deg", "") * kDegToRad;
+  if (root["vehicle"]) parseVehicle(f, f.requireMap(root, "vehicle", ""), s.vehicle);
+  if (root["parafoil"]) parseParafoil(f, f.requireMap(root, "parafoil", ""), s.parafoil);
+  if (root["canopy_derivatives"]) parseDerivatives(f, f.requireMap(root, "canopy_derivatives", ""), s.derivatives);
+  if (root["joint"]) parseJoint(f, f.requireMap(root, "joint", ""), s.joint);
+  if (root["wind"]) parseWind(f, f.requireMap(root, "wind", ""), s.wind);
+  if (root["atmosphere"]) parseAtmosphere(f, f.requireMap(root, "atmosphere", ""), s.atmosphere);
+  if (root["aero"]) {
+    const YAML::Node a = f.requireMap(root, "aero", "");
+    f.onlyKeys(a, {"table"}, "aero");
+    const fs::path table = f.text(a, "table", "aero");
+    if (!fs::exists(table)) f.fail("aero.table", "aero table file '" + table.string() + "' does not exist");
+    s.aero = aero::loadAeroTable(table);
+  }
+  if (root["staging"]) parseStaging(f, f.requireMap(root, "staging", ""), s.schedule);
+  if (root["initial"]) parseInitial(f, f.requireMap(root, "initial", ""), s.initial);
+  if (root["integrator"]) parseIntegrator(f, f.requireMap(root, "integrator", ""), s.integrator);
+  if (root["effects"]) parseEffects(f, root["effects"], s.effects);
+}
+}  // namespace
+
+void validateScenario(const Scenario& s) {
+  const YamlFields f(s.source);
+  if (s.aero.table(aero::Coefficient::kCL).values().empty()) f.fail("aero.table", "no aero table was given");
+  if (s.schedule.stages.empty()) f.fail("staging.stages", "no stage schedule was given");
+  staging::validateSchedule(s.schedule, s.source);
+  if (s.schedule.stages.back().area_m2 > s.parafoil.final_area_m2 * (1.0 + 1e-9))
+    f.fail("staging.stages", "the last stage's area exceeds parafoil.final_area_m2");
+  if (s.schedule.stages.front().start_s < s.release_time_s)
+    f.fail("staging.stages[0].start_s", "stage 1 starts before release_time_s");
+}
+
+Scenario loadScenario(const fs::path& path) {
+  if (!fs::exists(path)) throw InputError(path.string(), "", "scenario file does not exist");
+  const YAML::Node merged = loadMerged(path, 0);
+  Scenario s;
+  s.source = path.string();
+  parseInto(YamlFields(path.string()), merged, s);
+  validateScenario(s);
+  return s;
+}
+
+void applyScenarioOverlay(Scenario& base, const fs::path& overlay_path) {
+  if (!fs::exists(overlay_path)) throw InputError(overlay_path.string(), "", "overlay file does not exist");
+  const YAML::Node over = loadMerged(overlay_path, 0);
+  parseInto(YamlFields(overlay_path.string()), over, base);
+  validateScenario(base);
+}
+
+}  // namespace pds::dynamics

@@ -1,0 +1,200 @@
+#include "pds_dynamics/simulator.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace pds::dynamics {
+
+namespace {
+// Beyond these the drop has diverged (the canopy tumbles or the solver blew up).
+constexpr double kMaxBodyRate_radps = 30.0;
+constexpr double kMaxAirspeed_mps = 400.0;
+constexpr double kMaxRelativePitch_rad = 170.0 * M_PI / 180.0;
+// Settled trim: the last 10 s of a run.
+constexpr double kTrimWindow_s = 10.0;
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// Kinks closer than this to an output time are met at the output time (avoids sub-ulp steps).
+constexpr double kTimeEps_s = 1e-9;
+
+bool isKink(double t, const std::optional<double>& k) { return k && std::abs(*k - t) <= kTimeEps_s; }
+}  // namespace
+
+TrimOutcome settledTrim(const std::vector<ModelSnapshot>& samples, double window_s, double split_alpha_rad) {
+  TrimOutcome out;
+  if (samples.empty()) return out;
+  const double t_end = samples.back().t_s;
+  double sum = 0.0, lo = 1e300, hi = -1e300;
+  int n = 0;
+  for (const ModelSnapshot& s : samples) {
+    if (s.t_s < t_end - window_s) continue;
+    sum += s.alpha_rad;
+    lo = std::min(lo, s.alpha_rad);
+    hi = std::max(hi, s.alpha_rad);
+    ++n;
+  }
+  out.settled_alpha_rad = sum / n;
+  out.alpha_spread_rad = hi - lo;
+  out.high_trim = out.settled_alpha_rad > split_alpha_rad;
+  out.window_start_s = t_end - window_s;
+  out.window_end_s = t_end;
+  return out;
+}
+
+Simulator::Simulator(const Scenario& scenario, EffectList effects, std::unique_ptr<StageSource> stages)
+    : model_(scenario, std::move(effects)),
+      stages_(stages ? std::move(stages) : std::make_unique<LocalStageSource>(scenario.schedule)),
+      integrator_(State::kSize,
+                  [this](double t, const double* x, double* xdot) {
+                    model_.derivatives(t, x, {&stages_->realised()}, xdot);
+                  },
+                  scenario.integrator) {}
+
+ModelSnapshot Simulator::makeSnapshot() {
+  ModelSnapshot s = model_.snapshot(t_s_, x_.data(), {&stages_->realised()});
+  if (s.aero_out_of_range) ++out_of_range_samples_;
+  return s;
+}
+
+void Simulator::fireDueStages(double t_s, double q_pa) {
+  const auto fired = stages_->update(t_s, {q_pa});
+  events_.insert(events_.end(), fired.begin(), fired.end());
+  if (!fired.empty()) integrator_.restart(t_s, x_.data());
+}
+
+const ModelSnapshot& Simulator::start() {
+  const Scenario& sc = model_.scenario();
+  x_ = model_.initialState();
+  t_s_ = sc.release_time_s;
+  k_ = 0;
+  n_outputs_ = static_cast<long>(std::floor(sc.duration_s * sc.output_rate_hz + 1e-9));
+  done_ = n_outputs_ == 0;
+  integrator_.restart(t_s_, x_.data());
+  last_ = makeSnapshot();
+  fireDueStages(t_s_, last_.q_pa);
+  last_ = makeSnapshot();
+  checkHealth(last_);
+  return last_;
+}
+
+const ModelSnapshot& Simulator::step() {
+  if (done_) throw std::logic_error("Simulator::step called after the drop ended");
+  const Scenario& sc = model_.scenario();
+  const double t_next = sc.release_time_s + static_cast<double>(k_ + 1) / sc.output_rate_hz;
+  const double t_end = sc.release_time_s + static_cast<double>(n_outputs_) / sc.output_rate_hz;
+  try {
+    while (t_s_ < t_next) {
+      // The next kink of S'(t): a time-triggered stage start or the end of the current ramp.
+      // CVODE may step freely up to it (outputs are interpolated) but not across it.
+      std::optional<double> kink;
+      auto consider = [&](const std::optional<double>& k) {
+        if (k && *k > t_s_ + kTimeEps_s && (!kink || *k < *kink)) kink = k;
+      };
+      consider(stages_->nextTimedStart());
+      const staging::StageSchedule& realised = stages_->realised();
+      std::optional<double> ramp_end;
+      if (!realised.stages.empty()) ramp_end = realised.stages.back().start_s + realised.stages.back().inflate_s;
+      consider(ramp_end);
+      if (kink && *kink < t_next - kTimeEps_s) {
+        integrator_.advanceTo(*kink, *kink, x_.data());
+        t_s_ = *kink;
+        const std::size_t fired_before = events_.size();
+        fireDueStages(t_s_, model_.snapshot(t_s_, x_.data(), {&realised}).q_pa);
+        if (events_.size() == fired_before) integrator_.restart(t_s_, x_.data());
+        continue;
+      }
+      integrator_.advanceTo(t_next, kink ? std::max(*kink, t_next) : std::max(t_end, t_next), x_.data());
+      t_s_ = t_next;
+      if (isKink(t_next, ramp_end)) integrator_.restart(t_s_, x_.data());
+    }
+  } catch (const IntegrationError& e) {
+    failIntegration(e);
+  }
+  ++k_;
+  t_s_ = t_next;
+  last_ = makeSnapshot();
+  const std::size_t fired_before = events_.size();
+  fireDueStages(t_s_, last_.q_pa);
+  if (events_.size() != fired_before) last_ = makeSnapshot();
+  checkHealth(last_);
+  if (k_ >= n_outputs_) {
+    done_ = true;
+    ended_by_ = "duration";
+  } else if (-last_.vehicle_pos_ned.z() <= 0.0) {
+    done_ = true;
+    ended_by_ = "ground";
+  }
+  return last_;
+}
+
+void Simulator::checkHealth(const ModelSnapshot& s) const {
+  std::string bad;
+  double value = 0.0;
+  for (int i = 0; i < State::kSize; ++i)
+    if (!std::isfinite(x_[i])) {
+      bad = stateName(i);
+      value = x_[i];
+      break;
+    }
+  std::ostringstream why;
+  if (bad.empty()) {
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(x_[State::kOmega + i]) > kMaxBodyRate_radps) {
+        bad = stateName(State::kOmega + i);
+        value = x_[State::kOmega + i];
+        why << "exceeds " << kMaxBodyRate_radps << " rad/s: the canopy is tumbling";
+        break;
+      }
+  }
+  if (bad.empty() && s.airspeed_mps > kMaxAirspeed_mps) {
+    bad = "airspeed_mps";
+    value = s.airspeed_mps;
+    why << "exceeds " << kMaxAirspeed_mps << " m/s";
+  }
+  if (bad.empty() && std::abs(x_[State::kRelPitch]) > kMaxRelativePitch_rad) {
+    bad = stateName(State::kRelPitch);
+    value = x_[State::kRelPitch];
+    why << "exceeds " << kMaxRelativePitch_rad * kRadToDeg << " deg: the vehicle swung over the confluence point";
+  }
+  if (bad.empty()) return;
+  if (why.str().empty()) why << "is not finite";
+  std::ostringstream msg;
+  msg << "simulation '" << model_.scenario().name << "' diverged at t = " << t_s_ << " s in stage " << s.stage + 1
+      << ": state " << bad << " = " << value << " " << why.str();
+  throw SimulationError(msg.str(), t_s_, s.stage, bad);
+}
+
+void Simulator::failIntegration(const IntegrationError& e) const {
+  const int stage = staging::stageIndexAt(stages_->realised(), e.t_s());
+  std::string bad = "none (all finite)";
+  for (int i = 0; i < State::kSize; ++i)
+    if (!std::isfinite(x_[i])) {
+      bad = stateName(i);
+      break;
+    }
+  std::ostringstream msg;
+  msg << "simulation '" << model_.scenario().name << "' failed at t = " << e.t_s() << " s in stage " << stage + 1
+      << " (last good output t = " << t_s_ << " s, bad state: " << bad << "): " << e.what();
+  throw SimulationError(msg.str(), e.t_s(), stage, bad);
+}
+
+SimulationResult Simulator::run(const std::function<void(const ModelSnapshot&)>& on_sample) {
+  SimulationResult result;
+  const Scenario& sc = model_.scenario();
+  result.samples.reserve(static_cast<std::size_t>(sc.duration_s * sc.output_rate_hz) + 2);
+  result.samples.push_back(start());
+  if (on_sample) on_sample(result.samples.back());
+  while (!done_) {
+    result.samples.push_back(step());
+    if (on_sample) on_sample(result.samples.back());
+  }
+  result.summary.stage_events = events_;
+  result.summary.trim = settledTrim(result.samples, kTrimWindow_s, sc.trim_split_alpha_rad);
+  result.summary.rhs_evaluations = integrator_.rhsEvaluations();
+  result.summary.steps = integrator_.steps();
+  result.summary.aero_out_of_range_samples = out_of_range_samples_;
+  result.summary.ended_by = ended_by_;
+  return result;
+}
+
+}  // namespace pds::dynamics

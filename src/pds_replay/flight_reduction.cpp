@@ -1,0 +1,187 @@
+#include "pds_replay/flight_reduction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "pds_common/us1976_atmosphere.hpp"
+#include "pds_replay/parafoil_attitude.hpp"
+#include "pds_replay/staged_area.hpp"
+
+namespace pds::replay {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRadPerDeg = kPi / 180.0;
+// Below this horizontal speed the velocity has no usable heading (relative yaw, true pitch are NaN).
+constexpr double kMinHeadingSpeed_mps = 1e-3;
+
+double radians(double deg) { return deg * kRadPerDeg; }
+
+// Linear interpolation in the metadata's density table; NaN outside it (no extrapolation).
+double tableDensity(const AtmosphereTable& table, double alt_m) {
+  const auto& alt = table.alt_m;
+  if (!(alt_m >= alt.front() && alt_m <= alt.back())) return kNaN;
+  const auto upper = std::upper_bound(alt.begin(), alt.end(), alt_m);
+  if (upper == alt.end()) return table.rho_kgpm3.back();
+  const auto i = static_cast<std::size_t>(upper - alt.begin());
+  const double f = (alt_m - alt[i - 1]) / (alt[i] - alt[i - 1]);
+  return table.rho_kgpm3[i - 1] + f * (table.rho_kgpm3[i] - table.rho_kgpm3[i - 1]);
+}
+
+double us1976Density(double alt_m) {
+  if (!std::isfinite(alt_m)) return kNaN;
+  try {
+    return pds::us1976(alt_m).density_kgpm3;
+  } catch (const std::out_of_range&) {
+    return kNaN;
+  }
+}
+
+// Spec: density from the rho_kgpm3 column where measured, else the metadata's atmosphere.
+double densityAt(const DropRecord& r, std::size_t i) {
+  if (r.has(r.rho_kgpm3) && std::isfinite(r.rho_kgpm3[i])) return r.rho_kgpm3[i];
+  if (r.meta.atmosphere_model == "table") return tableDensity(r.meta.atmosphere_table, r.alt_m[i]);
+  return us1976Density(r.alt_m[i]);
+}
+
+void checkOptions(const FlightReductionOptions& o) {
+  if (!(o.total_mass_kg > 0.0) || !std::isfinite(o.total_mass_kg))
+    throw std::invalid_argument("reduceFlight: options.total_mass_kg must be a finite mass > 0");
+  if (!(o.initial_area_m2 >= 0.0) || !(o.min_area_m2 >= 0.0))
+    throw std::invalid_argument("reduceFlight: initial_area_m2 and min_area_m2 must be >= 0");
+  if (!std::isfinite(o.wind_unreliable_alpha_rad))
+    throw std::invalid_argument("reduceFlight: wind_unreliable_alpha_rad must be finite");
+}
+
+void resize(FlightReduction& f, std::size_t n) {
+  for (auto* v : {&f.time_s, &f.Vz_mps, &f.Vh_mps, &f.Vh_nowind_mps, &f.gamma_rad, &f.V_r_mps, &f.rho_kgpm3, &f.q_pa,
+                  &f.area_m2, &f.CL, &f.CD, &f.CD_system, &f.alpha_vehicle_rad, &f.alpha_parafoil_rad,
+                  &f.true_parafoil_pitch_rad, &f.body_z_tilt_rad, &f.relative_yaw_rad})
+    v->assign(n, kNaN);
+  f.wind_used.assign(n, false);
+  f.wind_unreliable.assign(n, false);
+  f.stage_index.assign(n, -1);
+}
+
+void reportMissingColumns(const DropRecord& r, const FlightReductionOptions& o, bool has_wind, FlightReduction& f) {
+  if (!r.has(r.wind_n_mps)) f.missing_columns.emplace_back("wind_n_mps");
+  if (!r.has(r.wind_e_mps)) f.missing_columns.emplace_back("wind_e_mps");
+  if (!has_wind && o.velocity_source != HorizontalVelocitySource::kGroundOnly) {
+    f.notes.emplace_back(o.velocity_source == HorizontalVelocitySource::kWindCorrectedOnly
+                             ? "no wind columns: Vh and everything derived from it is NaN"
+                             : "no wind columns: Vh is NaN; gamma, V_r and the coefficients use the ground velocity");
+  }
+  if (!r.has(r.rho_kgpm3)) {
+    f.missing_columns.emplace_back("rho_kgpm3");
+    f.notes.emplace_back(r.meta.atmosphere_model == "table" ? "no rho_kgpm3 column: density from the metadata table"
+                                                            : "no rho_kgpm3 column: density from US1976 at alt_m");
+  }
+}
+
+struct AirVelocity {
+  double n_mps, e_mps;
+};
+
+// Velocities of sample i; returns the horizontal velocity that gamma, V_r and the heading use.
+AirVelocity fillVelocities(const DropRecord& r, const FlightReductionOptions& o, bool has_wind, std::size_t i,
+                           FlightReduction& f) {
+  // Spec drop-record.md: Vz = -vel_d (positive up).
+  f.Vz_mps[i] = -r.vel_d_mps[i];
+  // Spec: uncorrected horizontal velocity Vh_nowind = |(vel_n, vel_e)|.
+  f.Vh_nowind_mps[i] = std::hypot(r.vel_n_mps[i], r.vel_e_mps[i]);
+  AirVelocity air{r.vel_n_mps[i], r.vel_e_mps[i]};
+  if (has_wind && std::isfinite(r.wind_n_mps[i]) && std::isfinite(r.wind_e_mps[i])) {
+    // Spec / study: wind-corrected horizontal velocity Vh = |(vel_n - wind_n, vel_e - wind_e)|.
+    f.Vh_mps[i] = std::hypot(r.vel_n_mps[i] - r.wind_n_mps[i], r.vel_e_mps[i] - r.wind_e_mps[i]);
+    if (o.velocity_source != HorizontalVelocitySource::kGroundOnly) {
+      air = {r.vel_n_mps[i] - r.wind_n_mps[i], r.vel_e_mps[i] - r.wind_e_mps[i]};
+      f.wind_used[i] = true;
+    }
+  } else if (o.velocity_source == HorizontalVelocitySource::kWindCorrectedOnly) {
+    air = {kNaN, kNaN};
+  }
+  const double vh_mps = std::hypot(air.n_mps, air.e_mps);
+  // Study: gamma = atan(Vz / Vh), as atan2 so that it is negative while descending (spec).
+  f.gamma_rad[i] = std::atan2(f.Vz_mps[i], vh_mps);
+  // Study: V_r = (Vz^2 + Vh^2)^(1/2).
+  f.V_r_mps[i] = std::hypot(f.Vz_mps[i], vh_mps);
+  return air;
+}
+
+void fillAttitude(const DropRecord& r, const FlightReductionOptions& o, const AirVelocity& air, std::size_t i,
+                  FlightReduction& f) {
+  const double pitch_rad = radians(r.pitch_deg[i]);
+  // Study: alpha(vehicle) = -gamma + theta(pitch).
+  f.alpha_vehicle_rad[i] = -f.gamma_rad[i] + pitch_rad;
+  // Study: parafoil alpha = vehicle alpha - rigging angle - hanging angle.
+  f.alpha_parafoil_rad[i] = f.alpha_vehicle_rad[i] - radians(r.meta.rigging_angle_deg + r.meta.hanging_angle_deg);
+  // Study (analysis problems): the FADS cannot measure the wind at high angle of attack.
+  f.wind_unreliable[i] = std::abs(f.alpha_vehicle_rad[i]) > o.wind_unreliable_alpha_rad;
+  if (!(std::hypot(air.n_mps, air.e_mps) > kMinHeadingSpeed_mps)) return;
+  const double heading_rad = std::atan2(air.e_mps, air.n_mps);
+  const double roll_rad = radians(r.roll_deg[i]), yaw_rad = radians(r.yaw_deg[i]);
+  // Study: relative yaw between vehicle and parafoil, taking beta = 0 (parafoil x along the velocity).
+  f.relative_yaw_rad[i] = relativeYaw_rad(yaw_rad, heading_rad);
+  // Study: true parafoil pitch from the vehicle body Z axis in the local level frame.
+  f.true_parafoil_pitch_rad[i] = trueParafoilPitch_rad(roll_rad, pitch_rad, yaw_rad, heading_rad);
+  f.body_z_tilt_rad[i] = bodyZTilt_rad(roll_rad, pitch_rad, yaw_rad, heading_rad);
+}
+
+void fillCoefficients(const DropRecord& r, const FlightReductionOptions& o, FlightReduction& f) {
+  // Study: dgamma/dt = delta gamma / delta t and dV_r/dt = delta V_r / delta t, here as the slope of a
+  // local least-squares fit (smoothing_derivative.hpp) because 50 Hz differences amplify INS noise.
+  const auto gamma = smoothAndDifferentiate(f.time_s, f.gamma_rad, o.smoothing_window_s, o.smoothing_order);
+  const auto speed = smoothAndDifferentiate(f.time_s, f.V_r_mps, o.smoothing_window_s, o.smoothing_order);
+  f.gamma_smooth_rad = gamma.value;
+  f.dgamma_dt_radps = gamma.derivative;
+  f.V_r_smooth_mps = speed.value;
+  f.dVr_dt_mps2 = speed.derivative;
+
+  const double mass_kg = o.total_mass_kg, g_mps2 = r.meta.gravity_mps2;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double v_mps = f.V_r_smooth_mps[i], gamma_rad = f.gamma_smooth_rad[i];
+    // Study: q = 1/2 rho V^2.
+    f.q_pa[i] = 0.5 * f.rho_kgpm3[i] * v_mps * v_mps;
+    const double q_s = f.q_pa[i] * f.area_m2[i];
+    if (!(f.area_m2[i] >= o.min_area_m2) || !(q_s > 0.0)) continue;
+    // Study: C_L = M [(dgamma/dt) V_r + g cos(gamma)] / (q S').
+    f.CL[i] = mass_kg * (f.dgamma_dt_radps[i] * v_mps + g_mps2 * std::cos(gamma_rad)) / q_s;
+    // Study: C_D = M [-(dV_r/dt) - g sin(gamma)] / (q S').
+    f.CD_system[i] = mass_kg * (-f.dVr_dt_mps2[i] - g_mps2 * std::sin(gamma_rad)) / q_s;
+    // The study's C_D is the whole system's drag over S'; the canopy table holds the parafoil alone
+    // (PDS adds the vehicle's drag, CD*S = drag_area_m2, separately), so remove it to compare.
+    f.CD[i] = o.subtract_vehicle_drag ? f.CD_system[i] - r.meta.vehicle_drag_area_m2 / f.area_m2[i] : f.CD_system[i];
+  }
+}
+
+}  // namespace
+
+double vehicleAndParafoilMass_kg(const DropRecordMeta& meta) { return meta.vehicle_mass_kg + meta.parafoil_mass_kg; }
+
+FlightReduction reduceFlight(const DropRecord& r, const FlightReductionOptions& o) {
+  checkOptions(o);
+  const bool has_wind = r.has(r.wind_n_mps) && r.has(r.wind_e_mps);
+  FlightReduction f;
+  resize(f, r.size());
+  reportMissingColumns(r, o, has_wind, f);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    f.time_s[i] = r.time_s[i];
+    const AirVelocity air = fillVelocities(r, o, has_wind, i, f);
+    fillAttitude(r, o, air, i, f);
+    f.rho_kgpm3[i] = densityAt(r, i);
+    // Study: S' grows linearly during each stage's inflation (spec: from the previous stage's area).
+    f.area_m2[i] = stagedArea_m2(r.meta.stages, o.initial_area_m2, r.time_s[i]);
+    f.stage_index[i] = stageIndexAt(r.meta.stages, r.time_s[i]);
+  }
+  const bool any_wind = std::find(f.wind_used.begin(), f.wind_used.end(), true) != f.wind_used.end();
+  if (has_wind && !any_wind && o.velocity_source != HorizontalVelocitySource::kGroundOnly)
+    f.notes.emplace_back("wind columns hold no complete sample: no sample is wind-corrected");
+  fillCoefficients(r, o, f);
+  return f;
+}
+
+}  // namespace pds::replay

@@ -1,0 +1,47 @@
+// The staged opening of the canopy: the study's S', an area that grows linearly during each
+// stage's inflation from the previous stage's area to this stage's, then holds.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace pds::staging {
+
+struct Stage {
+  double start_s = 0.0;    // absolute time (s since vehicle release) the stage begins to inflate
+  double area_m2 = 0.0;    // area reached at the end of this stage's inflation
+  double inflate_s = 0.0;  // duration of the linear area ramp
+};
+
+// How a stage is started. Time triggers fire at start_s; a dynamic-pressure trigger fires at the
+// first evaluation at or after start_s where q_pa <= threshold (the canopy has slowed enough).
+enum class TriggerKind { kTime, kDynamicPressureBelow };
+
+struct Trigger {
+  TriggerKind kind = TriggerKind::kTime;
+  double q_threshold_pa = 0.0;
+};
+
+struct StageSchedule {
+  double initial_area_m2 = 0.0;  // area before stage 1 begins (canopy extracted, not inflated)
+  std::vector<Stage> stages;
+  std::vector<Trigger> triggers;  // one per stage (empty means all time triggers)
+};
+
+// Throws pds::InputError naming `source` and the key stages[i].<field> when the schedule is not
+// usable: no stage, negative or non-finite values, starts not increasing, areas not increasing,
+// or a stage starting before the previous one finished inflating.
+void validateSchedule(const StageSchedule& schedule, const std::string& source);
+
+// Merges stage `first` (0-based) with the stage after it: one stage that starts when `first`
+// starts, reaches the later stage's area, and inflates over the sum of both inflation times.
+// Throws std::invalid_argument when there is no stage after `first`.
+StageSchedule combineStages(const StageSchedule& schedule, std::size_t first);
+
+// S'(t) for a schedule whose stages all started at their start_s.
+double areaAt(const StageSchedule& schedule, double t_s);
+
+// Index of the stage whose start is the latest one <= t_s, or -1 before stage 1.
+int stageIndexAt(const StageSchedule& schedule, double t_s);
+
+}  // namespace pds::staging

@@ -1,0 +1,53 @@
+// pds_sim: simulate one deployment and write it as a drop record plus the parafoil states.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "pds_analysis/run_summary.hpp"
+#include "pds_analysis/simulated_record.hpp"
+#include "pds_common/atomic_file.hpp"
+#include "pds_common/input_error.hpp"
+
+namespace fs = std::filesystem;
+using namespace pds;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Simulate a staged parafoil deployment (8-DOF PDS model) and write the drop as a drop record\n"
+               "(format pds-drop-record/1: OUT/NAME.csv + OUT/NAME.yaml), the parafoil states\n"
+               "(OUT/NAME_parafoil.csv) and OUT/NAME_summary.json."};
+  std::string scenario_path, out_dir, name;
+  std::vector<std::string> overlays;
+  app.add_option("scenario", scenario_path, "scenario YAML (format pds-scenario/1), e.g. config/v132.yaml")->required();
+  app.add_option("--out", out_dir, "output directory (created if missing)")->required();
+  app.add_option("--overlay", overlays, "scenario overlay YAML applied on top, in order (e.g. an effects overlay)");
+  app.add_option("--name", name, "file stem of the outputs (default: the scenario name)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    dynamics::Scenario sc = dynamics::loadScenario(scenario_path);
+    for (const auto& o : overlays) dynamics::applyScenarioOverlay(sc, o);
+    if (name.empty()) name = sc.name;
+    const auto t0 = std::chrono::steady_clock::now();
+    dynamics::Simulator sim(sc);
+    const dynamics::SimulationResult result = sim.run();
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fs::create_directories(out_dir);
+    replay::writeDropRecord(analysis::recordFromSimulation(sc, result), out_dir, name,
+                            {"simulated by pds_sim from " + scenario_path});
+    analysis::writeParafoilStates(result, fs::path(out_dir) / (name + "_parafoil.csv"));
+    const std::string summary = analysis::summaryJson(sc, result, wall_s).dump(2);
+    writeFileAtomically(fs::path(out_dir) / (name + "_summary.json"), [&](std::ostream& o) { o << summary << "\n"; });
+    std::cout << analysis::summaryText(sc, result);
+    std::cout << "simulated " << result.samples.back().t_s - sc.release_time_s << " s in " << wall_s * 1e3 << " ms ("
+              << result.summary.rhs_evaluations << " right-hand-side evaluations)\n";
+    std::cout << "wrote " << (fs::path(out_dir) / name).string() << ".csv/.yaml (drop record), " << name
+              << "_parafoil.csv, " << name << "_summary.json\n";
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "pds_sim: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "pds_sim: error: " << e.what() << "\n";
+    return 1;
+  }
+}
