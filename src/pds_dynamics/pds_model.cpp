@@ -10,7 +10,6 @@ namespace pds::dynamics {
 namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-using Mat38 = Eigen::Matrix<double, 3, Speed::kSize>;
 using Mat88 = Eigen::Matrix<double, Speed::kSize, Speed::kSize>;
 using Vec8 = Eigen::Matrix<double, Speed::kSize, 1>;
 
@@ -156,16 +155,16 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   for (const auto& e : effects_) e->modifyVehicleDragArea(ctx, cda);
   const Vector3d F_drag_v = -0.5 * rho * cda * va.norm() * va;
 
-  // Kane's method: partial velocities (A: CG velocity, B: body angular velocity) on u.
-  Mat38 A_p = Mat38::Zero(), B_p = Mat38::Zero(), B_v = Mat38::Zero();
-  A_p.block<3, 3>(0, Speed::kVel).setIdentity();
-  A_p.block<3, 3>(0, Speed::kOmega) = -R_np * skew(s_p_);
-  B_p.block<3, 3>(0, Speed::kOmega).setIdentity();
-  B_v.block<3, 3>(0, Speed::kOmega) = R_hp;
-  B_v.col(Speed::kRelYawRate) = c_th;
-  B_v.col(Speed::kRelPitchRate) = e_y;
-  Mat38 A_v = -R_nh * skew(d_h_) * B_v;
-  A_v.block<3, 3>(0, Speed::kVel) += Matrix3d::Identity();
+  // Kane's method on u = (v_C, omega_P, rel yaw rate, rel pitch rate). Partial velocities:
+  //   parafoil CG  v = v_C + X omega_P,            X = -R_np [s_p]x
+  //   vehicle body omega_H = G (omega_P, psi_d, th_d), G = [R_hp | c_th | e_y]
+  //   vehicle CG   v = v_C + D omega_H,            D = -R_nh [d_h]x
+  // so M and f are assembled block by block (the zero blocks of the 3x8 Jacobians skipped).
+  const Matrix3d X = -R_np * skew(s_p_);
+  const Matrix3d D = -R_nh * skew(d_h_);
+  Eigen::Matrix<double, 3, 5> G;
+  G << R_hp, c_th, e_y;
+  const Eigen::Matrix<double, 3, 5> DG = D * G;
   // Velocity-product accelerations (what the accelerations are when u-dot is zero).
   const Vector3d a_p0 = R_np * w_p.cross(w_p.cross(s_p_));
   const Vector3d alpha_h0 = -w_rel.cross(R_hp * w_p) + c_th_d * th_d * psi_d;
@@ -174,14 +173,25 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const double m_v = sc.vehicle.mass_kg;
   const double m_pt = m_p + m_added;  // added air moves with the canopy in translation
   const Matrix3d& I_v = vehicle_inertia_h_;
-  const Vector3d F_p = pp.structural_mass_kg * g * e_z + R_np * F_aero_p - m_added_rate * (v_p - wind);
+  const Vector3d F_p = pp.structural_mass_kg * g * e_z + R_np * F_aero_p - m_added_rate * (v_p - wind) - m_pt * a_p0;
   const Vector3d F_v = m_v * g * e_z + F_drag_v;
+  const Vector3d F_v_eff = F_v - m_v * a_v0;
+  const Vector3d T_v_eff = -I_v * alpha_h0 - w_h.cross(I_v * w_h);
 
-  Mat88 M = m_pt * A_p.transpose() * A_p + m_v * A_v.transpose() * A_v + B_v.transpose() * I_v * B_v;
-  M.block<3, 3>(Speed::kOmega, Speed::kOmega) += I_p_diag.asDiagonal();
-  Vec8 f = A_p.transpose() * (F_p - m_pt * a_p0) + A_v.transpose() * (F_v - m_v * a_v0) +
-           B_v.transpose() * (-I_v * alpha_h0 - w_h.cross(I_v * w_h));
-  f.segment<3>(Speed::kOmega) += M_aero_p - w_p.cross(I_p_diag.cwiseProduct(w_p));
+  Mat88 M = Mat88::Zero();
+  M.block<3, 3>(0, 0).diagonal().setConstant(m_pt + m_v);
+  M.block<3, 3>(0, 3) = m_pt * X;
+  M.block<3, 3>(3, 3) = m_pt * X.transpose() * X;
+  M.block<3, 3>(3, 3) += I_p_diag.asDiagonal();
+  M.block<3, 5>(0, 3) += m_v * DG;
+  M.block<5, 5>(3, 3) += G.transpose() * (m_v * D.transpose() * D + I_v) * G;
+  M.block<5, 3>(3, 0) = M.block<3, 5>(0, 3).transpose();
+
+  Vec8 f;
+  f.head<3>() = F_p + F_v_eff;
+  f.segment<3>(3) = X.transpose() * F_p + M_aero_p - w_p.cross(I_p_diag.cwiseProduct(w_p));
+  f.tail<2>().setZero();
+  f.tail<5>() += G.transpose() * (D.transpose() * F_v_eff + T_v_eff);
   const JointParams& j = sc.joint;
   f(Speed::kRelYawRate) += -j.yaw_stiffness_nm_per_rad * psi - j.yaw_damping_nms_per_rad * psi_d;
   f(Speed::kRelPitchRate) += -j.pitch_stiffness_nm_per_rad * th - j.pitch_damping_nms_per_rad * th_d;
@@ -231,7 +241,7 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   s.R_nv = R_nv;
   s.vehicle_pos_ned = r_c + R_nh * d_h_;
   s.vehicle_vel_ned = v_v;
-  s.vehicle_acc_ned = A_v * u_dot + a_v0;
+  s.vehicle_acc_ned = u_dot.head<3>() + DG * u_dot.tail<5>() + a_v0;
   s.vehicle_specific_force_body = R_nv.transpose() * (s.vehicle_acc_ned - g * e_z);
   s.vehicle_rates_body_radps = R_hv_.transpose() * w_h;
   s.vehicle_alpha_rad = ctx.vehicle_alpha_rad;

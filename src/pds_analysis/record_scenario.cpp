@@ -1,0 +1,207 @@
+#include "pds_analysis/record_scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+
+#include "pds_common/input_error.hpp"
+
+namespace pds::analysis {
+
+namespace {
+constexpr double kDegToRad = M_PI / 180.0;
+
+double wrapDeg(double a) { return a - 360.0 * std::round(a / 360.0); }
+
+// Linear interpolation of `col` at t_s between the nearest finite samples on either side; an
+// exact-time finite sample is used as is. `angle_deg` unwraps the pair across +-180 deg.
+std::optional<double> valueAt(const replay::Column& time_s, const replay::Column& col, double t_s, bool angle_deg) {
+  if (col.empty()) return std::nullopt;
+  const auto upper = std::upper_bound(time_s.begin(), time_s.end(), t_s);
+  std::size_t hi = static_cast<std::size_t>(upper - time_s.begin());  // first sample after t_s
+  std::optional<std::size_t> before, after;
+  for (std::size_t i = hi; i-- > 0;)
+    if (std::isfinite(col[i])) {
+      before = i;
+      break;
+    }
+  if (before && time_s[*before] == t_s) return col[*before];
+  for (std::size_t i = hi; i < col.size(); ++i)
+    if (std::isfinite(col[i])) {
+      after = i;
+      break;
+    }
+  if (!before || !after) return std::nullopt;
+  const double t0 = time_s[*before], t1 = time_s[*after];
+  const double y0 = col[*before];
+  const double y1 = angle_deg ? y0 + wrapDeg(col[*after] - y0) : col[*after];
+  const double f = (t_s - t0) / (t1 - t0);
+  return y0 + f * (y1 - y0);
+}
+
+double required(const replay::DropRecord& rec, const replay::Column& col, const char* name, double t_s,
+                bool angle_deg = false) {
+  const auto v = valueAt(rec.time_s, col, t_s, angle_deg);
+  if (!v)
+    throw InputError(rec.csv_path.string(), std::string("column ") + name,
+                     "no finite sample on both sides of release_time_s = " + std::to_string(t_s) + " s");
+  return *v;
+}
+
+double median(std::vector<double> v) {
+  const std::size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m), v.end());
+  const double upper = v[m];
+  if (v.size() % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)));
+}
+
+// The rho_kgpm3 column as a density table in altitude: sorted, samples at the same altitude
+// (to the centimetre) averaged, so that the altitudes strictly increase.
+dynamics::AtmosphereSpec densityTable(const replay::DropRecord& rec) {
+  std::map<long long, std::pair<double, int>> by_cm;  // altitude (cm) -> (sum rho, count)
+  std::map<long long, double> alt_sum;
+  for (std::size_t i = 0; i < rec.size(); ++i) {
+    if (!std::isfinite(rec.alt_m[i]) || !(rec.rho_kgpm3[i] > 0.0)) continue;
+    const long long key = std::llround(rec.alt_m[i] * 100.0);
+    auto& e = by_cm[key];
+    e.first += rec.rho_kgpm3[i];
+    ++e.second;
+    alt_sum[key] += rec.alt_m[i];
+  }
+  dynamics::AtmosphereSpec a;
+  a.model = dynamics::AtmosphereSpec::Model::kTable;
+  for (const auto& [key, e] : by_cm) {
+    a.alt_m.push_back(alt_sum[key] / e.second);
+    a.rho_kgpm3.push_back(e.first / e.second);
+  }
+  return a;
+}
+}  // namespace
+
+dynamics::InitialConditions initialConditionsAt(const replay::DropRecord& rec, double t_s) {
+  if (rec.size() == 0 || !(t_s >= rec.time_s.front() && t_s <= rec.time_s.back()))
+    throw InputError(rec.yaml_path.string(), "key release_time_s",
+                     "release_time_s = " + std::to_string(t_s) + " s lies outside the record's time range [" +
+                         (rec.size() ? std::to_string(rec.time_s.front()) + ", " + std::to_string(rec.time_s.back())
+                                     : std::string("empty")) +
+                         "] s");
+  dynamics::InitialConditions ic;
+  ic.alt_m = required(rec, rec.alt_m, "alt_m", t_s);
+  ic.vel_ned_mps = {required(rec, rec.vel_n_mps, "vel_n_mps", t_s), required(rec, rec.vel_e_mps, "vel_e_mps", t_s),
+                    required(rec, rec.vel_d_mps, "vel_d_mps", t_s)};
+  ic.roll_rad = required(rec, rec.roll_deg, "roll_deg", t_s, true) * kDegToRad;
+  ic.pitch_rad = required(rec, rec.pitch_deg, "pitch_deg", t_s, true) * kDegToRad;
+  ic.yaw_rad = wrapDeg(required(rec, rec.yaw_deg, "yaw_deg", t_s, true)) * kDegToRad;
+  const auto p = valueAt(rec.time_s, rec.p_dps, t_s, false), q = valueAt(rec.time_s, rec.q_dps, t_s, false),
+             r = valueAt(rec.time_s, rec.r_dps, t_s, false);
+  if (p && q && r) ic.body_rates_radps = Eigen::Vector3d(*p, *q, *r) * kDegToRad;
+  return ic;
+}
+
+bool steadyWindFromRecord(const replay::DropRecord& rec, const replay::FlightReduction& red, double& wind_n_mps,
+                          double& wind_e_mps, std::size_t& samples_used) {
+  samples_used = 0;
+  if (!rec.has(rec.wind_n_mps) || !rec.has(rec.wind_e_mps)) return false;
+  std::vector<double> n, e;
+  for (std::size_t i = 0; i < rec.size() && i < red.size(); ++i) {
+    // The FADS wind is only trusted where the vehicle alpha is known and low.
+    if (red.wind_unreliable[i] || !std::isfinite(red.alpha_vehicle_rad[i])) continue;
+    if (!std::isfinite(rec.wind_n_mps[i]) || !std::isfinite(rec.wind_e_mps[i])) continue;
+    n.push_back(rec.wind_n_mps[i]);
+    e.push_back(rec.wind_e_mps[i]);
+  }
+  if (n.empty()) return false;
+  wind_n_mps = median(n);
+  wind_e_mps = median(e);
+  samples_used = n.size();
+  return true;
+}
+
+dynamics::Scenario scenarioForRecord(const dynamics::Scenario& base, const replay::DropRecord& rec,
+                                     const replay::FlightReduction& reduction, std::vector<std::string>* notes) {
+  auto note = [&](const std::string& s) {
+    if (notes) notes->push_back(s);
+  };
+  const replay::DropRecordMeta& m = rec.meta;
+  dynamics::Scenario s = base;
+  s.name = m.name;
+  s.source = "record " + rec.yaml_path.string() + " over scenario " + base.source;
+  s.release_time_s = m.release_time_s;
+  s.initial = initialConditionsAt(rec, m.release_time_s);
+  if (!rec.has(rec.p_dps) || !rec.has(rec.q_dps) || !rec.has(rec.r_dps))
+    note("the record has no body-rate columns: the drop starts with zero body rates");
+  s.duration_s = rec.time_s.back() - m.release_time_s;
+  if (!(s.duration_s > 0.0))
+    throw InputError(rec.yaml_path.string(), "key release_time_s", "release_time_s is the record's last sample");
+  s.gravity_mps2 = m.gravity_mps2;
+
+  s.vehicle.mass_kg = m.vehicle_mass_kg;
+  s.vehicle.inertia_kgm2 = {m.vehicle_inertia_kgm2[0], m.vehicle_inertia_kgm2[1], m.vehicle_inertia_kgm2[2]};
+  s.vehicle.drag_area_m2 = m.vehicle_drag_area_m2;
+  s.vehicle.confluence_to_cg_m = m.confluence_to_cg_m;
+  s.vehicle.hanging_angle_rad = m.hanging_angle_deg * kDegToRad;
+  // The enclosed volume scales with the chord (0.09 c per unit area, Lissaman & Brown AIAA-93-1236).
+  if (base.parafoil.chord_m > 0.0)
+    s.parafoil.enclosed_volume_per_area_m = base.parafoil.enclosed_volume_per_area_m * m.chord_m / base.parafoil.chord_m;
+  s.parafoil.structural_mass_kg = m.parafoil_mass_kg;
+  s.parafoil.final_area_m2 = m.final_area_m2;
+  s.parafoil.span_m = m.span_m;
+  s.parafoil.chord_m = m.chord_m;
+  s.parafoil.line_length_m = m.line_length_m;
+  s.parafoil.rigging_angle_rad = m.rigging_angle_deg * kDegToRad;
+
+  // The measured starts, as time triggers (the record says when each stage did begin).
+  s.schedule.stages = m.stages;
+  s.schedule.triggers.clear();
+
+  if (rec.has(rec.rho_kgpm3)) {
+    s.atmosphere = densityTable(rec);
+    if (s.atmosphere.alt_m.size() < 2) {
+      s.atmosphere = base.atmosphere;
+      note("rho_kgpm3 has fewer than two usable samples: density from the base scenario's atmosphere");
+    } else {
+      note("density: the record's rho_kgpm3 column as a table in altitude (" +
+           std::to_string(s.atmosphere.alt_m.size()) + " altitudes, held beyond its ends)");
+    }
+  } else if (m.atmosphere_model == "table") {
+    s.atmosphere.model = dynamics::AtmosphereSpec::Model::kTable;
+    s.atmosphere.alt_m = m.atmosphere_table.alt_m;
+    s.atmosphere.rho_kgpm3 = m.atmosphere_table.rho_kgpm3;
+    note("density: the record metadata's atmosphere table");
+  } else if (m.atmosphere_model == "us1976") {
+    s.atmosphere = dynamics::AtmosphereSpec{};
+    note("density: US1976 (record metadata)");
+  } else {
+    note("density: the base scenario's atmosphere (the record gives none)");
+  }
+
+  double wn = 0.0, we = 0.0;
+  std::size_t used = 0;
+  if (steadyWindFromRecord(rec, reduction, wn, we, used)) {
+    s.wind = dynamics::WindProfile{};
+    s.wind.steady_n_mps = wn;
+    s.wind.steady_e_mps = we;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "wind: steady (%.2f N, %.2f E) m/s, the median of the %zu FADS wind samples where the vehicle "
+                  "alpha is low (the FADS wind is unreliable at high alpha); the base's wind profile is dropped",
+                  wn, we, used);
+    note(buf);
+  } else {
+    note("wind: the base scenario's (the record has no wind sample at low vehicle alpha)");
+  }
+  dynamics::validateScenario(s);
+  return s;
+}
+
+dynamics::Scenario scenarioForRecord(const dynamics::Scenario& base, const replay::DropRecord& rec,
+                                     std::vector<std::string>* notes) {
+  replay::FlightReductionOptions o;
+  o.total_mass_kg = replay::vehicleAndParafoilMass_kg(rec.meta);
+  return scenarioForRecord(base, rec, replay::reduceFlight(rec, o), notes);
+}
+
+}  // namespace pds::analysis
