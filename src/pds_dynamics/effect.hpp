@@ -1,6 +1,8 @@
 // An effect: a named, parameterised change to the model (aero coefficients, forces, masses, the
 // area schedule, or what the sensors report). Every hook defaults to "no change"; an effect
 // overrides the hooks it needs. Hooks run inside the right-hand side: keep them cheap and pure.
+// Adding one: see README "Adding an effect" (one file effect_<id>.cpp + one line in
+// effect_registry.cpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -20,7 +22,7 @@ struct EffectContext {
   double stage_start_s = 0.0;   // when the current stage fired
   double alpha_rad = 0.0;       // parafoil alpha
   double vehicle_alpha_rad = 0.0;
-  double relative_yaw_rad = 0.0;  // vehicle yaw relative to the parafoil
+  double relative_yaw_rad = 0.0;  // vehicle yaw relative to the parafoil (the model's state)
   double airspeed_mps = 0.0;
   double pitch_rate_radps = 0.0;  // parafoil body pitch rate
   double rho_kgpm3 = 0.0;
@@ -28,12 +30,23 @@ struct EffectContext {
   double chord_m = 0.0;
 };
 
+// Quantities reduced from a recorded flight that an effect may take as inputs (the study takes
+// the vehicle's yaw relative to the parafoil from the vehicle data, with beta = 0).
+struct FlightInputs {
+  std::vector<double> t_s;
+  std::vector<double> relative_yaw_rad;
+  bool empty() const { return t_s.empty(); }
+  // Linear interpolation, held at the ends; NaN samples are skipped by the reducer upstream.
+  double relativeYawAt(double t_s) const;
+};
+
 struct EffectParameter {
   std::string name;
   double value;
-  double lower;  // bounds the diagnosis fits within
+  double lower;  // bounds the diagnosis and the fit stay within
   double upper;
   std::string unit;
+  bool discrete = false;  // an integer choice (e.g. which stage), enumerated rather than fitted
 };
 
 class Effect {
@@ -41,9 +54,14 @@ class Effect {
   virtual ~Effect() = default;
   virtual std::string id() const = 0;
   virtual std::string description() const = 0;  // one line, physical
-  virtual std::vector<EffectParameter> parameters() const = 0;
-  virtual void setParameter(const std::string& name, double value) = 0;
   virtual std::unique_ptr<Effect> clone() const = 0;
+
+  const std::vector<EffectParameter>& parameters() const { return params_; }
+  // Throws std::invalid_argument naming the parameter when it is unknown or out of its bounds.
+  void setParameter(const std::string& name, double value);
+  double parameter(const std::string& name) const;
+  // A flight's reduced quantities, for effects driven by them; default: ignored.
+  virtual void bindFlightInputs(std::shared_ptr<const FlightInputs> /*inputs*/) {}
 
   // The inflated area S' and its rate at t_s, given the realised schedule.
   virtual void modifyArea(double /*t_s*/, const staging::StageSchedule& /*realised*/, double& /*area_m2*/,
@@ -55,6 +73,19 @@ class Effect {
                          double& /*mass_rate_kgps*/) const {}
   // What the air data system reports as wind, given the true wind at the vehicle.
   virtual void modifySensedWind(const EffectContext& /*ctx*/, Eigen::Vector3d& /*wind_ned_mps*/) const {}
+  // Times where the effect switches abruptly (the integrator is restarted there), given the
+  // realised schedule; default none.
+  virtual std::vector<double> switchTimes(const staging::StageSchedule& /*realised*/) const { return {}; }
+
+ protected:
+  void declare(EffectParameter p) { params_.push_back(std::move(p)); }
+  // Parameter values by declaration index, for the hooks (no lookup by name in the RHS).
+  double value(std::size_t i) const { return params_[i].value; }
+  // Called after any parameter changed, to refresh cached values.
+  virtual void parametersChanged() {}
+
+ private:
+  std::vector<EffectParameter> params_;
 };
 
 using EffectList = std::vector<std::shared_ptr<const Effect>>;

@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <cmath>
 
 #include "pds_common/yaml_fields.hpp"
+#include "pds_dynamics/effect_registry.hpp"
 #include "pds_dynamics/scenario.hpp"
 
 namespace pds::dynamics {
@@ -17,6 +19,13 @@ YAML::Node deepMerge(const YAML::Node& base, const YAML::Node& over) {
   YAML::Node out = YAML::Clone(base);
   for (const auto& kv : over) {
     const std::string key = kv.first.as<std::string>();
+    if (key == "effects" && out[key] && out[key].IsSequence() && kv.second.IsSequence()) {
+      // Effects accumulate (an overlay adds an effect); parseEffects merges repeats by id.
+      YAML::Node both = YAML::Clone(out[key]);
+      for (const auto& e : kv.second) both.push_back(YAML::Clone(e));
+      out[key] = both;
+      continue;
+    }
     out[key] = deepMerge(out[key], kv.second);
   }
   return out;
@@ -173,7 +182,7 @@ void parseStaging(const YamlFields& f, const YAML::Node& n, staging::StageSchedu
     }
     if (!any_condition) s.triggers.clear();
   }
-  validateSchedule(s, f.file());
+  staging::validateSchedule(s, f.file());
   if (n["combine"]) {
     const std::vector<double> firsts = f.numbers(n, "combine", "staging");
     // Applied from the last so the 1-based stage numbers of the file keep their meaning.
@@ -219,9 +228,9 @@ void parseIntegrator(const YamlFields& f, const YAML::Node& n, IntegratorSetting
   if (n["max_steps_per_output"]) s.max_steps_per_output = static_cast<long>(f.positive(n, "max_steps_per_output", p));
 }
 
+// Adds the listed effects to `effects`: an id already present gets the new parameter values.
 void parseEffects(const YamlFields& f, const YAML::Node& n, std::vector<EffectSpec>& effects) {
   if (!n.IsSequence()) f.fail("effects", "expected a list of {id: NAME, params: {...}}");
-  effects.clear();
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string p = "effects[" + std::to_string(i) + "]";
     f.onlyKeys(n[i], {"id", "params"}, p);
@@ -232,7 +241,18 @@ void parseEffects(const YamlFields& f, const YAML::Node& n, std::vector<EffectSp
       for (const auto& kv : params)
         e.params.emplace_back(kv.first.as<std::string>(), f.number(kv.second, p + ".params." + kv.first.as<std::string>()));
     }
-    effects.push_back(std::move(e));
+    auto same = std::find_if(effects.begin(), effects.end(), [&](const EffectSpec& x) { return x.id == e.id; });
+    if (same == effects.end()) {
+      effects.push_back(std::move(e));
+      continue;
+    }
+    for (const auto& [name, value] : e.params) {
+      auto p = std::find_if(same->params.begin(), same->params.end(), [&](const auto& kv) { return kv.first == name; });
+      if (p == same->params.end())
+        same->params.emplace_back(name, value);
+      else
+        p->second = value;
+    }
   }
 }
 
@@ -275,6 +295,7 @@ void validateScenario(const Scenario& s) {
   if (s.aero.table(aero::Coefficient::kCL).values().empty()) f.fail("aero.table", "no aero table was given");
   if (s.schedule.stages.empty()) f.fail("staging.stages", "no stage schedule was given");
   staging::validateSchedule(s.schedule, s.source);
+  createEffects(s.effects, s.source);  // unknown effects or parameters are refused at load
   if (s.schedule.stages.back().area_m2 > s.parafoil.final_area_m2 * (1.0 + 1e-9))
     f.fail("staging.stages", "the last stage's area exceeds parafoil.final_area_m2");
   if (s.schedule.stages.front().start_s < s.release_time_s)

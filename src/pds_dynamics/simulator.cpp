@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "pds_dynamics/effect_registry.hpp"
+
 namespace pds::dynamics {
 
 namespace {
@@ -41,8 +43,22 @@ TrimOutcome settledTrim(const std::vector<ModelSnapshot>& samples, double window
   return out;
 }
 
-Simulator::Simulator(const Scenario& scenario, EffectList effects, std::unique_ptr<StageSource> stages)
-    : model_(scenario, std::move(effects)),
+namespace {
+EffectList scenarioEffects(const Scenario& scenario, EffectList extra, const std::shared_ptr<const FlightInputs>& flight) {
+  EffectList out;
+  for (const auto& spec_effect : createEffects(scenario.effects, scenario.source)) {
+    std::shared_ptr<Effect> e = spec_effect->clone();
+    if (flight) e->bindFlightInputs(flight);
+    out.push_back(std::move(e));
+  }
+  out.insert(out.end(), extra.begin(), extra.end());
+  return out;
+}
+}  // namespace
+
+Simulator::Simulator(const Scenario& scenario, EffectList extra_effects, std::unique_ptr<StageSource> stages,
+                     std::shared_ptr<const FlightInputs> flight)
+    : model_(scenario, scenarioEffects(scenario, std::move(extra_effects), flight)),
       stages_(stages ? std::move(stages) : std::make_unique<LocalStageSource>(scenario.schedule)),
       integrator_(State::kSize,
                   [this](double t, const double* x, double* xdot) {
@@ -95,6 +111,8 @@ const ModelSnapshot& Simulator::step() {
       std::optional<double> ramp_end;
       if (!realised.stages.empty()) ramp_end = realised.stages.back().start_s + realised.stages.back().inflate_s;
       consider(ramp_end);
+      for (const auto& e : model_.effects())
+        for (double t : e->switchTimes(realised)) consider(t);
       if (kink && *kink < t_next - kTimeEps_s) {
         integrator_.advanceTo(*kink, *kink, x_.data());
         t_s_ = *kink;
@@ -105,7 +123,7 @@ const ModelSnapshot& Simulator::step() {
       }
       integrator_.advanceTo(t_next, kink ? std::max(*kink, t_next) : std::max(t_end, t_next), x_.data());
       t_s_ = t_next;
-      if (isKink(t_next, ramp_end)) integrator_.restart(t_s_, x_.data());
+      if (isKink(t_next, kink)) integrator_.restart(t_s_, x_.data());
     }
   } catch (const IntegrationError& e) {
     failIntegration(e);

@@ -56,8 +56,11 @@ TrimOutcome settledTrim(const std::vector<ModelSnapshot>& samples, double window
 
 class Simulator {
  public:
-  explicit Simulator(const Scenario& scenario, EffectList effects = {},
-                     std::unique_ptr<StageSource> stages = nullptr);
+  // The scenario's `effects:` are created (with `flight` bound as their flight inputs) and
+  // `extra_effects` added after them.
+  explicit Simulator(const Scenario& scenario, EffectList extra_effects = {},
+                     std::unique_ptr<StageSource> stages = nullptr,
+                     std::shared_ptr<const FlightInputs> flight = nullptr);
 
   const ModelSnapshot& start();
   bool done() const { return done_; }

@@ -1,0 +1,96 @@
+#include "pds_aero/aero_ros.hpp"
+
+#include <ros/ros.h>
+
+#include "pds_common/input_error.hpp"
+#include "pds_ros/conversions_ros.hpp"
+#include "pds_ros/params_ros.hpp"
+
+namespace pds::rosio {
+
+namespace {
+constexpr double kDefaultPollPeriod_s = 1.0;
+}
+
+AeroNode::AeroNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
+  key_ = paramsKey();
+  current_ = load();
+  table_pub_ = nh_.advertise<pds::AeroTable>("aero_table", 1, true);
+  publish();
+  lookup_srv_ = nh_.advertiseService("aero_lookup", &AeroNode::onLookup, this);
+  poll_timer_ = nh_.createWallTimer(ros::WallDuration(positiveParam(pnh_, "param_poll_s", kDefaultPollPeriod_s)),
+                                    &AeroNode::onPoll, this);
+}
+
+std::string AeroNode::paramsKey() const {
+  std::string key;
+  for (const std::string& name : {"scenario", "overlays", "table"}) {
+    XmlRpc::XmlRpcValue v;
+    if (pnh_.getParam(name, v) || nh_.getParam(name, v)) key += name + "=" + v.toXml() + ";";
+  }
+  return key;
+}
+
+AeroNode::Loaded AeroNode::load() const {
+  const dynamics::Scenario scenario = scenarioFromParams(nh_, pnh_);
+  Loaded l{scenario.aero,
+           {scenario.parafoil.line_length_m, scenario.parafoil.chord_m, scenario.parafoil.rigging_angle_rad},
+           scenario.effects,
+           scenario.source};
+  const std::string table_path = stringParam(pnh_, "table", "");
+  if (!table_path.empty()) {
+    try {
+      l.table = aero::loadAeroTable(table_path);
+    } catch (const InputError& e) {
+      throw ParameterError(pnh_.resolveName("table"), "aero table '" + table_path + "' is unusable: " + e.what());
+    }
+    l.source = table_path;
+  }
+  if (!l.effects.empty())
+    ROS_WARN_STREAM("the scenario names " << l.effects.size()
+                                          << " effect(s); they are published with the table but no effect "
+                                             "registry is linked yet, so lookups answer without them");
+  return l;
+}
+
+void AeroNode::publish() {
+  ++revision_;
+  pds::AeroTable m = toMsg(current_.table, current_.geometry, current_.effects, current_.source, revision_);
+  m.header.stamp = ros::Time::now();
+  table_pub_.publish(m);
+  ROS_INFO_STREAM("aero table '" << current_.table.name() << "' revision " << revision_ << " from "
+                                 << current_.source);
+}
+
+void AeroNode::onPoll(const ros::WallTimerEvent&) {
+  const std::string key = paramsKey();
+  if (key == key_) return;
+  key_ = key;
+  try {
+    current_ = load();
+    publish();
+  } catch (const std::exception& e) {
+    // A running node keeps serving the last good table rather than exit on a bad edit.
+    ROS_ERROR_STREAM("parameters changed but the table could not be reloaded (keeping revision " << revision_
+                                                                                                 << "): " << e.what());
+  }
+}
+
+bool AeroNode::onLookup(pds::AeroLookup::Request& req, pds::AeroLookup::Response& res) {
+  try {
+    bool out_of_range = false;
+    const aero::AeroCoefficients c = current_.table.at(req.alpha_rad, out_of_range);
+    res.CL = c.CL;
+    res.CD = c.CD;
+    res.CM = c.CM;
+    res.cm_conf = aero::cmConfluence(c, req.alpha_rad, current_.geometry);
+    res.out_of_range = out_of_range;
+    res.revision = revision_;
+    return true;
+  } catch (const std::exception& e) {
+    ROS_ERROR_STREAM("lookup at alpha " << req.alpha_rad << " rad failed: " << e.what());
+    return false;
+  }
+}
+
+}  // namespace pds::rosio

@@ -1,0 +1,173 @@
+#include "pds_analysis/comparison_output.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+#include "pds_common/atomic_file.hpp"
+
+namespace pds::analysis {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kTableStep_rad = 0.5 * M_PI / 180.0;
+
+void put(std::ostream& o, double v) {
+  if (!std::isfinite(v)) return;  // empty field: no value
+  char b[32];
+  std::snprintf(b, sizeof b, "%.7g", v);
+  o << b;
+}
+
+// Runs argv[0] with arguments; returns the exit status, or throws when it cannot be started.
+int runProgram(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("cannot fork to run ") + args[0] + ": " + std::strerror(errno));
+  if (pid == 0) {
+    ::execv(argv[0], argv.data());
+    std::fprintf(stderr, "cannot run %s: %s\n", argv[0], std::strerror(errno));
+    std::_Exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error("waitpid failed for " + args[0]);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+fs::path makeStagingDir(const fs::path& out_dir) {
+  const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
+  fs::create_directories(parent);
+  std::string tmpl = (parent / (out_dir.filename().string() + ".tmp-XXXXXX")).string();
+  if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a staging directory beside " + out_dir.string());
+  return tmpl;
+}
+}  // namespace
+
+std::string alignedCsvName(const FlightComparison& f) { return f.id + "_aligned.csv"; }
+std::string tableCsvName(const FlightComparison& f) { return f.id + "_table.csv"; }
+
+std::vector<PlotSpec> plotSpecs(const FlightComparison& f) {
+  std::vector<PlotSpec> p;
+  for (const ChannelInfo& i : channelInfos())
+    p.push_back({"plots/" + f.id + "_" + i.name + ".png", "channel", i.name, f.target.name + ": " + i.label});
+  p.push_back({"plots/" + f.id + "_CL_alpha.png", "coefficient", "CL", f.target.name + ": C_L against parafoil alpha"});
+  p.push_back({"plots/" + f.id + "_CD_alpha.png", "coefficient", "CD", f.target.name + ": C_D against parafoil alpha"});
+  p.push_back({"plots/" + f.id + "_cm_conf_alpha.png", "cm_conf", "cm_conf",
+               f.target.name + ": Cm_conf against parafoil alpha"});
+  return p;
+}
+
+void writeAlignedCsv(const FlightComparison& f, const fs::path& path) {
+  const FlightTarget& t = f.target;
+  writeFileAtomically(path, [&](std::ostream& o) {
+    o << "# aligned channels of " << t.name << " (display units: deg for angles); model index m = 0 base";
+    if (f.models.size() > 1) o << ", 1 with overlay";
+    o << "; residual = model - flight; <ch>_used = 1 where the sample enters the comparison\n";
+    o << "time_s,t_rel_s,stage,area_m2,wind_unreliable";
+    for (const ChannelInfo& i : channelInfos()) {
+      o << ',' << i.name << "_flight," << i.name << "_used";
+      for (std::size_t m = 0; m < f.models.size(); ++m) o << ',' << i.name << "_model" << m << ',' << i.name << "_residual" << m;
+    }
+    o << ",table_CL,table_CD,table_cm_conf,flight_cm_conf\n";
+    const ComparisonReport& r0 = f.reports.front();
+    for (std::size_t k = 0; k < t.t_rel_s.size(); ++k) {
+      put(o, t.record.time_s[k]);
+      o << ',';
+      put(o, t.t_rel_s[k]);
+      o << ',' << stageBucket(t.stage[k]) << ',';
+      put(o, t.reduction.area_m2[k]);
+      o << ',' << (t.reduction.wind_unreliable[k] ? 1 : 0);
+      for (const ChannelInfo& i : channelInfos()) {
+        const std::size_t c = index(i.id);
+        o << ',';
+        put(o, t.values[c][k] * i.display_per_si);
+        o << ',' << (std::isfinite(t.compared[c][k]) ? 1 : 0);
+        for (const ModelTrack& m : f.models) {
+          o << ',';
+          put(o, m.values[c][k] * i.display_per_si);
+          o << ',';
+          put(o, residual(i.id, m.values[c][k], t.compared[c][k]) * i.display_per_si);
+        }
+      }
+      for (const auto* v : {&r0.table_CL, &r0.table_CD, &r0.table_cm_conf, &r0.flight_cm_conf}) {
+        o << ',';
+        put(o, (*v)[k]);
+      }
+      o << '\n';
+    }
+  });
+}
+
+void writeTableCsv(const FlightComparison& f, const fs::path& path) {
+  const aero::AeroTable& tab = *f.table;
+  // The range where all three coefficients are defined (a kError table refuses anything else).
+  double lo = -INFINITY, hi = INFINITY;
+  for (aero::Coefficient c : {aero::Coefficient::kCL, aero::Coefficient::kCD, aero::Coefficient::kCM}) {
+    lo = std::max(lo, tab.table(c).minAlphaRad());
+    hi = std::min(hi, tab.table(c).maxAlphaRad());
+  }
+  writeFileAtomically(path, [&](std::ostream& o) {
+    o << "# the model's aero table " << tab.name() << " and its Cm_conf for this flight's geometry\n";
+    o << "alpha_deg,CL,CD,CM,cm_conf\n";
+    for (double a = lo; a <= hi + 1e-12; a += kTableStep_rad) {
+      bool out_of_range = false;
+      const aero::AeroCoefficients c = tab.at(a, out_of_range);
+      put(o, a * kRadToDeg);
+      for (double v : {c.CL, c.CD, c.CM, aero::cmConfluence(c, a, f.geometry)}) {
+        o << ',';
+        put(o, v);
+      }
+      o << '\n';
+    }
+  });
+}
+
+void writeComparisonReport(const ComparisonRun& run, const fs::path& out_dir, const fs::path& plot_script,
+                           const std::string& python, const std::function<void(const std::string&)>& progress) {
+  auto say = [&](const std::string& s) {
+    if (progress) progress(s);
+  };
+  if (!fs::exists(plot_script)) throw std::runtime_error("plot script " + plot_script.string() + " does not exist");
+  if (::access(python.c_str(), X_OK) != 0)
+    throw std::runtime_error("the plots need " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)"
+                             ", and " + python + " is not there");
+  const fs::path staging = makeStagingDir(out_dir);
+  try {
+    fs::create_directories(staging / "plots");
+    for (const FlightComparison& f : run.flights) {
+      writeAlignedCsv(f, staging / alignedCsvName(f));
+      if (f.table) writeTableCsv(f, staging / tableCsvName(f));
+    }
+    const std::string json = comparisonJson(run).dump(1);
+    writeFileAtomically(staging / "comparison.json", [&](std::ostream& o) { o << json << '\n'; });
+    say("plotting (" + plot_script.string() + ")...");
+    const int rc = runProgram({python, plot_script.string(), staging.string()});
+    if (rc != 0)
+      throw std::runtime_error("the plot script " + plot_script.string() + " failed (exit status " + std::to_string(rc) +
+                               "); it needs " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)");
+    for (const FlightComparison& f : run.flights)
+      for (const PlotSpec& p : plotSpecs(f))
+        if (!fs::exists(staging / p.file)) throw std::runtime_error("the plot script did not write " + p.file);
+    const std::string html = comparisonHtml(run);
+    writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });
+    publishDirectoryAtomically(staging, out_dir);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    throw;
+  }
+}
+
+}  // namespace pds::analysis

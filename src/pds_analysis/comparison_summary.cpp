@@ -1,0 +1,109 @@
+// The plain-language summary of a comparison report (declared in comparison_report.hpp).
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "pds_analysis/comparison_report.hpp"
+
+namespace pds::analysis {
+
+namespace {
+std::string num(double v, int prec) {
+  if (!std::isfinite(v)) return "n/a";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", prec, v);
+  return b;
+}
+
+std::string display(Channel c, double si, int prec) {
+  const ChannelInfo& i = channelInfo(c);
+  return num(si * i.display_per_si, prec) + (std::string(i.unit) == "-" ? "" : std::string(" ") + i.unit);
+}
+
+struct Deviation {
+  bool found = false;
+  double diff = 0.0;
+  bool vs_table = false;
+  bool early = false;
+  int bucket = 0;
+  double table_diff = NAN;
+};
+
+// The stage (whole or its first seconds) where a coefficient departs most from the model.
+Deviation largestDeviation(const ComparisonReport& r, bool lift) {
+  Deviation best;
+  for (const StageCoefficientView& v : r.coefficients)
+    for (bool early : {false, true}) {
+      const CoefficientDifference& d = lift ? (early ? v.CL_early : v.CL) : (early ? v.CD_early : v.CD);
+      const bool table = d.n_model == 0;
+      const double x = table ? d.weighted_vs_table : d.weighted_vs_model;
+      if (!std::isfinite(x) || (best.found && std::abs(x) <= std::abs(best.diff))) continue;
+      best = {true, x, table, early, v.bucket, d.weighted_vs_table};
+    }
+  return best;
+}
+
+std::string describe(const ComparisonReport& r, const Deviation& d, bool lift) {
+  if (!d.found) return "";
+  const StageCoefficientView& v = r.coefficients[static_cast<std::size_t>(d.bucket - 1)];
+  std::string where = stageBucketLabel(d.bucket);
+  if (d.early) where = "the first " + num(v.early_end_s - v.start_s, 1) + " s of " + where;
+  std::string s = "the flight's " + std::string(lift ? "C_L" : "C_D") + " is " + num(std::abs(d.diff), 3) +
+                  (d.diff < 0 ? " below " : " above ") + (d.vs_table ? "the table's" : "the model's") + " in " + where;
+  if (!d.vs_table && std::isfinite(d.table_diff))
+    s += " (" + std::string(d.table_diff < 0 ? "" : "+") + num(d.table_diff, 3) + " against the table at the flight's alpha)";
+  return s;
+}
+}  // namespace
+
+std::string plainSummary(const ComparisonReport& r, const ComparisonReport* after) {
+  std::string s = r.flight_name + " against " + r.model_label + ": weighted cost " + num(r.residuals.cost, 2) + ".";
+  // Worst channel: the largest share of the cost.
+  const ChannelComparison* worst = nullptr;
+  for (const ChannelComparison& c : r.channels)
+    if (c.cost > 0.0 && (!worst || c.cost > worst->cost)) worst = &c;
+  if (worst) {
+    const ChannelInfo& i = channelInfo(worst->channel);
+    s += " The model is worst in " + std::string(i.label) + " (" + num(100.0 * worst->cost / r.residuals.cost, 0) +
+         " % of the cost; RMSE " + display(worst->channel, worst->all.rmse, 2) + ", fit " +
+         num(worst->all.fit_percent, 1) + " %, largest error " + display(worst->channel, worst->all.max_abs_error, 2) +
+         " at t = " + num(worst->all.max_error_t_s, 2) + " s after release).";
+  }
+  std::size_t wb = 0;
+  for (std::size_t b = 1; b < r.bucket_cost.size(); ++b)
+    if (r.bucket_cost[b] > r.bucket_cost[wb]) wb = b;
+  if (!r.bucket_cost.empty() && r.bucket_cost[wb] > 0.0) {
+    const double end = wb + 1 < r.bucket_start_s.size() ? r.bucket_start_s[wb + 1] : NAN;
+    s += " The worst stage is " + stageBucketLabel(static_cast<int>(wb)) + " (" + num(r.bucket_start_s[wb], 1) + "-" +
+         (std::isfinite(end) ? num(end, 1) : std::string("end")) + " s), where the cost formula gives " +
+         num(r.bucket_cost[wb], 1) + ".";
+  }
+  if (!r.worst_windows.empty()) {
+    const ResidualWindow& w = r.worst_windows.front();
+    s += " The largest residuals fall in " + num(w.start_s, 1) + "-" + num(w.end_s, 1) + " s (" +
+         num(100.0 * w.dominant_share, 0) + " % from " + channelInfo(w.dominant).label + ").";
+  }
+  const std::string lift = describe(r, largestDeviation(r, true), true);
+  const std::string drag = describe(r, largestDeviation(r, false), false);
+  if (!lift.empty() || !drag.empty()) {
+    s += " In the coefficient view (q S'-weighted means, flight minus model), ";
+    s += lift;
+    if (!lift.empty() && !drag.empty()) s += ", and ";
+    s += drag + ".";
+  }
+  if (after) {
+    s += " With " + after->model_label + " the cost goes from " + num(r.residuals.cost, 2) + " to " +
+         num(after->residuals.cost, 2) + " (" + (after->residuals.cost <= r.residuals.cost ? "better" : "worse") + ")";
+    std::size_t best = 0;
+    double best_gain = -INFINITY;
+    for (std::size_t b = 0; b < r.bucket_cost.size() && b < after->bucket_cost.size(); ++b)
+      if (r.bucket_cost[b] - after->bucket_cost[b] > best_gain) best_gain = r.bucket_cost[b] - after->bucket_cost[b], best = b;
+    if (std::isfinite(best_gain))
+      s += "; the largest change is in " + stageBucketLabel(static_cast<int>(best)) + " (" + num(r.bucket_cost[best], 1) +
+           " to " + num(after->bucket_cost[best], 1) + ")";
+    s += ".";
+  }
+  return s;
+}
+
+}  // namespace pds::analysis

@@ -1,0 +1,126 @@
+#include "pds_dynamics/dynamics_ros.hpp"
+
+#include <ros/ros.h>
+
+#include "pds/AeroTable.h"
+#include "pds/DropRecordMeta.h"
+#include "pds/RunStatus.h"
+#include "pds_analysis/simulated_record.hpp"
+#include "pds_dynamics/remote_stage_source_ros.hpp"
+#include "pds_ros/conversions_ros.hpp"
+#include "pds_ros/params_ros.hpp"
+#include "pds_ros/wait_ros.hpp"
+
+namespace pds::rosio {
+
+namespace {
+constexpr double kDefaultTimeout_s = 30.0;
+constexpr double kDefaultMarkerRate_hz = 10.0;
+// After the last sample the node stays up this long so the TCP queues to slow listeners (a bag
+// recorder) drain before its exit brings the launch down. Not a synchronisation: listeners wait
+// for run_status and count samples.
+constexpr double kDefaultLinger_s = 0.5;
+
+bool sameTable(const aero::AeroTable& a, const aero::AeroTable& b) {
+  for (const auto c : {aero::Coefficient::kCL, aero::Coefficient::kCD, aero::Coefficient::kCM})
+    if (a.table(c).alphaRad() != b.table(c).alphaRad() || a.table(c).values() != b.table(c).values()) return false;
+  return a.policy() == b.policy();
+}
+}  // namespace
+
+DynamicsNode::DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
+  scenario_ = scenarioFromParams(nh_, pnh_);
+  realtime_factor_ = nonNegativeParam(pnh_, "realtime_factor", 0.0);
+  linger_s_ = nonNegativeParam(pnh_, "linger_s", kDefaultLinger_s);
+  const std::string world_frame = stringParam(pnh_, "world_frame", "world");
+  const double marker_rate_hz = positiveParam(pnh_, "marker_rate_hz", kDefaultMarkerRate_hz);
+  const double aero_timeout_s = positiveParam(pnh_, "aero_timeout_s", kDefaultTimeout_s);
+  const double staging_timeout_s = positiveParam(pnh_, "staging_timeout_s", kDefaultTimeout_s);
+
+  takeAeroTable(aero_timeout_s);
+  status_pub_ = nh_.advertise<pds::RunStatus>("run_status", 1, true);
+  meta_pub_ = nh_.advertise<pds::DropRecordMeta>("record_meta", 1, true);
+  out_ = std::make_unique<DropPublisher>(nh_, scenario_, world_frame, marker_rate_hz);
+  publishStatus("waiting", "");
+  meta_ = analysis::metaFromScenario(scenario_);
+  meta_pub_.publish(toMsg(meta_));
+
+  auto stages = std::make_unique<RemoteStageSource>(nh_, staging_timeout_s, scenario_.release_time_s);
+  sim_ = std::make_unique<dynamics::Simulator>(scenario_, dynamics::EffectList{}, std::move(stages));
+
+  waitForTopics(nh_, pnh_);
+  std::vector<ros::Publisher> gate = out_->publishers();
+  gate.push_back(meta_pub_);
+  gate.push_back(status_pub_);
+  waitForSubscribers(nh_, pnh_, gate);
+}
+
+void DynamicsNode::takeAeroTable(double timeout_s) {
+  const auto m = waitForLatched<pds::AeroTable>(nh_, "aero_table", timeout_s, "pds_aero");
+  const std::string source = nh_.resolveName("aero_table") + " (revision " + std::to_string(m.revision) + ", from " +
+                             m.source + ")";
+  const aero::AeroTable table = tableFromMsg(m, source);
+  if (!sameTable(table, scenario_.aero))
+    ROS_WARN_STREAM("the aero node's table " << source << " differs from the one scenario " << scenario_.source
+                                             << " names; this run uses the aero node's");
+  scenario_.aero = table;
+  table_revision_ = m.revision;
+  table_sub_ = nh_.subscribe<pds::AeroTable>("aero_table", 1, [this](const pds::AeroTable::ConstPtr& t) {
+    if (t->revision != table_revision_)
+      ROS_WARN_STREAM("aero table revision " << t->revision << " published during the run: it applies to the next run");
+  });
+  ROS_INFO_STREAM("aero table '" << table.name() << "' from " << source);
+}
+
+void DynamicsNode::publishStatus(const std::string& state, const std::string& ended_by) {
+  pds::RunStatus s;
+  s.header.stamp = stampOf(last_t_s_);
+  s.state = state;
+  s.scenario = scenario_.name;
+  s.samples_published = samples_;
+  s.t_s = last_t_s_;
+  s.ended_by = ended_by;
+  status_pub_.publish(s);
+}
+
+void DynamicsNode::publishRealisedStages() {
+  const auto& events = sim_->stageEvents();
+  if (events.size() == events_seen_) return;
+  for (; events_seen_ < events.size(); ++events_seen_) {
+    const auto k = static_cast<std::size_t>(events[events_seen_].stage_index);
+    if (k < meta_.stages.size()) meta_.stages[k].start_s = events[events_seen_].fired_s;
+  }
+  meta_pub_.publish(toMsg(meta_));
+}
+
+int DynamicsNode::run() {
+  last_t_s_ = scenario_.release_time_s;
+  publishStatus("running", "");
+  const ros::WallTime wall0 = ros::WallTime::now();
+  auto emit = [&](const dynamics::ModelSnapshot& s) {
+    if (realtime_factor_ > 0.0)
+      ros::WallTime::sleepUntil(wall0 + ros::WallDuration((s.t_s - scenario_.release_time_s) / realtime_factor_));
+    out_->publish(s);
+    publishRealisedStages();
+    ++samples_;
+    last_t_s_ = s.t_s;
+  };
+  try {
+    const dynamics::ModelSnapshot& first = sim_->start();
+    out_->publishStaticFrames(first.t_s);
+    emit(first);
+    while (!sim_->done() && ros::ok()) emit(sim_->step());
+  } catch (const std::exception& e) {
+    publishStatus("failed", e.what());
+    ros::WallDuration(linger_s_).sleep();
+    throw;
+  }
+  const std::string ended_by = sim_->done() ? sim_->endedBy() : "shutdown";
+  publishStatus("ended", ended_by);
+  ROS_INFO_STREAM("drop '" << scenario_.name << "' ended by " << ended_by << " at t = " << last_t_s_ << " s: "
+                           << samples_ << " samples in " << (ros::WallTime::now() - wall0).toSec() << " s wall");
+  ros::WallDuration(linger_s_).sleep();
+  return sim_->done() ? 0 : 1;
+}
+
+}  // namespace pds::rosio

@@ -1,0 +1,43 @@
+// wind_estimate_error (a measurement effect, not physics): at high angle of attack the flush air
+// data system's inlets do not face the wind, and its wind estimate is off by a bias (the study,
+// "Identifying Flight Data and PDS Analysis Problems").
+#include <cmath>
+
+#include "pds_dynamics/effect.hpp"
+
+namespace pds::dynamics {
+namespace {
+constexpr double kDegToRad = M_PI / 180.0;
+
+class WindEstimateError final : public Effect {
+ public:
+  WindEstimateError() {
+    declare({"bias_n_mps", 3.0, -15.0, 15.0, "m/s"});
+    declare({"bias_e_mps", 0.0, -15.0, 15.0, "m/s"});
+    declare({"alpha_threshold_deg", 30.0, 10.0, 80.0, "deg vehicle alpha"});
+    parametersChanged();
+  }
+  std::string id() const override { return "wind_estimate_error"; }
+  std::string description() const override {
+    return "the recorded wind estimate is off by (bias_n, bias_e) while the vehicle alpha exceeds the threshold";
+  }
+  std::unique_ptr<Effect> clone() const override { return std::make_unique<WindEstimateError>(*this); }
+  void modifySensedWind(const EffectContext& ctx, Eigen::Vector3d& wind) const override {
+    if (ctx.vehicle_alpha_rad > threshold_rad_) {
+      wind.x() += bias_n_;
+      wind.y() += bias_e_;
+    }
+  }
+
+ private:
+  void parametersChanged() override {
+    bias_n_ = value(0);
+    bias_e_ = value(1);
+    threshold_rad_ = value(2) * kDegToRad;
+  }
+  double bias_n_ = 0.0, bias_e_ = 0.0, threshold_rad_ = 0.0;
+};
+}  // namespace
+
+std::unique_ptr<Effect> makeEffect_wind_estimate_error() { return std::make_unique<WindEstimateError>(); }
+}  // namespace pds::dynamics

@@ -1,0 +1,88 @@
+#include "pds_replay/record_bag_ros.hpp"
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <system_error>
+
+#include "pds/DropRecordMeta.h"
+#include "pds_common/input_error.hpp"
+#include "pds_replay/replay_samples_ros.hpp"
+#include "pds_ros/conversions_ros.hpp"
+
+namespace pds::rosio {
+
+namespace {
+bool holdsTopic(rosbag::Bag& bag, const std::string& topic) {
+  rosbag::View view(bag, rosbag::TopicQuery(topic));
+  return view.size() > 0;
+}
+}  // namespace
+
+BagDrop readBagDrop(const std::filesystem::path& path, const std::string& ns) {
+  rosbag::Bag bag;
+  try {
+    bag.open(path.string(), rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw InputError(path.string(), "", std::string("cannot read the bag: ") + e.what());
+  }
+  std::string chosen = ns;
+  if (chosen.empty()) {
+    for (const char* candidate : {"/flight", "/pds"})
+      if (holdsTopic(bag, std::string(candidate) + "/state")) {
+        chosen = candidate;
+        break;
+      }
+    if (chosen.empty()) throw InputError(path.string(), "", "no /flight/state or /pds/state messages in the bag");
+  }
+  BagDrop drop;
+  drop.state_topic = chosen + "/state";
+  const std::string meta_topic = chosen + "/record_meta";
+  bool have_meta = false;
+  rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{drop.state_topic, meta_topic}));
+  for (const rosbag::MessageInstance& mi : view) {
+    if (mi.getTopic() == drop.state_topic) {
+      const auto s = mi.instantiate<pds::PdsState>();
+      if (!s) throw InputError(path.string(), "topic " + drop.state_topic, "expected pds/PdsState messages");
+      if (!drop.states.empty() && !(s->t_s > drop.states.back().t_s))
+        throw InputError(path.string(), "topic " + drop.state_topic,
+                         "t_s must increase, got " + std::to_string(s->t_s) + " after " +
+                             std::to_string(drop.states.back().t_s));
+      drop.states.push_back(*s);
+    } else if (const auto m = mi.instantiate<pds::DropRecordMeta>()) {
+      drop.meta = metaFromMsg(*m);
+      have_meta = true;
+    }
+  }
+  if (drop.states.empty()) throw InputError(path.string(), "topic " + drop.state_topic, "no messages");
+  if (!have_meta) throw InputError(path.string(), "topic " + meta_topic, "no pds/DropRecordMeta message");
+  return drop;
+}
+
+replay::DropRecord recordFromBag(const std::filesystem::path& bag, const std::string& ns) {
+  const BagDrop drop = readBagDrop(bag, ns);
+  replay::DropRecord r = recordFromStates(drop.states, drop.meta);
+  r.csv_path = r.yaml_path = bag;
+  return r;
+}
+
+void writeRecordBag(const replay::DropRecord& record, const std::filesystem::path& path, const std::string& ns,
+                    const std::string& world_frame) {
+  const ReplaySamples samples(record, world_frame, ns.substr(ns.rfind('/') + 1) + "/");
+  const std::filesystem::path tmp = path.string() + ".partial";
+  {
+    rosbag::Bag bag(tmp.string(), rosbag::bagmode::Write);
+    const ros::Time t0 = stampOf(record.time_s.front());
+    bag.write(ns + "/record_meta", t0, toMsg(record.meta));
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const ros::Time t = stampOf(record.time_s[i]);
+      bag.write(ns + "/state", t, samples.state(i));
+      bag.write(ns + "/derived", t, samples.derived(i));
+      bag.write(ns + "/vehicle/odom", t, samples.odometry(i));
+    }
+    bag.close();
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace pds::rosio

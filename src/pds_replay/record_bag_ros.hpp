@@ -1,0 +1,34 @@
+// Drop records as bags, so recorded and simulated drops are both bags. A bag holds a drop as
+//   <ns>/state        pds/PdsState (one per sample; stamp = sample time)
+//   <ns>/record_meta  pds/DropRecordMeta (the last one counts: stages carry their fire times)
+// plus, when written from a record, <ns>/derived (pds/FlightDerived) and <ns>/vehicle/odom.
+// ns is /flight for recorded drops (pds_replay, pds_record_to_bag) and /pds for simulated ones.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "pds/PdsState.h"
+#include "pds_replay/drop_record.hpp"
+
+namespace pds::rosio {
+
+struct BagDrop {
+  std::string state_topic;
+  std::vector<pds::PdsState> states;
+  replay::DropRecordMeta meta;
+};
+
+// Reads the drop of namespace `ns` ("/flight", "/pds"), or with ns empty the first of /flight and
+// /pds the bag holds. Throws pds::InputError naming the bag and topic when it holds no drop.
+BagDrop readBagDrop(const std::filesystem::path& bag, const std::string& ns = "");
+// The record the bag's states imply (see conversions_ros.hpp recordFromStates).
+replay::DropRecord recordFromBag(const std::filesystem::path& bag, const std::string& ns = "");
+
+// Writes a record as a bag under namespace ns, with the study's reduction of it. Atomic: a
+// temporary bag beside `bag`, renamed when complete.
+void writeRecordBag(const replay::DropRecord& record, const std::filesystem::path& bag, const std::string& ns,
+                    const std::string& world_frame);
+
+}  // namespace pds::rosio

@@ -1,0 +1,93 @@
+#include "pds_ros/wait_ros.hpp"
+
+#include <topic_tools/shape_shifter.h>
+
+#include <ros/ros.h>
+#include <sstream>
+
+#include "pds_ros/params_ros.hpp"
+
+namespace pds::rosio {
+
+namespace {
+constexpr double kDefaultWaitTimeout_s = 60.0;
+// How often a waiting node re-checks its subscriber counts (a poll of a condition, not a delay).
+constexpr double kPollPeriod_s = 0.005;
+
+struct Need {
+  ros::Publisher publisher;
+  unsigned count;
+};
+
+std::vector<Need> parseNeeds(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
+                             const std::vector<ros::Publisher>& publishers) {
+  const std::string param = pnh.resolveName("wait_for_subscribers");
+  std::vector<Need> needs;
+  const auto entries = stringListParam(pnh, "wait_for_subscribers");
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    std::string topic = entries[i];
+    unsigned count = 1;
+    const auto colon = topic.rfind(':');
+    if (colon != std::string::npos) {
+      try {
+        const int n = std::stoi(topic.substr(colon + 1));
+        if (n < 1) throw std::invalid_argument("count");
+        count = static_cast<unsigned>(n);
+      } catch (const std::exception&) {
+        throw ParameterError(param + "[" + std::to_string(i) + "]",
+                             "expected TOPIC or TOPIC:N with N >= 1, got '" + entries[i] + "'");
+      }
+      topic = topic.substr(0, colon);
+    }
+    const std::string resolved = nh.resolveName(topic);
+    bool found = false;
+    std::ostringstream known;
+    for (const ros::Publisher& p : publishers) {
+      known << " " << p.getTopic();
+      if (p.getTopic() == resolved) {
+        needs.push_back({p, count});
+        found = true;
+      }
+    }
+    if (!found)
+      throw ParameterError(param + "[" + std::to_string(i) + "]",
+                           "'" + resolved + "' is not a topic this node publishes; it publishes:" + known.str());
+  }
+  return needs;
+}
+}  // namespace
+
+void waitForSubscribers(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
+                        const std::vector<ros::Publisher>& publishers) {
+  const std::vector<Need> needs = parseNeeds(nh, pnh, publishers);
+  if (needs.empty()) return;
+  const double timeout_s = positiveParam(pnh, "wait_timeout_s", kDefaultWaitTimeout_s);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (true) {
+    std::ostringstream missing;
+    for (const Need& n : needs)
+      if (n.publisher.getNumSubscribers() < n.count)
+        missing << " " << n.publisher.getTopic() << " (" << n.publisher.getNumSubscribers() << " of " << n.count << ")";
+    if (missing.str().empty()) return;
+    if (!ros::ok()) throw std::runtime_error("shut down while waiting for subscribers to" + missing.str());
+    if (ros::WallTime::now() > deadline)
+      throw std::runtime_error("no subscribers after " + std::to_string(timeout_s) + " s (" +
+                               pnh.resolveName("wait_timeout_s") + ") on" + missing.str());
+    ROS_INFO_STREAM_THROTTLE(5.0, "waiting for subscribers to" << missing.str());
+    ros::WallDuration(kPollPeriod_s).sleep();
+  }
+}
+
+void waitForTopics(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
+  const auto topics = stringListParam(pnh, "wait_for_topics");
+  if (topics.empty()) return;
+  const double timeout_s = positiveParam(pnh, "wait_timeout_s", kDefaultWaitTimeout_s);
+  for (const std::string& t : topics) {
+    ROS_INFO_STREAM("waiting for a message on " << nh.resolveName(t));
+    if (!waitForMessageWall<topic_tools::ShapeShifter>(nh, t, timeout_s))
+      throw std::runtime_error("no message on " + nh.resolveName(t) + " within " + std::to_string(timeout_s) + " s (" +
+                               pnh.resolveName("wait_for_topics") + ")");
+  }
+}
+
+}  // namespace pds::rosio
