@@ -85,3 +85,4 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 include(cmake/pds_bench.cmake OPTIONAL)
+include(cmake/pds_sweep.cmake OPTIONAL)

@@ -5,7 +5,9 @@
 #include <iostream>
 
 #include "pds_analysis/run_summary.hpp"
+#include "pds_analysis/sensor_noise.hpp"
 #include "pds_analysis/simulated_record.hpp"
+#include "pds_analysis/synthetic_truth.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/input_error.hpp"
 
@@ -22,6 +24,13 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output directory (created if missing)")->required();
   app.add_option("--overlay", overlays, "scenario overlay YAML applied on top, in order (e.g. an effects overlay)");
   app.add_option("--name", name, "file stem of the outputs (default: the scenario name)");
+  std::uint64_t noise_seed = 0;
+  double noise_scale = 1.0;
+  auto* noise_opt = app.add_option("--noise-seed", noise_seed,
+                                   "write a synthetic flight: add sensor noise (seeded) to the record, and keep the truth "
+                                   "(effects, parameters, noise) in OUT/NAME_truth.yaml");
+  app.add_option("--noise-scale", noise_scale, "multiplies every sensor noise level (default 1)")
+      ->check(CLI::NonNegativeNumber)->needs(noise_opt);
   CLI11_PARSE(app, argc, argv);
   try {
     dynamics::Scenario sc = dynamics::loadScenario(scenario_path);
@@ -32,8 +41,16 @@ int main(int argc, char** argv) {
     const dynamics::SimulationResult result = sim.run();
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     fs::create_directories(out_dir);
-    replay::writeDropRecord(analysis::recordFromSimulation(sc, result), out_dir, name,
-                            {"simulated by pds_sim from " + scenario_path});
+    replay::DropRecord record = analysis::recordFromSimulation(sc, result);
+    std::vector<std::string> comments{"simulated by pds_sim from " + scenario_path};
+    if (*noise_opt) {
+      const analysis::SensorNoise noise = analysis::SensorNoise{}.scaled(noise_scale);
+      analysis::addSensorNoise(record, noise, noise_seed);
+      comments.push_back("synthetic flight with sensor noise; the truth is in " + name + "_truth.yaml");
+      const std::string truth = analysis::truthYaml(sc, scenario_path, overlays, noise, noise_seed);
+      writeFileAtomically(fs::path(out_dir) / (name + "_truth.yaml"), [&](std::ostream& o) { o << truth; });
+    }
+    replay::writeDropRecord(record, out_dir, name, comments);
     analysis::writeParafoilStates(result, fs::path(out_dir) / (name + "_parafoil.csv"));
     const std::string summary = analysis::summaryJson(sc, result, wall_s).dump(2);
     writeFileAtomically(fs::path(out_dir) / (name + "_summary.json"), [&](std::ostream& o) { o << summary << "\n"; });

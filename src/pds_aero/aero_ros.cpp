@@ -24,9 +24,9 @@ AeroNode::AeroNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(
 
 std::string AeroNode::paramsKey() const {
   std::string key;
-  for (const std::string& name : {"scenario", "overlays", "table"}) {
+  for (const char* name : {"scenario", "overlays", "table"}) {
     XmlRpc::XmlRpcValue v;
-    if (pnh_.getParam(name, v) || nh_.getParam(name, v)) key += name + "=" + v.toXml() + ";";
+    if (pnh_.getParam(name, v) || nh_.getParam(name, v)) key += std::string(name) + "=" + v.toXml() + ";";
   }
   return key;
 }

@@ -118,7 +118,7 @@ FlightTarget prepareFlight(replay::DropRecord record, const CompareOptions& o) {
       double& v = t.compared[c][i];
       if (!std::isfinite(v)) {
         ++t.excluded[c].flight_missing;
-      } else if (info.id == Channel::kVh && t.reduction.wind_unreliable[i]) {
+      } else if (info.id == Channel::kVh && o.exclude_unreliable_wind && t.reduction.wind_unreliable[i]) {
         v = kNaN;
         ++t.excluded[c].wind_unreliable;
       } else if (isCoefficient(info.id) && !(t.reduction.area_m2[i] >= o.coefficient_min_area_m2)) {
@@ -127,6 +127,13 @@ FlightTarget prepareFlight(replay::DropRecord record, const CompareOptions& o) {
       }
     }
   }
+  auto inputs = std::make_shared<dynamics::FlightInputs>();
+  for (std::size_t i = 0; i < record.size(); ++i)
+    if (std::isfinite(t.reduction.relative_yaw_rad[i])) {
+      inputs->t_s.push_back(record.time_s[i]);
+      inputs->relative_yaw_rad.push_back(t.reduction.relative_yaw_rad[i]);
+    }
+  t.inputs = std::move(inputs);
   t.record = std::move(record);
   return t;
 }
@@ -152,7 +159,7 @@ ModelTrack modelTrackFromSimulation(const dynamics::Scenario& scenario, const dy
 
 ModelTrack simulateTrack(const dynamics::Scenario& scenario, const dynamics::EffectList& effects,
                          const FlightTarget& target, const CompareOptions& o, std::string label) {
-  dynamics::Simulator sim(scenario, effects);
+  dynamics::Simulator sim(scenario, effects, nullptr, target.inputs);
   return modelTrackFromSimulation(scenario, sim.run(), target, o, std::move(label));
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct CompareOptions {
   int smoothing_order = replay::kDefaultSmoothingOrder;
   // C_L and C_D are force / (q S'): at the start of stage 1, S' is a few m^2 and the ratio is noise.
   double coefficient_min_area_m2 = 20.0;
+  // Vh (wind corrected) skips samples where the FADS wind is flagged unreliable. The diagnosis
+  // keeps them: a wrong wind estimate at high alpha is one of the effects it looks for.
+  bool exclude_unreliable_wind = true;
   // Report only (the slow path).
   double alpha_bin_deg = 10.0;
   double window_s = 2.0;
@@ -65,6 +69,8 @@ struct FlightTarget {
   std::array<ExclusionCounts, kChannelCount> excluded;
   std::vector<int> stage;        // 0-based stage in progress, -1 before stage 1 (the flight's schedule)
   std::size_t stage_count = 0;
+  // The reduced quantities effects may take as inputs (relative yaw), bound to every simulation.
+  std::shared_ptr<const dynamics::FlightInputs> inputs;
 };
 
 FlightTarget prepareFlight(replay::DropRecord record, const CompareOptions& o);

@@ -2,6 +2,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "pds_analysis/comparison_report.hpp"
 
@@ -29,29 +31,47 @@ struct Deviation {
   double table_diff = NAN;
 };
 
-// The stage (whole or its first seconds) where a coefficient departs most from the model.
-Deviation largestDeviation(const ComparisonReport& r, bool lift) {
+// Below this a coefficient difference is not worth a sentence.
+constexpr double kNotableCoefficientDifference = 0.05;
+
+// The stage (whole or its first seconds) where a coefficient departs most from the model in one
+// direction (sign -1: flight below, +1: flight above).
+Deviation largestDeviation(const ComparisonReport& r, bool lift, int sign) {
   Deviation best;
   for (const StageCoefficientView& v : r.coefficients)
     for (bool early : {false, true}) {
       const CoefficientDifference& d = lift ? (early ? v.CL_early : v.CL) : (early ? v.CD_early : v.CD);
       const bool table = d.n_model == 0;
       const double x = table ? d.weighted_vs_table : d.weighted_vs_model;
-      if (!std::isfinite(x) || (best.found && std::abs(x) <= std::abs(best.diff))) continue;
+      if (!std::isfinite(x) || x * sign < kNotableCoefficientDifference) continue;
+      if (best.found && std::abs(x) <= std::abs(best.diff)) continue;
       best = {true, x, table, early, v.bucket, d.weighted_vs_table};
     }
   return best;
 }
 
-std::string describe(const ComparisonReport& r, const Deviation& d, bool lift) {
+std::string describe(const ComparisonReport& r, const Deviation& d) {
   if (!d.found) return "";
   const StageCoefficientView& v = r.coefficients[static_cast<std::size_t>(d.bucket - 1)];
   std::string where = stageBucketLabel(d.bucket);
   if (d.early) where = "the first " + num(v.early_end_s - v.start_s, 1) + " s of " + where;
-  std::string s = "the flight's " + std::string(lift ? "C_L" : "C_D") + " is " + num(std::abs(d.diff), 3) +
-                  (d.diff < 0 ? " below " : " above ") + (d.vs_table ? "the table's" : "the model's") + " in " + where;
+  std::string s = num(std::abs(d.diff), 3) + (d.diff < 0 ? " below " : " above ") +
+                  (d.vs_table ? "the table's" : "the model's") + " in " + where;
   if (!d.vs_table && std::isfinite(d.table_diff))
     s += " (" + std::string(d.table_diff < 0 ? "" : "+") + num(d.table_diff, 3) + " against the table at the flight's alpha)";
+  return s;
+}
+
+// "the flight's C_L is 0.26 below the model's in stage 1 and 0.19 above ... in stage 2"
+std::string coefficientSentence(const ComparisonReport& r, bool lift) {
+  const Deviation lo = largestDeviation(r, lift, -1), hi = largestDeviation(r, lift, +1);
+  if (!lo.found && !hi.found) return "";
+  std::vector<const Deviation*> order;
+  for (const Deviation* d : {&lo, &hi})
+    if (d->found) order.push_back(d);
+  if (order.size() == 2 && std::abs(hi.diff) > std::abs(lo.diff)) std::swap(order[0], order[1]);
+  std::string s = std::string("the flight's ") + (lift ? "C_L" : "C_D") + " is " + describe(r, *order[0]);
+  if (order.size() == 2) s += " and " + describe(r, *order[1]);
   return s;
 }
 }  // namespace
@@ -83,22 +103,23 @@ std::string plainSummary(const ComparisonReport& r, const ComparisonReport* afte
     s += " The largest residuals fall in " + num(w.start_s, 1) + "-" + num(w.end_s, 1) + " s (" +
          num(100.0 * w.dominant_share, 0) + " % from " + channelInfo(w.dominant).label + ").";
   }
-  const std::string lift = describe(r, largestDeviation(r, true), true);
-  const std::string drag = describe(r, largestDeviation(r, false), false);
+  const std::string lift = coefficientSentence(r, true);
+  const std::string drag = coefficientSentence(r, false);
   if (!lift.empty() || !drag.empty()) {
     s += " In the coefficient view (q S'-weighted means, flight minus model), ";
     s += lift;
-    if (!lift.empty() && !drag.empty()) s += ", and ";
+    if (!lift.empty() && !drag.empty()) s += "; ";
     s += drag + ".";
   }
   if (after) {
     s += " With " + after->model_label + " the cost goes from " + num(r.residuals.cost, 2) + " to " +
          num(after->residuals.cost, 2) + " (" + (after->residuals.cost <= r.residuals.cost ? "better" : "worse") + ")";
     std::size_t best = 0;
-    double best_gain = -INFINITY;
+    double best_change = 0.0;
     for (std::size_t b = 0; b < r.bucket_cost.size() && b < after->bucket_cost.size(); ++b)
-      if (r.bucket_cost[b] - after->bucket_cost[b] > best_gain) best_gain = r.bucket_cost[b] - after->bucket_cost[b], best = b;
-    if (std::isfinite(best_gain))
+      if (std::abs(after->bucket_cost[b] - r.bucket_cost[b]) > std::abs(best_change))
+        best_change = after->bucket_cost[b] - r.bucket_cost[b], best = b;
+    if (best_change != 0.0)
       s += "; the largest change is in " + stageBucketLabel(static_cast<int>(best)) + " (" + num(r.bucket_cost[best], 1) +
            " to " + num(after->bucket_cost[best], 1) + ")";
     s += ".";

@@ -101,14 +101,14 @@ dynamics::InitialConditions initialConditionsAt(const replay::DropRecord& rec, d
   return ic;
 }
 
-bool steadyWindFromRecord(const replay::DropRecord& rec, const replay::FlightReduction& red, double& wind_n_mps,
-                          double& wind_e_mps, std::size_t& samples_used) {
+bool steadyWindFromRecord(const replay::DropRecord& rec, const replay::FlightReduction& red, bool reliable_only,
+                          double& wind_n_mps, double& wind_e_mps, std::size_t& samples_used) {
   samples_used = 0;
   if (!rec.has(rec.wind_n_mps) || !rec.has(rec.wind_e_mps)) return false;
   std::vector<double> n, e;
   for (std::size_t i = 0; i < rec.size() && i < red.size(); ++i) {
     // The FADS wind is only trusted where the vehicle alpha is known and low.
-    if (red.wind_unreliable[i] || !std::isfinite(red.alpha_vehicle_rad[i])) continue;
+    if (reliable_only && (red.wind_unreliable[i] || !std::isfinite(red.alpha_vehicle_rad[i]))) continue;
     if (!std::isfinite(rec.wind_n_mps[i]) || !std::isfinite(rec.wind_e_mps[i])) continue;
     n.push_back(rec.wind_n_mps[i]);
     e.push_back(rec.wind_e_mps[i]);
@@ -180,18 +180,25 @@ dynamics::Scenario scenarioForRecord(const dynamics::Scenario& base, const repla
 
   double wn = 0.0, we = 0.0;
   std::size_t used = 0;
-  if (steadyWindFromRecord(rec, reduction, wn, we, used)) {
-    s.wind = dynamics::WindProfile{};
-    s.wind.steady_n_mps = wn;
-    s.wind.steady_e_mps = we;
-    char buf[256];
+  char buf[320];
+  if (steadyWindFromRecord(rec, reduction, true, wn, we, used)) {
     std::snprintf(buf, sizeof buf,
                   "wind: steady (%.2f N, %.2f E) m/s, the median of the %zu FADS wind samples where the vehicle "
                   "alpha is low (the FADS wind is unreliable at high alpha); the base's wind profile is dropped",
                   wn, we, used);
+  } else if (steadyWindFromRecord(rec, reduction, false, wn, we, used)) {
+    std::snprintf(buf, sizeof buf,
+                  "wind: steady (%.2f N, %.2f E) m/s, the median of all %zu FADS wind samples: the vehicle alpha is "
+                  "never low in this record, so every wind sample is of the unreliable kind",
+                  wn, we, used);
+  }
+  if (used > 0) {
+    s.wind = dynamics::WindProfile{};
+    s.wind.steady_n_mps = wn;
+    s.wind.steady_e_mps = we;
     note(buf);
   } else {
-    note("wind: the base scenario's (the record has no wind sample at low vehicle alpha)");
+    note("wind: the base scenario's (the record has no wind sample)");
   }
   dynamics::validateScenario(s);
   return s;

@@ -19,14 +19,16 @@ namespace pds::analysis {
 dynamics::InitialConditions initialConditionsAt(const replay::DropRecord& rec, double t_s);
 
 // Median of the record's wind samples where the reduction does not flag the FADS wind as
-// unreliable (vehicle alpha high); false when there is no such sample (wind left untouched).
-bool steadyWindFromRecord(const replay::DropRecord& rec, const replay::FlightReduction& reduction, double& wind_n_mps,
-                          double& wind_e_mps, std::size_t& samples_used);
+// unreliable (vehicle alpha high), or of all its wind samples when `reliable_only` is false; false
+// when there is no such sample (outputs untouched).
+bool steadyWindFromRecord(const replay::DropRecord& rec, const replay::FlightReduction& reduction, bool reliable_only,
+                          double& wind_n_mps, double& wind_e_mps, std::size_t& samples_used);
 
 // `base` with the record's metadata and initial state; duration = last record time - release time;
 // name = record name; stages are time-triggered at the measured starts. Density: the record's
 // rho_kgpm3 column as a table in altitude when present, else the metadata's atmosphere, else the
-// base's. Wind: the base's wind replaced by the steady median wind where the FADS is reliable.
+// base's. Wind: the base's wind replaced by the steady median wind where the FADS is reliable (where
+// it never is, e.g. a drop that stays at the high trim, the median of all wind samples, with a note).
 // `notes` (optional) receives one line per choice made that a reader should know about.
 // Throws pds::InputError when release_time_s is outside the record or the result is not a valid
 // scenario.

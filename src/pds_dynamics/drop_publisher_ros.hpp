@@ -30,6 +30,7 @@ class DropPublisher {
 
   // Every publisher, for the start gate.
   std::vector<ros::Publisher> publishers() const;
+  const ros::Publisher& clockPublisher() const { return clock_pub_; }
 
  private:
   void publishMarkers(const dynamics::ModelSnapshot& s);

@@ -7,6 +7,7 @@
 #include "pds/RunStatus.h"
 #include "pds_analysis/simulated_record.hpp"
 #include "pds_dynamics/remote_stage_source_ros.hpp"
+#include "pds_ros/clock_hold_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
 #include "pds_ros/params_ros.hpp"
 #include "pds_ros/wait_ros.hpp"
@@ -45,6 +46,8 @@ DynamicsNode::DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   meta_ = analysis::metaFromScenario(scenario_);
   meta_pub_.publish(toMsg(meta_));
 
+  // Listeners under use_sim_time (a bag recorder, the staging node's) wait for a valid time.
+  const ClockHold hold(out_->clockPublisher(), scenario_.release_time_s);
   auto stages = std::make_unique<RemoteStageSource>(nh_, staging_timeout_s, scenario_.release_time_s);
   sim_ = std::make_unique<dynamics::Simulator>(scenario_, dynamics::EffectList{}, std::move(stages));
 

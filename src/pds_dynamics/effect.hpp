@@ -47,6 +47,9 @@ struct EffectParameter {
   double upper;
   std::string unit;
   bool discrete = false;  // an integer choice (e.g. which stage), enumerated rather than fitted
+  double null_value = 0.0;  // the value at which the effect changes nothing (for significance)
+  bool fixed = false;       // kept at its value by the diagnosis (a setting, not a fitted quantity)
+  bool tests_presence = true;  // its distance from null_value says whether the effect is there
 };
 
 class Effect {

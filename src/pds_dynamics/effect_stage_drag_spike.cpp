@@ -9,7 +9,7 @@ class StageDragSpike final : public Effect {
   StageDragSpike() {
     declare({"stage", 2.0, 1.0, 9.0, "stage number", true});
     declare({"delta_CD", 0.2, 0.0, 1.5, "C_D"});
-    declare({"duration_s", 4.0, 0.2, 15.0, "s"});
+    declare({"duration_s", 4.0, 0.2, 15.0, "s", false, 0.0, false, false});
     parametersChanged();
   }
   std::string id() const override { return "stage_drag_spike"; }

@@ -8,7 +8,7 @@ class StageLiftLoss final : public Effect {
  public:
   StageLiftLoss() {
     declare({"stage", 1.0, 1.0, 9.0, "stage number", true});
-    declare({"factor", 0.6, 0.1, 1.5, "x C_L"});
+    declare({"factor", 0.6, 0.1, 1.5, "x C_L", false, 1.0});
     parametersChanged();
   }
   std::string id() const override { return "stage_lift_loss"; }

@@ -14,7 +14,7 @@ class WindEstimateError final : public Effect {
   WindEstimateError() {
     declare({"bias_n_mps", 3.0, -15.0, 15.0, "m/s"});
     declare({"bias_e_mps", 0.0, -15.0, 15.0, "m/s"});
-    declare({"alpha_threshold_deg", 30.0, 10.0, 80.0, "deg vehicle alpha"});
+    declare({"alpha_threshold_deg", 30.0, 10.0, 80.0, "deg vehicle alpha", false, 0.0, true, false});
     parametersChanged();
   }
   std::string id() const override { return "wind_estimate_error"; }

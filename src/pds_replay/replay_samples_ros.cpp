@@ -42,16 +42,15 @@ pds::FlightDerived ReplaySamples::derived(std::size_t i) const { return toDerive
 
 nav_msgs::Odometry ReplaySamples::odometry(std::size_t i) const {
   const pds::PdsState s = state(i);
-  Eigen::Vector3d rates = fromVector3(s.vehicle_rates_frd_radps);
-  if (!rates.allFinite()) rates.setZero();  // Odometry has no "not measured": report no rotation
   return toOdometry(s.t_s, world_frame_, vehicle_frame_, fromVector3(s.vehicle_pos_ned_m),
-                    fromVector3(s.vehicle_vel_ned_mps),
-                    snapshotFromMsg(s).R_nv, rates);
+                    fromVector3(s.vehicle_vel_ned_mps), snapshotFromMsg(s).R_nv, fromVector3(s.vehicle_rates_frd_radps));
 }
 
-geometry_msgs::TransformStamped ReplaySamples::vehicleFrame(std::size_t i) const {
+std::optional<geometry_msgs::TransformStamped> ReplaySamples::vehicleFrame(std::size_t i) const {
   const pds::PdsState s = state(i);
-  return bodyFrame(s.t_s, world_frame_, vehicle_frame_, fromVector3(s.vehicle_pos_ned_m), snapshotFromMsg(s).R_nv);
+  const dynamics::ModelSnapshot snap = snapshotFromMsg(s);
+  if (!snap.vehicle_pos_ned.allFinite() || !snap.R_nv.allFinite()) return std::nullopt;
+  return bodyFrame(s.t_s, world_frame_, vehicle_frame_, snap.vehicle_pos_ned, snap.R_nv);
 }
 
 }  // namespace pds::rosio

@@ -6,6 +6,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,8 @@ class ReplaySamples {
   pds::PdsState state(std::size_t i) const;
   pds::FlightDerived derived(std::size_t i) const;
   nav_msgs::Odometry odometry(std::size_t i) const;
-  geometry_msgs::TransformStamped vehicleFrame(std::size_t i) const;
+  // world -> vehicle; none where the sample's position or attitude was not measured (tf refuses NaN).
+  std::optional<geometry_msgs::TransformStamped> vehicleFrame(std::size_t i) const;
 
  private:
   replay::DropRecord record_;

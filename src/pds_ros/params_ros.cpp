@@ -1,5 +1,7 @@
 #include "pds_ros/params_ros.hpp"
 
+#include <ros/param.h>
+
 #include <cmath>
 
 #include "pds_common/input_error.hpp"

@@ -1,0 +1,151 @@
+#!/usr/bin/python3
+"""Draws the plots of a pds_compare run: reads DIR/comparison.json and the aligned-channel CSVs it
+names, writes every PNG listed under flights[i].plots. Called by pds_compare with the (staging) DIR.
+
+Channel plots: model against flight with the stages shaded, residual (model - flight) below.
+Coefficient plots: C_L, C_D and Cm_conf against parafoil alpha, flight-derived against the model's
+(reduced from the simulated drop, and the aero table)."""
+import csv
+import json
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError as e:  # no silent fallback: the report needs its plots
+    sys.stderr.write("plot_comparison.py: matplotlib is missing (%s); install python3-matplotlib\n" % e)
+    sys.exit(3)
+
+MODEL_COLOURS = ["tab:blue", "tab:red"]
+STAGE_COLOURS = ["tab:gray", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:olive",
+                 "tab:cyan", "tab:blue", "tab:red"]
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = [line for line in f if not line.startswith("#")]
+    reader = csv.reader(rows)
+    header = next(reader)
+    cols = {h: [] for h in header}
+    for row in reader:
+        for h, v in zip(header, row):
+            cols[h].append(float(v) if v != "" else math.nan)
+    return cols
+
+
+def shade_stages(ax, starts, t_end):
+    for k, t0 in enumerate(starts):
+        t1 = starts[k + 1] if k + 1 < len(starts) else t_end
+        if k % 2 == 0:
+            ax.axvspan(t0, t1, color="0.92", zorder=0)
+        ax.text(t0, 1.0, " %d" % (k + 1), transform=ax.get_xaxis_transform(), va="top", fontsize=8, color="0.4")
+
+
+def channel_plot(spec, flight, data, channels, out):
+    name = spec["channel"]
+    info = channels[name]
+    t = data["t_rel_s"]
+    unit = info["unit"]
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(9, 5.2), gridspec_kw={"height_ratios": [3, 1.3]})
+    for ax in (top, bottom):
+        shade_stages(ax, flight["stage_starts_s"], t[-1])
+    used = data[name + "_used"]
+    fl = data[name + "_flight"]
+    top.plot(t, fl, color="0.6", lw=0.8, label="flight (not compared)" if 0 in used else "flight")
+    if 0 in used and 1 in used:
+        top.plot(t, [v if u == 1 else math.nan for v, u in zip(fl, used)], color="k", lw=0.9, label="flight (compared)")
+    for m, model in enumerate(flight["models"]):
+        col = MODEL_COLOURS[m % len(MODEL_COLOURS)]
+        top.plot(t, data["%s_model%d" % (name, m)], color=col, lw=1.1, label=model["label"])
+        bottom.plot(t, data["%s_residual%d" % (name, m)], color=col, lw=0.8)
+    bottom.axhline(0.0, color="k", lw=0.6)
+    top.set_ylabel("%s [%s]" % (name, unit))
+    bottom.set_ylabel("model - flight")
+    bottom.set_xlabel("time since release [s]")
+    top.set_title(spec["title"], fontsize=10)
+    top.legend(fontsize=8, loc="best")
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+
+
+def by_stage(data, x, y, mask=None):
+    groups = {}
+    for i, (a, b, s) in enumerate(zip(data[x], data[y], data["stage"])):
+        if math.isnan(a) or math.isnan(b) or (mask is not None and data[mask][i] != 1):
+            continue
+        groups.setdefault(int(s), ([], []))
+        groups[int(s)][0].append(a)
+        groups[int(s)][1].append(b)
+    return groups
+
+
+def coefficient_plot(spec, flight, data, table, out):
+    coeff = spec["channel"]
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for m, model in enumerate(flight["models"]):
+        pts = by_stage(data, "alpha_parafoil_model%d" % m, "%s_model%d" % (coeff, m))
+        xs = [a for g in pts.values() for a in g[0]]
+        ys = [b for g in pts.values() for b in g[1]]
+        ax.plot(xs, ys, ".", ms=1.5, color=MODEL_COLOURS[m % 2], alpha=0.5, label="%s (reduced)" % model["label"])
+    for s, (xs, ys) in sorted(by_stage(data, "alpha_parafoil_flight", coeff + "_flight", coeff + "_used").items()):
+        ax.plot(xs, ys, "o", ms=2.2, color=STAGE_COLOURS[s % len(STAGE_COLOURS)],
+                label="flight, " + ("pre-deployment" if s == 0 else "stage %d" % s))
+    if table:
+        ax.plot(table["alpha_deg"], table[coeff], "k-", lw=1.6, label="model table")
+    ax.set_xlabel("parafoil alpha [deg]")
+    ax.set_ylabel(coeff)
+    ax.set_title(spec["title"], fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, markerscale=3, loc="best")
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+
+
+def cm_conf_plot(spec, flight, data, table, out):
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for s, (xs, ys) in sorted(by_stage(data, "alpha_parafoil_flight", "flight_cm_conf").items()):
+        ax.plot(xs, ys, "o", ms=2.2, color=STAGE_COLOURS[s % len(STAGE_COLOURS)],
+                label="flight C_L, C_D with table C_M, " + ("pre-deployment" if s == 0 else "stage %d" % s))
+    if table:
+        ax.plot(table["alpha_deg"], table["cm_conf"], "k-", lw=1.6, label="model table")
+    ax.axhline(0.0, color="k", lw=0.6)
+    ax.set_xlabel("parafoil alpha [deg]")
+    ax.set_ylabel("Cm_conf")
+    ax.set_title(spec["title"], fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, markerscale=3, loc="best")
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.stderr.write("usage: plot_comparison.py DIR (a pds_compare output directory)\n")
+        return 2
+    root = sys.argv[1]
+    with open(os.path.join(root, "comparison.json")) as f:
+        run = json.load(f)
+    channels = {c["name"]: c for c in run["channels"]}
+    os.makedirs(os.path.join(root, "plots"), exist_ok=True)
+    for flight in run["flights"]:
+        data = read_csv(os.path.join(root, flight["aligned_csv"]))
+        table = read_csv(os.path.join(root, flight["table_csv"])) if flight["table_csv"] else None
+        for spec in flight["plots"]:
+            out = os.path.join(root, spec["file"])
+            if spec["kind"] == "channel":
+                channel_plot(spec, flight, data, channels, out)
+            elif spec["kind"] == "coefficient":
+                coefficient_plot(spec, flight, data, table, out)
+            else:
+                cm_conf_plot(spec, flight, data, table, out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

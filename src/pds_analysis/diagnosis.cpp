@@ -1,0 +1,415 @@
+#include "pds_analysis/diagnosis.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "pds_analysis/noise_floor.hpp"
+#include "pds_analysis/record_scenario.hpp"
+
+namespace pds::analysis {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kAlphaBin_deg = 10.0;
+constexpr int kHeldOutIterations = 8;
+// Where an effect acts: samples whose weighted model change exceeds this fraction of the largest.
+constexpr double kActsFraction = 0.05;
+constexpr double kAeroStep = 0.01;  // finite-difference step of a table coefficient
+
+double sumSquares(const std::vector<double>& r, const std::vector<char>* mask = nullptr) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (!mask || (*mask)[i]) s += r[i] * r[i];
+  return s;
+}
+
+// Residual entries of one flight, in the order weightedResiduals() writes them.
+void residualLayout(DiagnosisFlight& f, const CompareOptions& o) {
+  const FlightTarget& t = f.target;
+  for (const ChannelInfo& info : channelInfos()) {
+    const std::size_t c = index(info.id);
+    if (!(o.weight[c] > 0.0)) continue;
+    for (std::size_t i = 0; i < t.compared[c].size(); ++i) {
+      if (!std::isfinite(t.compared[c][i])) continue;
+      f.r_time_s.push_back(t.t_rel_s[i]);
+      f.r_stage.push_back(t.stage[i]);
+      f.r_channel.push_back(static_cast<int>(c));
+      f.r_alpha_rad.push_back(t.values[index(Channel::kAlphaParafoil)][i]);
+    }
+  }
+}
+
+struct FlightSet {
+  const std::vector<DiagnosisFlight>* flights;
+  std::vector<std::size_t> use;                  // flights in the fit
+  std::vector<const std::vector<char>*> masks;   // per used flight, or null (all entries)
+};
+
+// Concatenated residuals of the used flights for a candidate at x (masked entries zeroed).
+bool setResiduals(const FlightSet& set, const EffectCandidate& cand, const std::vector<double>& x,
+                  const std::vector<dynamics::EffectSpec>& also, const CompareOptions& o, std::vector<double>& r,
+                  const aero::AeroTable* table) {
+  r.clear();
+  std::vector<dynamics::EffectSpec> extra = also;
+  extra.push_back(cand.spec(x));
+  std::vector<double> rf;
+  for (std::size_t k = 0; k < set.use.size(); ++k) {
+    if (!flightResiduals((*set.flights)[set.use[k]], extra, o, rf, table)) return false;
+    const std::vector<char>* mask = set.masks.empty() ? nullptr : set.masks[k];
+    for (std::size_t i = 0; i < rf.size(); ++i) r.push_back(!mask || (*mask)[i] ? rf[i] : 0.0);
+  }
+  return true;
+}
+
+LmProblem candidateProblem(const FlightSet& set, const EffectCandidate& cand, const std::vector<double>& start,
+                           const CompareOptions& o) {
+  LmProblem p;
+  for (const FittedParameter& fp : cand.fitted) {
+    p.names.push_back(fp.name);
+    p.lower.push_back(fp.lower);
+    p.upper.push_back(fp.upper);
+    p.fd_step.push_back(1e-3 * (fp.upper - fp.lower));
+  }
+  p.x0 = start;
+  p.residuals = [&set, &cand, &o](const std::vector<double>& x, std::vector<double>& r) {
+    return setResiduals(set, cand, x, {}, o, r, nullptr);
+  };
+  return p;
+}
+
+std::vector<double> startOf(const EffectCandidate& c) {
+  std::vector<double> x;
+  for (const FittedParameter& p : c.fitted) x.push_back(p.start);
+  return x;
+}
+
+// The error the fitted effect removes on data it was not fitted to.
+double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const EffectCandidate& cand,
+                           const std::vector<double>& x_joint, const DiagnosisOptions& opt, long& sims) {
+  LmOptions lm = opt.lm;
+  lm.max_iterations = kHeldOutIterations;
+  lm.threads = 1;
+  lm.on_iteration = nullptr;
+  std::vector<double> reductions;
+  if (flights.size() >= 2) {
+    for (std::size_t k = 0; k < flights.size(); ++k) {
+      FlightSet train{&flights, {}, {}};
+      for (std::size_t j = 0; j < flights.size(); ++j)
+        if (j != k) train.use.push_back(j);
+      const LmResult fit = levenbergMarquardt(candidateProblem(train, cand, x_joint, opt.compare), lm);
+      sims += fit.evaluations * static_cast<long>(train.use.size());
+      std::vector<double> r;
+      FlightSet test{&flights, {k}, {}};
+      ++sims;
+      const double after = setResiduals(test, cand, fit.x, {}, opt.compare, r, nullptr) ? sumSquares(r) : INFINITY;
+      const double before = flights[k].cost_before;
+      reductions.push_back(before > 0.0 ? 100.0 * (before - after) / before : 0.0);
+    }
+  } else {
+    // One flight: fit on alternate windows, score on the others, both ways.
+    const DiagnosisFlight& f = flights[0];
+    std::vector<char> even(f.r_time_s.size()), odd(f.r_time_s.size());
+    for (std::size_t i = 0; i < even.size(); ++i) {
+      even[i] = static_cast<long>(std::floor(f.r_time_s[i] / opt.window_s)) % 2 == 0;
+      odd[i] = !even[i];
+    }
+    for (const auto& [train_mask, test_mask] : {std::pair{&even, &odd}, std::pair{&odd, &even}}) {
+      FlightSet train{&flights, {0}, {train_mask}};
+      const LmResult fit = levenbergMarquardt(candidateProblem(train, cand, x_joint, opt.compare), lm);
+      sims += fit.evaluations;
+      std::vector<double> r0, r1;
+      FlightSet none{&flights, {0}, {}};
+      if (!flightResiduals(f, {}, opt.compare, r0) || !setResiduals(none, cand, fit.x, {}, opt.compare, r1, nullptr)) {
+        reductions.push_back(-100.0);
+        continue;
+      }
+      sims += 2;
+      const double before = sumSquares(r0, test_mask), after = sumSquares(r1, test_mask);
+      reductions.push_back(before > 0.0 ? 100.0 * (before - after) / before : 0.0);
+    }
+  }
+  double mean = 0.0;
+  for (double v : reductions) mean += v;
+  return reductions.empty() ? 0.0 : mean / static_cast<double>(reductions.size());
+}
+
+CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const EffectCandidate& cand, double cost_before,
+                       const DiagnosisOptions& opt) {
+  CandidateVerdict v;
+  v.candidate = cand;
+  v.cost_before = cost_before;
+  FlightSet all{&flights, {}, {}};
+  for (std::size_t k = 0; k < flights.size(); ++k) all.use.push_back(k);
+  LmOptions lm = opt.lm;
+  lm.threads = 1;  // candidates run in parallel instead
+  lm.on_iteration = nullptr;
+  LmResult fit;
+  try {
+    fit = levenbergMarquardt(candidateProblem(all, cand, startOf(cand), opt.compare), lm);
+  } catch (const std::exception& e) {
+    v.failed = true;
+    v.failure = e.what();
+    v.cost_after = cost_before;
+    return v;
+  }
+  v.simulations = fit.evaluations * static_cast<long>(flights.size());
+  v.cost_after = fit.cost;
+  v.lm_cost_history = fit.cost_history;
+  v.cost_reduction_pct = cost_before > 0.0 ? 100.0 * (cost_before - fit.cost) / cost_before : 0.0;
+  double best_z = 0.0;
+  for (std::size_t i = 0; i < cand.fitted.size(); ++i) {
+    const FittedParameter& fp = cand.fitted[i];
+    ParameterEstimate pe{fp.name, fp.unit, fit.x[i], fit.std_error[i], fp.null_value, fit.at_bound[i], NAN};
+    if (fp.tests_presence) {
+      pe.z = std::abs(fit.x[i] - fp.null_value) / std::max(fit.std_error[i], 1e-300);
+      best_z = std::max(best_z, pe.z);
+    }
+    v.params.push_back(pe);
+  }
+  v.held_out_reduction_pct = heldOutReductionPct(flights, cand, fit.x, opt, v.simulations);
+  v.score = v.held_out_reduction_pct - opt.parameter_penalty_pct * static_cast<double>(cand.fitted.size());
+  v.significant = best_z >= opt.significance_z && v.held_out_reduction_pct >= opt.min_held_out_reduction_pct;
+  return v;
+}
+
+std::vector<double> fittedValues(const CandidateVerdict& v) {
+  std::vector<double> x;
+  for (const ParameterEstimate& p : v.params) x.push_back(p.value);
+  return x;
+}
+
+WhereItActs whereItActs(const std::vector<DiagnosisFlight>& flights, const CandidateVerdict& v, const CompareOptions& o) {
+  WhereItActs w;
+  std::map<int, double> channel_change;
+  double lo_t = INFINITY, hi_t = -INFINITY, lo_a = INFINITY, hi_a = -INFINITY;
+  std::vector<int> stages;
+  for (const DiagnosisFlight& f : flights) {
+    const ModelTrack without = simulateTrack(f.scenario, {}, f.target, o, "without");
+    dynamics::Scenario with_s = f.scenario;
+    with_s.effects.push_back(v.candidate.spec(fittedValues(v)));
+    const ModelTrack with = simulateTrack(with_s, {}, f.target, o, "with");
+    const std::size_t n = f.target.t_rel_s.size();
+    std::vector<double> change(n, 0.0);
+    for (const ChannelInfo& info : channelInfos()) {
+      const std::size_t c = index(info.id);
+      if (!(o.weight[c] > 0.0)) continue;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double d = residual(info.id, with.values[c][i], without.values[c][i]) / o.scale[c];
+        if (!std::isfinite(d)) continue;
+        change[i] += o.weight[c] * d * d;
+        channel_change[static_cast<int>(c)] += o.weight[c] * d * d;
+      }
+    }
+    const double peak = *std::max_element(change.begin(), change.end());
+    if (!(peak > 0.0)) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (change[i] < kActsFraction * peak) continue;
+      lo_t = std::min(lo_t, f.target.t_rel_s[i]);
+      hi_t = std::max(hi_t, f.target.t_rel_s[i]);
+      const double a = f.target.values[index(Channel::kAlphaParafoil)][i];
+      if (std::isfinite(a)) {
+        lo_a = std::min(lo_a, a);
+        hi_a = std::max(hi_a, a);
+      }
+      if (std::find(stages.begin(), stages.end(), f.target.stage[i] + 1) == stages.end()) stages.push_back(f.target.stage[i] + 1);
+    }
+  }
+  std::sort(stages.begin(), stages.end());
+  w.stages = stages;
+  w.t_start_s = std::isfinite(lo_t) ? lo_t : 0.0;
+  w.t_end_s = std::isfinite(hi_t) ? hi_t : 0.0;
+  w.alpha_lo_deg = std::isfinite(lo_a) ? lo_a * kRadToDeg : 0.0;
+  w.alpha_hi_deg = std::isfinite(hi_a) ? hi_a * kRadToDeg : 0.0;
+  std::vector<std::pair<double, int>> ranked;
+  for (const auto& [c, s] : channel_change) ranked.emplace_back(-s, c);
+  std::sort(ranked.begin(), ranked.end());
+  for (const auto& [s, c] : ranked) w.channels.push_back(channelInfos()[static_cast<std::size_t>(c)].name);
+  return w;
+}
+
+// |correlation| of the effect's Jacobian columns with each table coefficient's, at the fit.
+std::vector<std::pair<std::string, double>> confounding(const std::vector<DiagnosisFlight>& flights,
+                                                        const CandidateVerdict& v, const DiagnosisOptions& opt,
+                                                        long& sims) {
+  FlightSet all{&flights, {}, {}};
+  for (std::size_t k = 0; k < flights.size(); ++k) all.use.push_back(k);
+  const std::vector<double> x = fittedValues(v);
+  std::vector<double> r0;
+  if (!setResiduals(all, v.candidate, x, {}, opt.compare, r0, nullptr)) return {};
+  const std::size_t m = r0.size(), np = x.size();
+  Eigen::MatrixXd Je(m, np);
+  const aero::AeroTable& table = flights[0].scenario.aero;
+  const std::vector<aero::TableEntry> entries = table.entries();
+  Eigen::MatrixXd Ja(m, entries.size());
+  parallelFor(np + entries.size(), opt.threads, [&](std::size_t j) {
+    std::vector<double> r;
+    bool ok;
+    if (j < np) {
+      std::vector<double> xj = x;
+      const FittedParameter& fp = v.candidate.fitted[j];
+      const double h = (xj[j] + 1e-3 * (fp.upper - fp.lower) <= fp.upper ? 1.0 : -1.0) * 1e-3 * (fp.upper - fp.lower);
+      xj[j] += h;
+      ok = setResiduals(all, v.candidate, xj, {}, opt.compare, r, nullptr);
+      for (std::size_t i = 0; i < m; ++i) Je(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = ok ? (r[i] - r0[i]) / h : 0.0;
+    } else {
+      aero::AeroTable t = table;
+      const aero::TableEntry& e = entries[j - np];
+      t.setValue(e, t.value(e) + kAeroStep);
+      ok = setResiduals(all, v.candidate, x, {}, opt.compare, r, &t);
+      for (std::size_t i = 0; i < m; ++i)
+        Ja(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j - np)) = ok ? (r[i] - r0[i]) / kAeroStep : 0.0;
+    }
+  });
+  sims += static_cast<long>((np + entries.size() + 1) * flights.size());
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    double best = 0.0;
+    const double na = Ja.col(static_cast<Eigen::Index>(e)).norm();
+    for (std::size_t j = 0; j < np; ++j) {
+      const double ne = Je.col(static_cast<Eigen::Index>(j)).norm();
+      if (na > 0.0 && ne > 0.0) best = std::max(best, std::abs(Ja.col(static_cast<Eigen::Index>(e)).dot(Je.col(static_cast<Eigen::Index>(j)))) / (na * ne));
+    }
+    out.emplace_back(entries[e].name, best);
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  out.resize(std::min<std::size_t>(out.size(), 5));
+  return out;
+}
+
+void signature(const std::vector<DiagnosisFlight>& flights, const CompareOptions& o, DiagnosisResult& res) {
+  std::map<std::string, double> by_channel, by_stage, by_alpha;
+  for (const DiagnosisFlight& f : flights) {
+    std::vector<double> r;
+    if (!flightResiduals(f, {}, o, r)) continue;
+    for (std::size_t i = 0; i < r.size() && i < f.r_channel.size(); ++i) {
+      const double e = r[i] * r[i];
+      by_channel[channelInfos()[static_cast<std::size_t>(f.r_channel[i])].name] += e;
+      by_stage[f.r_stage[i] < 0 ? std::string("before stage 1") : "stage " + std::to_string(f.r_stage[i] + 1)] += e;
+      if (std::isfinite(f.r_alpha_rad[i])) {
+        const double lo = kAlphaBin_deg * std::floor(f.r_alpha_rad[i] * kRadToDeg / kAlphaBin_deg);
+        std::ostringstream bin;
+        bin << lo << ".." << lo + kAlphaBin_deg << " deg";
+        by_alpha[bin.str()] += e;
+      }
+    }
+  }
+  auto sorted = [](const std::map<std::string, double>& m) {
+    std::vector<std::pair<std::string, double>> v(m.begin(), m.end());
+    std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    return v;
+  };
+  res.channel_cost = sorted(by_channel);
+  res.stage_cost = sorted(by_stage);
+  res.alpha_bin_cost = sorted(by_alpha);
+}
+}  // namespace
+
+CompareOptions diagnosisCompareOptions() {
+  CompareOptions o;
+  o.exclude_unreliable_wind = false;
+  return o;
+}
+
+bool flightResiduals(const DiagnosisFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,
+                     std::vector<double>& r, const aero::AeroTable* table) {
+  dynamics::Scenario s = f.scenario;
+  s.effects.insert(s.effects.end(), extra.begin(), extra.end());
+  if (table) s.aero = *table;
+  try {
+    WeightedResiduals w = evaluateModel(s, {}, f.target, o);
+    r = std::move(w.r);
+    return true;
+  } catch (const dynamics::SimulationError&) {
+    return false;
+  }
+}
+
+DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o) {
+  DiagnosisFlight f;
+  f.target = prepareFlight(std::move(record), o);
+  f.scenario = scenarioForRecord(base, f.target.record, f.target.reduction, &f.notes);
+  residualLayout(f, o);
+  std::vector<double> r;
+  if (!flightResiduals(f, {}, o, r))
+    throw std::runtime_error("the base model diverges on flight " + f.target.name + ": nothing to diagnose against");
+  if (r.size() != f.r_time_s.size())
+    throw std::logic_error("diagnosis: residual layout of flight " + f.target.name + " does not match the comparison");
+  f.cost_before = sumSquares(r);
+  const WeightedResiduals noise = noiseFloor(f.target, o);
+  f.noise_cost = noise.cost;
+  for (std::size_t c = 0; c < kChannelCount; ++c) f.noise_channel_rms[c] = std::sqrt(noise.channel_nmse[c]) * o.scale[c];
+  return f;
+}
+
+DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (flights.empty()) throw std::invalid_argument("diagnose: no flight given");
+  DiagnosisResult res;
+  std::size_t stages = 0;
+  for (const DiagnosisFlight& f : flights) {
+    res.cost_before += f.cost_before;
+    res.noise_cost += f.noise_cost;
+    res.flight_cost_before.push_back(f.cost_before);
+    stages = std::max(stages, f.target.stage_count);
+  }
+  signature(flights, opt.compare, res);
+  const std::vector<EffectCandidate> candidates = enumerateCandidates(stages, opt.only_effects, flights[0].scenario.effects);
+  if (opt.progress) {
+    std::ostringstream s;
+    s << "base model: cost " << res.cost_before << " (noise floor " << res.noise_cost << ") over " << flights.size()
+      << " flight(s); trying " << candidates.size() << " candidate effects";
+    opt.progress(s.str());
+  }
+  res.ranking.resize(candidates.size());
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  parallelFor(candidates.size(), opt.threads, [&](std::size_t i) {
+    res.ranking[i] = judge(flights, candidates[i], res.cost_before, opt);
+    if (opt.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      std::ostringstream s;
+      s.precision(3);
+      s << "[" << ++done << "/" << candidates.size() << "] " << candidates[i].label << ": cost " << res.ranking[i].cost_after
+        << " (" << res.ranking[i].cost_reduction_pct << "% fitted, " << res.ranking[i].held_out_reduction_pct
+        << "% held out)";
+      opt.progress(s.str());
+    }
+  });
+  std::stable_sort(res.ranking.begin(), res.ranking.end(), [](const CandidateVerdict& a, const CandidateVerdict& b) {
+    if (a.failed != b.failed) return !a.failed;
+    return a.score > b.score;
+  });
+  for (const CandidateVerdict& v : res.ranking) res.simulations += v.simulations;
+
+  const bool at_noise = res.cost_before <= opt.noise_factor * res.noise_cost;
+  std::ostringstream why;
+  why.precision(3);
+  if (at_noise) {
+    res.verdict = "no_missing_effect";
+    why << "the base model's cost " << res.cost_before << " is within " << opt.noise_factor << "x the noise floor "
+        << res.noise_cost << " (the cost a perfect model would score against these flights' sensor noise)";
+  } else if (!res.ranking.empty() && res.ranking.front().significant) {
+    res.verdict = "effect_found";
+    CandidateVerdict& lead = res.ranking.front();
+    if (opt.progress) opt.progress("leader " + lead.candidate.label + ": locating it and its confounding with the table");
+    lead.acts = whereItActs(flights, lead, opt.compare);
+    lead.confounded = confounding(flights, lead, opt, res.simulations);
+    why << lead.candidate.label << " removes " << lead.cost_reduction_pct << "% of the cost (" << lead.held_out_reduction_pct
+        << "% on held-out data)";
+  } else {
+    res.verdict = "unexplained";
+    why << "the base model's cost " << res.cost_before << " is " << res.cost_before / std::max(res.noise_cost, 1e-300)
+        << "x the noise floor and no candidate removes it significantly; the residual is carried by "
+        << (res.channel_cost.empty() ? std::string("?") : res.channel_cost.front().first) << " in "
+        << (res.stage_cost.empty() ? std::string("?") : res.stage_cost.front().first);
+  }
+  res.explanation = why.str();
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace pds::analysis

@@ -1,0 +1,104 @@
+// Which physical effect is the model missing? For each candidate effect (effect_candidates.hpp),
+// fit its parameters to all flights together, judge it by the error it removes on data it was not
+// fitted to (leave one flight out; with a single flight, alternate 10 s windows), penalise its
+// parameters, and give a verdict: an effect found, no missing effect (the residual is at the noise
+// level), or unexplained (with the residual's signature).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pds_analysis/comparison.hpp"
+#include "pds_analysis/effect_candidates.hpp"
+#include "pds_analysis/levenberg_marquardt.hpp"
+
+namespace pds::analysis {
+
+// The comparison the diagnosis scores with: the defaults, but Vh kept where the wind estimate is
+// unreliable (a wrong wind estimate is one of the candidate effects).
+CompareOptions diagnosisCompareOptions();
+
+struct DiagnosisOptions {
+  CompareOptions compare = diagnosisCompareOptions();
+  bool refit_aero = false;
+  int refit_top = 3;                     // with refit_aero: candidates refitted with the table
+  int threads = 0;                       // 0: all cores
+  double parameter_penalty_pct = 2.0;    // subtracted from the held-out reduction per fitted parameter
+  double significance_z = 3.0;           // a presence parameter at least this many std errors from its null
+  double min_held_out_reduction_pct = 20.0;
+  double noise_factor = 2.0;             // cost below noise_factor x the noise floor: nothing to explain
+  double window_s = 10.0;                // held-out windows for a single flight
+  std::vector<std::string> only_effects; // empty: every registered effect
+  LmOptions lm;
+  std::function<void(const std::string&)> progress;
+};
+
+// A flight prepared once: its target, its scenario, and the time, stage, channel and alpha of each
+// entry of its residual vector.
+struct DiagnosisFlight {
+  FlightTarget target;
+  dynamics::Scenario scenario;
+  std::vector<std::string> notes;
+  std::vector<double> r_time_s;
+  std::vector<int> r_stage;
+  std::vector<int> r_channel;
+  std::vector<double> r_alpha_rad;
+  double cost_before = 0.0;
+  double noise_cost = 0.0;  // the cost a perfect model would have against this flight's noise
+  std::array<double, kChannelCount> noise_channel_rms{};  // SI, per channel
+};
+
+DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o);
+
+struct ParameterEstimate {
+  std::string name, unit;
+  double value, std_error, null_value;
+  bool at_bound;
+  double z;  // |value - null| / std_error (presence parameters only; else NaN)
+};
+
+struct WhereItActs {
+  double t_start_s = 0.0, t_end_s = 0.0;  // time since release
+  std::vector<int> stages;                // 1-based
+  double alpha_lo_deg = 0.0, alpha_hi_deg = 0.0;
+  std::vector<std::string> channels;      // most changed first
+};
+
+struct CandidateVerdict {
+  EffectCandidate candidate;
+  std::vector<ParameterEstimate> params;
+  double cost_before = 0.0, cost_after = 0.0;
+  double cost_reduction_pct = 0.0;
+  double held_out_reduction_pct = 0.0;
+  double score = 0.0;
+  bool significant = false;
+  bool failed = false;
+  std::string failure;
+  long simulations = 0;
+  std::vector<double> lm_cost_history;
+  bool aero_refitted = false;
+  WhereItActs acts;                                         // leader only
+  std::vector<std::pair<std::string, double>> confounded;   // leader only: table entry, |correlation|
+};
+
+struct DiagnosisResult {
+  std::string verdict;  // effect_found | no_missing_effect | unexplained
+  std::string explanation;
+  double cost_before = 0.0;
+  double noise_cost = 0.0;
+  std::vector<double> flight_cost_before;
+  std::vector<CandidateVerdict> ranking;  // best first
+  // The residual's signature (always filled): cost per channel, per stage, per alpha bin.
+  std::vector<std::pair<std::string, double>> channel_cost, stage_cost, alpha_bin_cost;
+  long simulations = 0;
+  double wall_s = 0.0;
+};
+
+DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& options);
+
+// The residual vector of one flight with extra effects (false when the simulation diverged).
+bool flightResiduals(const DiagnosisFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,
+                     std::vector<double>& r, const aero::AeroTable* table = nullptr);
+
+}  // namespace pds::analysis

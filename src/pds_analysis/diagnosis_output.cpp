@@ -1,0 +1,158 @@
+#include "pds_analysis/diagnosis_output.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace pds::analysis {
+
+namespace {
+nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json candidateJson(const CandidateVerdict& v) {
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& [name, value] : v.candidate.settings) params[name] = value;
+  nlohmann::json estimates = nlohmann::json::array();
+  for (const ParameterEstimate& p : v.params) {
+    params[p.name] = p.value;
+    estimates.push_back({{"name", p.name}, {"value", p.value}, {"std_error", finiteOrNull(p.std_error)},
+                         {"null_value", p.null_value}, {"z", finiteOrNull(p.z)}, {"at_bound", p.at_bound}, {"unit", p.unit}});
+  }
+  nlohmann::json j = {{"effect", v.candidate.effect},
+                      {"label", v.candidate.label},
+                      {"description", v.candidate.description},
+                      {"params", params},
+                      {"estimates", estimates},
+                      {"cost_before", v.cost_before},
+                      {"cost_after", v.cost_after},
+                      {"cost_reduction_pct", v.cost_reduction_pct},
+                      {"held_out_reduction_pct", v.held_out_reduction_pct},
+                      {"score", v.score},
+                      {"significant", v.significant},
+                      {"simulations", v.simulations},
+                      {"lm_cost_history", v.lm_cost_history}};
+  if (v.failed) j["failure"] = v.failure;
+  if (!v.acts.stages.empty())
+    j["acts"] = {{"t_since_release_s", {v.acts.t_start_s, v.acts.t_end_s}},
+                 {"stages", v.acts.stages},
+                 {"parafoil_alpha_deg", {v.acts.alpha_lo_deg, v.acts.alpha_hi_deg}},
+                 {"channels", v.acts.channels}};
+  if (!v.confounded.empty()) {
+    nlohmann::json c = nlohmann::json::array();
+    for (const auto& [entry, corr] : v.confounded) c.push_back({{"coefficient", entry}, {"abs_correlation", corr}});
+    j["confounded_with"] = c;
+  }
+  return j;
+}
+
+nlohmann::json pairs(const std::vector<std::pair<std::string, double>>& v) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [k, x] : v) j[k] = x;
+  return j;
+}
+}  // namespace
+
+nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& o) {
+  nlohmann::json j;
+  j["format"] = "pds-diagnosis/1";
+  j["verdict"] = r.verdict;
+  j["explanation"] = r.explanation;
+  j["cost_before"] = r.cost_before;
+  j["noise_floor_cost"] = r.noise_cost;
+  j["noise_factor"] = o.noise_factor;
+  nlohmann::json fl = nlohmann::json::array();
+  for (std::size_t k = 0; k < flights.size(); ++k) {
+    nlohmann::json noise = nlohmann::json::object();
+    for (const ChannelInfo& info : channelInfos())
+      if (o.compare.weight[index(info.id)] > 0.0) noise[info.name] = flights[k].noise_channel_rms[index(info.id)] * info.display_per_si;
+    fl.push_back({{"name", flights[k].target.name}, {"cost_before", flights[k].cost_before},
+                  {"noise_floor_cost", flights[k].noise_cost}, {"noise_rms_display_units", noise},
+                  {"scenario_notes", flights[k].notes}});
+  }
+  j["flights"] = fl;
+  nlohmann::json ranking = nlohmann::json::array();
+  for (const CandidateVerdict& v : r.ranking) ranking.push_back(candidateJson(v));
+  j["ranking"] = ranking;
+  j["signature"] = {{"channels", pairs(r.channel_cost)}, {"stages", pairs(r.stage_cost)}, {"alpha_bins", pairs(r.alpha_bin_cost)}};
+  j["options"] = {{"refit_aero", o.refit_aero},
+                  {"parameter_penalty_pct", o.parameter_penalty_pct},
+                  {"significance_z", o.significance_z},
+                  {"min_held_out_reduction_pct", o.min_held_out_reduction_pct},
+                  {"held_out", flights.size() >= 2 ? "leave one flight out" : "alternate time windows"}};
+  j["simulations"] = r.simulations;
+  j["wall_s"] = r.wall_s;
+  return j;
+}
+
+std::string leaderOverlayYaml(const DiagnosisResult& r, const std::string& provenance) {
+  if (r.verdict != "effect_found" || r.ranking.empty()) return "";
+  const CandidateVerdict& v = r.ranking.front();
+  std::ostringstream o;
+  o << std::setprecision(10);
+  o << "# Scenario overlay written by pds_diagnose: adds the leading effect with its fitted parameters.\n";
+  o << "# " << provenance << "\n";
+  o << "# " << v.candidate.label << ": cost " << v.cost_before << " -> " << v.cost_after << " (" << v.cost_reduction_pct
+    << "% fitted, " << v.held_out_reduction_pct << "% held out)\n";
+  o << "# Use it: pds_compare --model SCENARIO --overlay THIS ..., or roslaunch pds deployment.launch overlay:=THIS\n";
+  o << "format: pds-scenario/1\neffects:\n  - id: " << v.candidate.effect << "\n    params: {";
+  bool first = true;
+  for (const auto& [name, value] : v.candidate.settings) {
+    o << (first ? "" : ", ") << name << ": " << value;
+    first = false;
+  }
+  for (const ParameterEstimate& p : v.params) {
+    o << (first ? "" : ", ") << p.name << ": " << p.value;
+    first = false;
+  }
+  o << "}\n";
+  return o.str();
+}
+
+std::string diagnosisHtml(const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights, const std::string& compare_link) {
+  std::ostringstream h;
+  h << std::setprecision(4);
+  h << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>pds diagnosis</title><style>"
+       "body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}"
+       "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}th{background:#eee}"
+       "td.l{text-align:left}.sig{background:#dfd}.verdict{font-size:1.3em;padding:.5em;background:#eef}"
+       "</style></head><body><h1>Which physical effect is missing?</h1>";
+  h << "<p class=\"verdict\">Verdict: <b>" << r.verdict << "</b>. " << r.explanation << "</p>";
+  h << "<p>Flights:";
+  for (const DiagnosisFlight& f : flights) h << " " << f.target.name << " (cost " << f.cost_before << ", noise floor " << f.noise_cost << ")";
+  h << ". Candidates fitted to all flights together; held-out: "
+    << (flights.size() >= 2 ? "fitted without a flight, scored on it" : "fitted on alternate 10 s windows, scored on the others")
+    << ". Simulations: " << r.simulations << ", wall time " << r.wall_s << " s.</p>";
+  if (!compare_link.empty())
+    h << "<p><a href=\"" << compare_link << "\">Model against flight, before and after adding the leader</a> (channels, stages, coefficients).</p>";
+  h << "<h2>Ranking</h2><table><tr><th>#</th><th>candidate</th><th>fitted parameters</th><th>cost before</th>"
+       "<th>cost after</th><th>reduction %</th><th>held-out reduction %</th><th>score</th><th>significant</th></tr>";
+  for (std::size_t i = 0; i < r.ranking.size(); ++i) {
+    const CandidateVerdict& v = r.ranking[i];
+    h << "<tr" << (v.significant ? " class=\"sig\"" : "") << "><td>" << i + 1 << "</td><td class=\"l\">" << v.candidate.label
+      << "</td><td class=\"l\">";
+    for (const ParameterEstimate& p : v.params) h << p.name << " = " << p.value << " &plusmn; " << p.std_error << " " << p.unit << "<br>";
+    h << "</td><td>" << v.cost_before << "</td><td>" << v.cost_after << "</td><td>" << v.cost_reduction_pct << "</td><td>"
+      << v.held_out_reduction_pct << "</td><td>" << v.score << "</td><td>" << (v.significant ? "yes" : "no") << "</td></tr>";
+  }
+  h << "</table>";
+  if (r.verdict == "effect_found") {
+    const CandidateVerdict& v = r.ranking.front();
+    h << "<h2>Leader: " << v.candidate.label << "</h2><p>" << v.candidate.description << "</p><ul>";
+    h << "<li>acts from t = " << v.acts.t_start_s << " to " << v.acts.t_end_s << " s after release, in stage(s)";
+    for (int s : v.acts.stages) h << " " << s;
+    h << ", at parafoil alpha " << v.acts.alpha_lo_deg << " to " << v.acts.alpha_hi_deg << " deg</li>";
+    h << "<li>channels it changes most:";
+    for (std::size_t i = 0; i < v.acts.channels.size() && i < 4; ++i) h << " " << v.acts.channels[i];
+    h << "</li><li>confounded with table coefficients:";
+    for (const auto& [entry, corr] : v.confounded) h << " " << entry << " (|corr| " << corr << ")";
+    h << "</li></ul><p>The overlay <code>overlay.yaml</code> adds it with these parameters.</p>";
+  }
+  h << "<h2>Residual signature of the base model</h2><table><tr><th>where</th><th>cost</th></tr>";
+  for (const auto* group : {&r.channel_cost, &r.stage_cost, &r.alpha_bin_cost})
+    for (std::size_t i = 0; i < group->size() && i < 6; ++i)
+      h << "<tr><td class=\"l\">" << (*group)[i].first << "</td><td>" << (*group)[i].second << "</td></tr>";
+  h << "</table></body></html>\n";
+  return h.str();
+}
+
+}  // namespace pds::analysis

@@ -1,0 +1,124 @@
+#include "pds_replay/replay_ros.hpp"
+
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <optional>
+
+#include "pds/DropRecordMeta.h"
+#include "pds/RunStatus.h"
+#include "pds_common/input_error.hpp"
+#include "pds_replay/record_bag_ros.hpp"
+#include "pds_ros/clock_hold_ros.hpp"
+#include "pds_ros/conversions_ros.hpp"
+#include "pds_ros/params_ros.hpp"
+#include "pds_ros/wait_ros.hpp"
+
+namespace pds::rosio {
+
+namespace {
+constexpr double kDefaultLinger_s = 0.5;  // as pds_dynamics: lets queues to a bag recorder drain
+
+replay::DropRecord loadDrop(const ros::NodeHandle& pnh, std::string& source) {
+  const std::string record = stringParam(pnh, "record", "");
+  const std::string bag = stringParam(pnh, "bag", "");
+  if (record.empty() == bag.empty())
+    throw ParameterError(pnh.resolveName("record"),
+                         "set exactly one of " + pnh.resolveName("record") + " (a drop record) and " +
+                             pnh.resolveName("bag") + " (a bag)");
+  const std::string param = pnh.resolveName(record.empty() ? "bag" : "record");
+  source = record.empty() ? bag : record;
+  try {
+    return record.empty() ? recordFromBag(bag, stringParam(pnh, "bag_namespace", "")) : replay::readDropRecord(record);
+  } catch (const InputError& e) {
+    throw ParameterError(param, "'" + source + "' is unusable: " + e.what());
+  }
+}
+}  // namespace
+
+ReplayNode::ReplayNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
+  replay::DropRecord record = loadDrop(pnh_, source_);
+  drive_clock_ = boolParam(pnh_, "drive_clock", false);
+  realtime_factor_ = nonNegativeParam(pnh_, "realtime_factor", 0.0);
+  linger_s_ = nonNegativeParam(pnh_, "linger_s", kDefaultLinger_s);
+  samples_ = std::make_unique<ReplaySamples>(std::move(record), stringParam(pnh_, "world_frame", "world"),
+                                             stringParam(pnh_, "frame_prefix", "flight/"));
+  state_pub_ = nh_.advertise<pds::PdsState>("state", 0);
+  derived_pub_ = nh_.advertise<pds::FlightDerived>("derived", 0);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("vehicle/odom", 0);
+  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", 0);
+  meta_pub_ = nh_.advertise<pds::DropRecordMeta>("record_meta", 1, true);
+  status_pub_ = nh_.advertise<pds::RunStatus>("run_status", 1, true);
+  std::vector<ros::Publisher> gate{state_pub_, derived_pub_, odom_pub_, tf_pub_, meta_pub_, status_pub_};
+  if (drive_clock_) {
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 0);
+    gate.push_back(clock_pub_);
+  }
+  meta_pub_.publish(toMsg(samples_->record().meta));
+  ROS_INFO_STREAM("replaying '" << samples_->record().meta.name << "' (" << samples_->size() << " samples, t = "
+                                << samples_->time(0) << " .. " << samples_->time(samples_->size() - 1) << " s) from "
+                                << source_ << (drive_clock_ ? ", driving /clock" : ", following /clock"));
+  // No run_status before the gate: its first message tells a waiting simulation the replay is ready.
+  std::optional<ClockHold> hold;
+  if (drive_clock_) hold.emplace(clock_pub_, samples_->time(0));  // a recorder waits for a valid time
+  waitForSubscribers(nh_, pnh_, gate);
+}
+
+void ReplayNode::publishStatus(const std::string& state, const std::string& ended_by) {
+  pds::RunStatus s;
+  const double t = next_ == 0 ? samples_->time(0) : samples_->time(next_ - 1);
+  s.header.stamp = stampOf(t);
+  s.state = state;
+  s.scenario = samples_->record().meta.name;
+  s.samples_published = static_cast<std::uint32_t>(next_);
+  s.t_s = t;
+  s.ended_by = ended_by;
+  status_pub_.publish(s);
+}
+
+void ReplayNode::publishSample(std::size_t i) {
+  if (drive_clock_) {
+    rosgraph_msgs::Clock c;
+    c.clock = stampOf(samples_->time(i));
+    clock_pub_.publish(c);
+  }
+  state_pub_.publish(samples_->state(i));
+  derived_pub_.publish(samples_->derived(i));
+  odom_pub_.publish(samples_->odometry(i));
+  if (const auto frame = samples_->vehicleFrame(i)) {
+    tf2_msgs::TFMessage tf;
+    tf.transforms.push_back(*frame);
+    tf_pub_.publish(tf);
+  }
+}
+
+void ReplayNode::publishUpTo(double t_s) {
+  for (; next_ < samples_->size() && samples_->time(next_) <= t_s; ++next_) publishSample(next_);
+}
+
+void ReplayNode::onClock(const rosgraph_msgs::Clock::ConstPtr& c) { publishUpTo(c->clock.toSec()); }
+
+int ReplayNode::run() {
+  publishStatus("running", "");
+  if (drive_clock_) {
+    const ros::WallTime wall0 = ros::WallTime::now();
+    const double t0 = samples_->time(0);
+    for (; next_ < samples_->size() && ros::ok(); ++next_) {
+      if (realtime_factor_ > 0.0)
+        ros::WallTime::sleepUntil(wall0 + ros::WallDuration((samples_->time(next_) - t0) / realtime_factor_));
+      publishSample(next_);
+    }
+  } else {
+    // Beside the simulation: each /clock tick releases the samples it has reached.
+    clock_sub_ = nh_.subscribe("/clock", 0, &ReplayNode::onClock, this, ros::TransportHints().tcpNoDelay());
+    while (next_ < samples_->size() && ros::ok()) ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.1));
+  }
+  // Beside a simulation that ends first, the launch stops the replay: that is no failure.
+  const bool complete = next_ == samples_->size();
+  publishStatus(complete ? "ended" : "stopped", complete ? "end of record" : "shutdown before the end of the record");
+  ros::WallDuration(linger_s_).sleep();
+  return 0;
+}
+
+}  // namespace pds::rosio

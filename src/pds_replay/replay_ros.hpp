@@ -1,0 +1,47 @@
+// The pds_replay node: plays a drop record (spec drop-record.md) or a bag in sim time, on the
+// simulation's message types, under its own namespace (launch it in /flight), plus what the study
+// derives from the vehicle's data (pds::replay::reduceFlight).
+//   publishes  state (pds/PdsState; NaN where the record cannot know), derived (pds/FlightDerived),
+//              vehicle/odom (nav_msgs/Odometry), /tf (world -> flight/vehicle), record_meta
+//              (latched), run_status (latched), and /clock when it drives the clock
+//   parameters ~record (a record's .csv, .yaml or stem) or ~bag (+ ~bag_namespace, default: the
+//              first of /flight and /pds the bag holds), ~drive_clock (false: follow /clock, so
+//              it runs beside the simulation on one time axis; true: publish /clock itself),
+//              ~realtime_factor (0: as fast as possible; with drive_clock), ~world_frame,
+//              ~frame_prefix ("flight/"), ~linger_s, ~wait_for_subscribers, ~wait_timeout_s
+#pragma once
+
+#include <ros/node_handle.h>
+#include <rosgraph_msgs/Clock.h>
+
+#include <memory>
+
+#include "pds_replay/replay_samples_ros.hpp"
+
+namespace pds::rosio {
+
+class ReplayNode {
+ public:
+  // Reads the record and waits for the start gate. Throws ParameterError naming the parameter when
+  // the record or bag is unusable.
+  ReplayNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  int run();
+
+ private:
+  void publishUpTo(double t_s);
+  void publishSample(std::size_t i);
+  void publishStatus(const std::string& state, const std::string& ended_by);
+  void onClock(const rosgraph_msgs::Clock::ConstPtr& c);
+
+  ros::NodeHandle nh_, pnh_;
+  std::unique_ptr<ReplaySamples> samples_;
+  std::string source_;
+  bool drive_clock_ = false;
+  double realtime_factor_ = 0.0;
+  double linger_s_ = 0.0;
+  std::size_t next_ = 0;
+  ros::Publisher state_pub_, derived_pub_, odom_pub_, tf_pub_, meta_pub_, status_pub_, clock_pub_;
+  ros::Subscriber clock_sub_;
+};
+
+}  // namespace pds::rosio

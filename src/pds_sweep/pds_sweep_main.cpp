@@ -1,0 +1,45 @@
+// pds_sweep: sensitivity studies of a deployment scenario (grids or Monte Carlo), on every local
+// core and, under mpirun, across machines.
+#include <CLI/CLI.hpp>
+#include <csignal>
+
+#include "pds_sweep/cluster.hpp"
+#include "pds_sweep/sweep_driver.hpp"
+
+namespace {
+extern "C" void onSignal(int sig) {
+  pds::sweep::requestStop();
+  std::signal(sig, SIG_DFL);  // a second Ctrl-C ends at once
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  pds::sweep::Cluster cluster(argc, argv);
+  pds::sweep::SweepOptions o;
+  for (int i = 0; i < argc; ++i) o.command_line += (i ? " " : "") + std::string(argv[i]);
+  CLI::App app{"Run a sensitivity study (format pds-study/1) on a deployment scenario: every run's settled trim,\n"
+               "peak line load, peak q*S' and peak vehicle acceleration into OUT/results.csv, OUT/summary.json and\n"
+               "OUT/report.html. Finished runs are kept in OUT.partial: an interrupted sweep (Ctrl-C) resumes when\n"
+               "run again. Across machines: mpirun -np N pds_sweep ... (same results, same order)."};
+  app.add_option("--model", o.model, "scenario YAML (format pds-scenario/1), e.g. config/v132.yaml")->required();
+  app.add_option("--study", o.study, "study YAML (format pds-study/1), e.g. config/studies/pitch_grid.yaml")->required();
+  app.add_option("--out", o.out, "output directory (replaced when the sweep is complete)")->required();
+  app.add_option("--threads", o.threads, "threads per rank (default: the cores of the machine shared by its ranks)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--fresh", o.fresh, "discard OUT.partial and start again instead of resuming");
+  app.add_flag("--no-report", [&](std::int64_t) { o.report = false; }, "write the table and summary only, no plots");
+  app.add_flag("--quiet", o.quiet, "no progress lines");
+  app.add_option("--python", o.python, "python with matplotlib for the report");
+  app.add_option("--plot-script", o.plot_script, "report script (default: the source tree's scripts/plot_sweep.py)");
+  app.add_option("--stop-after", o.stop_after, "")->group("")->check(CLI::NonNegativeNumber);  // for tests
+  app.add_option("--round", o.round_size, "")->group("")->check(CLI::NonNegativeNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = cluster.rank() == 0 ? app.exit(e) : (e.get_exit_code() ? 2 : 0);
+    return rc ? 2 : 0;
+  }
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  return pds::sweep::runSweep(cluster, o);
+}

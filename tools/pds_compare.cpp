@@ -1,0 +1,162 @@
+// pds_compare: a model against recorded drops. Simulates each flight from its own metadata and
+// initial state (or takes a model drop record), reduces both the same way, and writes an HTML
+// report, PNG plots, the aligned channels and comparison.json into --out, completely or not at all.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "pds_analysis/comparison_output.hpp"
+#include "pds_analysis/record_scenario.hpp"
+#include "pds_analysis/run_summary.hpp"
+#include "pds_common/input_error.hpp"
+
+namespace fs = std::filesystem;
+using namespace pds;
+
+namespace {
+
+void refuseBag(const std::string& path) {
+  if (fs::path(path).extension() == ".bag")
+    throw InputError(path, "", "pds_compare reads drop records, not ROS bags (it links no ROS): convert the bag "
+                               "first with `rosrun pds pds_bag_to_record " + path + " --out DIR`, then pass the record");
+}
+
+std::string commandLine(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+
+std::string fileSafe(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return o;
+}
+
+struct Args {
+  std::string model, out, weights_file, python = "/usr/bin/python3";
+  std::vector<std::string> flights, model_records, overlays, weights;
+};
+
+analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const std::string& cmd) {
+  for (const auto& f : a.flights) refuseBag(f);
+  for (const auto& f : a.model_records) refuseBag(f);
+  if (a.model.empty() && a.model_records.empty()) throw InputError("", "--model", "give --model SCENARIO or --model-record");
+  if (!a.model_records.empty() && a.model_records.size() != a.flights.size())
+    throw InputError("", "--model-record", "give one --model-record per --flight, in the same order");
+  if (!a.model_records.empty() && !a.overlays.empty())
+    throw InputError("", "--overlay", "an overlay changes a simulated model; it cannot apply to --model-record");
+
+  analysis::ComparisonRun run;
+  run.options = o;
+  run.model_source = a.model_records.empty() ? a.model : "model records (" + std::to_string(a.model_records.size()) + ")";
+  run.overlays = a.overlays;
+  run.command_line = cmd;
+  std::optional<dynamics::Scenario> base;
+  if (!a.model.empty()) base = dynamics::loadScenario(a.model);
+  const std::size_t n = a.flights.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string of = " " + std::to_string(i + 1) + "/" + std::to_string(n);
+    std::cerr << "reading and reducing flight" << of << " (" << a.flights[i] << ")...\n";
+    analysis::FlightComparison fc;
+    fc.target = analysis::prepareFlight(replay::readDropRecord(a.flights[i]), o);
+    fc.id = "f" + std::to_string(i + 1) + "_" + fileSafe(fc.target.name);
+    fc.geometry = aero::CanopyGeometry{fc.target.record.meta.line_length_m, fc.target.record.meta.chord_m,
+                                       fc.target.record.meta.rigging_angle_deg * M_PI / 180.0};
+    const dynamics::Scenario* table_source = nullptr;
+    dynamics::Scenario sc;
+    if (!a.model_records.empty()) {
+      std::cerr << "reducing model record" << of << " (" << a.model_records[i] << ")...\n";
+      fc.models.push_back(analysis::modelTrackFromRecord(replay::readDropRecord(a.model_records[i]), fc.target, o,
+                                                          "model record " + fs::path(a.model_records[i]).stem().string()));
+      fc.notes.push_back("model: the drop record " + a.model_records[i] + " (not simulated here)");
+      if (base) table_source = &*base;
+    } else {
+      sc = analysis::scenarioForRecord(*base, fc.target.record, fc.target.reduction, &fc.notes);
+      std::cerr << "simulating flight" << of << " (" << fc.target.name << ")...\n";
+      fc.models.push_back(analysis::simulateTrack(sc, {}, fc.target, o, "model " + base->name));
+      table_source = &sc;
+      if (!a.overlays.empty()) {
+        dynamics::Scenario with = sc;
+        std::string label = "model " + base->name;
+        for (const auto& ov : a.overlays) {
+          dynamics::applyScenarioOverlay(with, ov);
+          label += " + " + fs::path(ov).stem().string();
+        }
+        std::cerr << "simulating flight" << of << " with the overlay...\n";
+        fc.models.push_back(analysis::simulateTrack(with, {}, fc.target, o, label));
+      }
+    }
+    if (table_source) {
+      fc.table = table_source->aero;
+      fc.geometry = analysis::canopyGeometry(*table_source);
+    }
+    std::cerr << "comparing" << of << "...\n";
+    for (const auto& m : fc.models)
+      fc.reports.push_back(analysis::compareInDetail(fc.target, m, fc.table ? &*fc.table : nullptr, fc.geometry, o));
+    fc.summary = analysis::plainSummary(fc.reports.front(), fc.reports.size() > 1 ? &fc.reports[1] : nullptr);
+    run.flights.push_back(std::move(fc));
+  }
+  return run;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Compare the PDS model with recorded drops (the study's \"Analysis of Results\"): simulate each flight from\n"
+               "its own metadata and initial state, reduce model and flight the same way, align on time since release\n"
+               "and report per channel, per stage, per parafoil-alpha bin, the worst time windows and the coefficient\n"
+               "view. Writes OUT/report.html, OUT/plots/*.png, OUT/comparison.json and the aligned channels (CSV).\n"
+               "ROS bags: convert them first with pds_bag_to_record (a simulated bag gives a model record)."};
+  Args a;
+  analysis::CompareOptions o;
+  app.add_option("--model", a.model, "scenario YAML whose model is compared (e.g. config/v132.yaml); the record's metadata "
+                                     "and initial state override it");
+  app.add_option("--model-record", a.model_records, "a model drop record (e.g. from pds_sim or a converted simulated bag) "
+                                                    "instead of simulating, one per --flight");
+  app.add_option("--flight", a.flights, "flight drop record (NAME.csv/NAME.yaml or the stem); repeatable")->required();
+  app.add_option("--out", a.out, "output directory (replaced when complete)")->required();
+  app.add_option("--overlay", a.overlays, "scenario overlay applied to the model; the report shows before and after");
+  app.add_option("--weights", a.weights_file, "YAML with weights: {channel: w} and optionally scales: {channel: SI}");
+  app.add_option("--weight", a.weights, "one weight, channel=value (after --weights); repeatable");
+  app.add_option("--alpha-bin-deg", o.alpha_bin_deg, "width of the parafoil-alpha bins")->check(CLI::PositiveNumber);
+  app.add_option("--window-s", o.window_s, "length of the largest-residual windows")->check(CLI::PositiveNumber);
+  app.add_option("--top-windows", o.top_windows, "how many largest-residual windows")->check(CLI::NonNegativeNumber);
+  app.add_option("--early-stage-s", o.early_stage_s, "the coefficient view's early part of each stage")->check(CLI::PositiveNumber);
+  app.add_option("--min-area-m2", o.coefficient_min_area_m2, "C_L and C_D are compared only where S' is at least this")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--python", a.python, "python with matplotlib that draws the plots");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (!a.weights_file.empty()) analysis::loadWeights(o, a.weights_file);
+    for (const auto& w : a.weights) {
+      const auto eq = w.find('=');
+      if (eq == std::string::npos) throw InputError("", "--weight " + w, "expected channel=value");
+      double v = 0.0;
+      try {
+        v = std::stod(w.substr(eq + 1));
+      } catch (const std::exception&) {
+        throw InputError("", "--weight " + w, "expected a number after '='");
+      }
+      analysis::setWeight(o, w.substr(0, eq), v, "--weight " + w);
+    }
+    const analysis::ComparisonRun run = compare(a, o, commandLine(argc, argv));
+    std::cerr << "writing report...\n";
+    analysis::writeComparisonReport(run, a.out, fs::path(PDS_SCRIPTS_DIR) / "plot_comparison.py", a.python,
+                                    [](const std::string& s) { std::cerr << s << "\n"; });
+    for (const auto& f : run.flights) std::cout << f.summary << "\n\n";
+    std::cout << "wrote " << (fs::path(a.out) / "report.html").string() << ", comparison.json, plots/\n";
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "pds_compare: error: " << e.what() << "\n";
+    return 2;
+  } catch (const dynamics::SimulationError& e) {
+    std::cerr << "pds_compare: the simulation failed at t = " << e.t_s() << " s (stage " << e.stage() + 1
+              << "): " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "pds_compare: error: " << e.what() << "\n";
+    return 1;
+  }
+}

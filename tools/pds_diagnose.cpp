@@ -1,0 +1,64 @@
+// pds_diagnose: which physical effect is the model missing? Fits every candidate effect to the
+// flights, ranks them by the error they remove on held-out data, and writes the verdict, the
+// ranking and an overlay that adds the leader.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+#include "pds_analysis/diagnosis_output.hpp"
+#include "pds_analysis/diagnosis_report.hpp"
+#include "pds_common/atomic_file.hpp"
+#include "pds_common/input_error.hpp"
+
+namespace fs = std::filesystem;
+using namespace pds;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Find the physical effect the model is missing: fit each candidate effect (every registered effect,\n"
+               "per stage where it has a stage) to all flights together, judge it on held-out data, and write\n"
+               "OUT/diagnosis.json, OUT/report.html, OUT/overlay.yaml (the leader, fitted) and OUT/compare/."};
+  std::string model, out_dir, weights;
+  std::vector<std::string> flights, overlays, only;
+  analysis::DiagnosisOptions opt;
+  app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml)")->required()->check(CLI::ExistingFile);
+  app.add_option("--flight", flights, "drop record (NAME.csv, NAME.yaml or the stem); repeat for more flights")->required();
+  app.add_option("--out", out_dir, "output directory (replaced atomically when complete)")->required();
+  app.add_option("--overlay", overlays, "scenario overlay applied to the model first (e.g. an earlier round's overlay.yaml)");
+  app.add_option("--effects", only, "only these effect ids (default: every registered effect)");
+  app.add_flag("--refit-aero", opt.refit_aero, "refit the visited aero table jointly with the leading candidates");
+  app.add_option("--threads", opt.threads, "worker threads (0: all cores)");
+  app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
+  CLI11_PARSE(app, argc, argv);
+  opt.only_effects = only;
+  opt.progress = [](const std::string& s) { std::cerr << "pds_diagnose: " << s << std::endl; };
+  try {
+    if (!weights.empty()) analysis::loadWeights(opt.compare, weights);
+    dynamics::Scenario base = dynamics::loadScenario(model);
+    for (const auto& o : overlays) dynamics::applyScenarioOverlay(base, o);
+    std::vector<analysis::DiagnosisFlight> prepared;
+    for (std::size_t i = 0; i < flights.size(); ++i) {
+      std::cerr << "pds_diagnose: reading and reducing flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
+      prepared.push_back(analysis::prepareDiagnosisFlight(base, replay::readDropRecord(flights[i]), opt.compare));
+    }
+    const analysis::DiagnosisResult result = analysis::diagnose(prepared, opt);
+    analysis::writeDiagnosisReport(result, prepared, opt, base, model, overlays, flights, out_dir);
+    std::cout << "verdict: " << result.verdict << "\n" << result.explanation << "\n";
+    for (std::size_t i = 0; i < result.ranking.size() && i < 5; ++i) {
+      const auto& v = result.ranking[i];
+      std::cout << "  " << i + 1 << ". " << v.candidate.label << ": cost " << v.cost_before << " -> " << v.cost_after << " ("
+                << v.cost_reduction_pct << "%, held out " << v.held_out_reduction_pct << "%)"
+                << (v.significant ? " significant" : "") << "\n";
+    }
+    std::cout << result.simulations << " simulations in " << result.wall_s << " s\n";
+    std::cout << "wrote " << out_dir << "/diagnosis.json, report.html" << (result.verdict == "effect_found" ? ", overlay.yaml" : "")
+              << "\n";
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "pds_diagnose: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "pds_diagnose: error: " << e.what() << "\n";
+    return 1;
+  }
+}
