@@ -16,7 +16,8 @@ set(pds_node_mains
   pds_aero:src/pds_aero/pds_aero_node.cpp
   pds_replay:src/pds_replay/pds_replay_node.cpp
   pds_record_to_bag:src/pds_replay/pds_record_to_bag_node.cpp
-  pds_bag_to_record:src/pds_replay/pds_bag_to_record_node.cpp)
+  pds_bag_to_record:src/pds_replay/pds_bag_to_record_node.cpp
+  pds_bag_recorder:src/pds_replay/pds_bag_recorder_node.cpp)
 foreach(entry ${pds_node_mains})
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 exe)

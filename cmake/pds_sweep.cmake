@@ -19,6 +19,7 @@ target_link_libraries(pds_sweep PUBLIC pds_dynamics pds_aero pds_staging pds_com
   Threads::Threads)
 set_target_properties(pds_sweep PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+set(pds_sweep_hdf5 0)
 # The tool: its target is pds_sweep_tool (pds_sweep is the library); the binary is pds_sweep.
 # FindMPI and FindHDF5 probe with the C compiler; the project itself is C++ only.
 enable_language(C)
@@ -32,10 +33,13 @@ if(MPI_C_FOUND)
   message(STATUS "pds_sweep: MPI on (${MPI_C_LIBRARIES}, MPI ${MPI_C_VERSION})")
   target_sources(pds_sweep_tool PRIVATE ${pds_sweep_dir}/mpi_gather.cpp)
   target_link_libraries(pds_sweep_tool PRIVATE MPI::MPI_C)
+  # The C API from C++: keep mpi.h from pulling in the deprecated C++ bindings (libmpi_cxx).
+  target_compile_definitions(pds_sweep_tool PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
   # Debian's HDF5 here is the MPI build (hdf5.h includes mpi.h), so HDF5 output needs MPI too.
   find_package(HDF5 COMPONENTS C QUIET)
   if(HDF5_FOUND)
     message(STATUS "pds_sweep: HDF5 output on (HDF5 ${HDF5_VERSION})")
+    set(pds_sweep_hdf5 1)
     target_sources(pds_sweep_tool PRIVATE ${pds_sweep_dir}/hdf5_table.cpp)
     target_include_directories(pds_sweep_tool SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
     target_link_libraries(pds_sweep_tool PRIVATE ${HDF5_C_LIBRARIES})
@@ -59,7 +63,7 @@ if(CATKIN_ENABLE_TESTING)
       target_link_libraries(${name} pds_sweep)
       add_dependencies(${name} pds_sweep_tool)
       target_compile_definitions(${name} PRIVATE PDS_SWEEP_EXE="$<TARGET_FILE:pds_sweep_tool>"
-        PDS_MPIEXEC="${pds_sweep_mpiexec}")
+        PDS_MPIEXEC="${pds_sweep_mpiexec}" PDS_SWEEP_HDF5=${pds_sweep_hdf5})
     endif()
   endforeach()
 endif()

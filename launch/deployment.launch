@@ -2,8 +2,9 @@
   <!-- A simulated X-38 V-132 deployment: pds_aero, pds_staging and pds_dynamics in /pds, a recorded
        drop replayed beside it in /flight (flight:=), a bag of every pds topic and tf (record:=true)
        and rviz (rviz:=true). Sim time (/clock, use_sim_time) runs as fast as the computation
-       allows. The launch ends by itself when the drop ends.
-       Example: roslaunch pds deployment.launch flight:=$(rospack find pds)/../shared/data/p3d5_like record:=true -->
+       allows. The launch ends by itself when the drop ends (and, with record:=true, once the bag
+       holds every message of it).
+       Example: roslaunch pds deployment.launch flight:=/path/to/shared/data/p3d5_like record:=true -->
   <arg name="scenario" default="$(find pds)/config/p3d5_like.yaml" doc="scenario YAML"/>
   <arg name="flight" default="" doc="drop record (NAME.csv, NAME.yaml or stem) or .bag to replay alongside"/>
   <arg name="record" default="false" doc="write a bag of every /pds and /flight topic, /tf and /tf_static"/>
@@ -23,6 +24,11 @@
       <node pkg="pds" type="pds_replay" name="replay" output="screen">
         <param if="$(eval flight.endswith('.bag'))" name="bag" value="$(arg flight)"/>
         <param unless="$(eval flight.endswith('.bag'))" name="record" value="$(arg flight)"/>
+        <!-- Follows /clock; ends with the simulation and stays up until the launch ends. -->
+        <param name="end_with" value="/pds/run_status"/>
+        <param name="exit_at_end" value="false"/>
+        <rosparam if="$(arg record)" param="wait_for_subscribers">
+          [state, derived, vehicle/odom, /tf, record_meta, run_status]</rosparam>
       </node>
     </group>
     <!-- The simulation starts once the replay is ready, so both appear on one time axis. -->
@@ -30,14 +36,17 @@
   </group>
 
   <group if="$(arg record)">
-    <!-- Every publisher waits for the recorder, so the bag holds every sample. -->
+    <!-- Every publisher waits for the recorder, and the dynamics ends only once the recorder holds
+         every message the run published (counted in the final run_status messages). -->
     <rosparam param="/pds/dynamics/wait_for_subscribers">
       [state, parafoil/odom, vehicle/odom, markers, /tf, /tf_static, record_meta, run_status]</rosparam>
+    <rosparam param="/pds/dynamics/end_after_topics">[/recorder/status]</rosparam>
     <rosparam param="/pds/staging/wait_for_subscribers">[staging/status:2, staging/events]</rosparam>
-    <rosparam if="$(eval flight != '')" param="/flight/replay/wait_for_subscribers">
-      [state, derived, vehicle/odom, /tf, record_meta, run_status]</rosparam>
-    <node pkg="rosbag" type="record" name="recorder" output="screen"
-          args="--buffsize=0 --tcpnodelay -O $(arg bag) -e '/pds/.*|/flight/.*|/tf|/tf_static' -x /pds/staging/request"/>
+    <node pkg="pds" type="pds_bag_recorder" name="recorder" output="screen">
+      <param name="bag" value="$(arg bag)"/>
+      <rosparam unless="$(eval flight != '')" param="complete_when">[/pds/run_status]</rosparam>
+      <rosparam if="$(eval flight != '')" param="complete_when">[/pds/run_status, /flight/run_status]</rosparam>
+    </node>
   </group>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find pds)/config/rviz/pds.rviz"/>

@@ -14,8 +14,12 @@
       <param name="drive_clock" value="true"/>
       <param name="realtime_factor" value="$(arg realtime_factor)"/>
       <rosparam if="$(arg record)" param="wait_for_subscribers">[state, derived, vehicle/odom, /tf, record_meta, run_status]</rosparam>
+      <rosparam if="$(arg record)" param="end_after_topics">[/recorder/status]</rosparam>
     </node>
   </group>
-  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder" output="screen"
-        args="--buffsize=0 --tcpnodelay -O $(arg bag) -e '/flight/.*|/tf'"/>
+  <node if="$(arg record)" pkg="pds" type="pds_bag_recorder" name="recorder" output="screen">
+    <param name="bag" value="$(arg bag)"/>
+    <param name="regex" value="/flight/.*|/tf"/>
+    <rosparam param="complete_when">[/flight/run_status]</rosparam>
+  </node>
 </launch>

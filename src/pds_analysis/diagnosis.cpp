@@ -19,6 +19,7 @@ constexpr int kHeldOutIterations = 8;
 // Where an effect acts: samples whose weighted model change exceeds this fraction of the largest.
 constexpr double kActsFraction = 0.05;
 constexpr double kAeroStep = 0.01;  // finite-difference step of a table coefficient
+constexpr int kStartScanPoints = 8;  // intervals of the start scan across a parameter's bounds
 
 double sumSquares(const std::vector<double>& r, const std::vector<char>* mask = nullptr) {
   double s = 0.0;
@@ -87,9 +88,45 @@ std::vector<double> startOf(const EffectCandidate& c) {
   return x;
 }
 
+// Effects can flip a drop from one trim to the other, which makes the cost jump: a local fit from
+// one start can miss the basin where the effect explains the data. So the fit starts from the best
+// of the default values and a coarse scan of the first presence parameter (from its null value
+// across its bounds), the others held at their defaults.
+std::vector<double> bestStart(const FlightSet& set, const EffectCandidate& cand, const CompareOptions& o, long& sims) {
+  std::vector<std::vector<double>> starts{startOf(cand)};
+  for (std::size_t i = 0; i < cand.fitted.size(); ++i) {
+    const FittedParameter& fp = cand.fitted[i];
+    if (!fp.tests_presence) continue;
+    for (int k = 0; k <= kStartScanPoints; ++k) {
+      std::vector<double> x = startOf(cand);
+      x[i] = fp.lower + (fp.upper - fp.lower) * k / kStartScanPoints;
+      starts.push_back(x);
+    }
+    std::vector<double> x = startOf(cand);
+    x[i] = std::clamp(fp.null_value, fp.lower, fp.upper);
+    starts.push_back(x);
+    break;
+  }
+  std::vector<double> best = starts.front();
+  double best_cost = INFINITY;
+  std::vector<double> r;
+  for (const auto& x : starts) {
+    sims += static_cast<long>(set.use.size());
+    if (!setResiduals(set, cand, x, {}, o, r, nullptr)) continue;
+    const double c = sumSquares(r);
+    if (c < best_cost) {
+      best_cost = c;
+      best = x;
+    }
+  }
+  return best;
+}
+
 // The error the fitted effect removes on data it was not fitted to.
+// `estimates` receives the parameters fitted on each training subset.
 double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const EffectCandidate& cand,
-                           const std::vector<double>& x_joint, const DiagnosisOptions& opt, long& sims) {
+                           const std::vector<double>& x_joint, const DiagnosisOptions& opt, long& sims,
+                           std::vector<std::vector<double>>& estimates) {
   LmOptions lm = opt.lm;
   lm.max_iterations = kHeldOutIterations;
   lm.threads = 1;
@@ -102,6 +139,7 @@ double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const Ef
         if (j != k) train.use.push_back(j);
       const LmResult fit = levenbergMarquardt(candidateProblem(train, cand, x_joint, opt.compare), lm);
       sims += fit.evaluations * static_cast<long>(train.use.size());
+      estimates.push_back(fit.x);
       std::vector<double> r;
       FlightSet test{&flights, {k}, {}};
       ++sims;
@@ -121,6 +159,7 @@ double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const Ef
       FlightSet train{&flights, {0}, {train_mask}};
       const LmResult fit = levenbergMarquardt(candidateProblem(train, cand, x_joint, opt.compare), lm);
       sims += fit.evaluations;
+      estimates.push_back(fit.x);
       std::vector<double> r0, r1;
       FlightSet none{&flights, {0}, {}};
       if (!flightResiduals(f, {}, opt.compare, r0) || !setResiduals(none, cand, fit.x, {}, opt.compare, r1, nullptr)) {
@@ -148,15 +187,17 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
   lm.threads = 1;  // candidates run in parallel instead
   lm.on_iteration = nullptr;
   LmResult fit;
+  long start_sims = 0;
   try {
-    fit = levenbergMarquardt(candidateProblem(all, cand, startOf(cand), opt.compare), lm);
+    const std::vector<double> start = bestStart(all, cand, opt.compare, start_sims);
+    fit = levenbergMarquardt(candidateProblem(all, cand, start, opt.compare), lm);
   } catch (const std::exception& e) {
     v.failed = true;
     v.failure = e.what();
     v.cost_after = cost_before;
     return v;
   }
-  v.simulations = fit.evaluations * static_cast<long>(flights.size());
+  v.simulations = fit.evaluations * static_cast<long>(flights.size()) + start_sims;
   v.cost_after = fit.cost;
   v.lm_cost_history = fit.cost_history;
   v.cost_reduction_pct = cost_before > 0.0 ? 100.0 * (cost_before - fit.cost) / cost_before : 0.0;
@@ -170,7 +211,23 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
     }
     v.params.push_back(pe);
   }
-  v.held_out_reduction_pct = heldOutReductionPct(flights, cand, fit.x, opt, v.simulations);
+  std::vector<std::vector<double>> subset_estimates;
+  v.held_out_reduction_pct = heldOutReductionPct(flights, cand, fit.x, opt, v.simulations, subset_estimates);
+  // The residual-based standard error misses what differs from flight to flight (initial state,
+  // wind, sensor errors): add the jackknife spread of the subset fits (Efron & Stein 1981).
+  const double g = static_cast<double>(subset_estimates.size());
+  for (std::size_t i = 0; i < v.params.size() && g >= 2.0; ++i) {
+    double mean = 0.0, ss = 0.0;
+    for (const auto& e : subset_estimates) mean += e[i] / g;
+    for (const auto& e : subset_estimates) ss += (e[i] - mean) * (e[i] - mean);
+    const double jack_var = (g - 1.0) / g * ss;
+    ParameterEstimate& pe = v.params[i];
+    pe.std_error = std::sqrt(pe.std_error * pe.std_error + jack_var);
+    if (std::isfinite(pe.z)) pe.z = std::abs(pe.value - pe.null_value) / std::max(pe.std_error, 1e-300);
+  }
+  best_z = 0.0;
+  for (const ParameterEstimate& pe : v.params)
+    if (std::isfinite(pe.z)) best_z = std::max(best_z, pe.z);
   v.score = v.held_out_reduction_pct - opt.parameter_penalty_pct * static_cast<double>(cand.fitted.size());
   v.significant = best_z >= opt.significance_z && v.held_out_reduction_pct >= opt.min_held_out_reduction_pct;
   return v;

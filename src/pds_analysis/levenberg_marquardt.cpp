@@ -152,18 +152,24 @@ LmResult levenbergMarquardt(const LmProblem& p, const LmOptions& o) {
   res.cost = cost;
   res.evaluations = evaluations.load();
   res.jacobian = J;
-  // Residuals of smoothed 50 Hz records are correlated in time: with lag-1 autocorrelation rho the
-  // effective number of samples is m (1 - rho) / (1 + rho) (AR(1) variance inflation, e.g.
-  // Bayley & Hammersley 1946), so the variance estimate is scaled by (1 + rho) / (1 - rho).
-  double num = 0.0, den = 0.0;
-  for (std::size_t i = 0; i < m; ++i) {
-    den += r[i] * r[i];
-    if (i > 0) num += r[i] * r[i - 1];
+  // Residuals of smoothed 50 Hz records are correlated in time, so they hold fewer independent
+  // samples than entries: the variance estimate is scaled by the integrated autocorrelation time
+  // tau = 1 + 2 sum_k rho_k (summed until rho_k first drops below zero; Sokal, "Monte Carlo
+  // methods in statistical mechanics", 1997), i.e. m / tau effective samples.
+  double den = 0.0;
+  for (std::size_t i = 0; i < m; ++i) den += r[i] * r[i];
+  double tau = 1.0;
+  constexpr std::size_t kMaxLag = 200;
+  for (std::size_t k = 1; k < std::min(kMaxLag, m) && den > 0.0; ++k) {
+    double num = 0.0;
+    for (std::size_t i = k; i < m; ++i) num += r[i] * r[i - k];
+    const double rho_k = num / den;
+    if (rho_k <= 0.0) break;
+    tau += 2.0 * rho_k;
   }
-  const double rho = den > 0.0 ? std::clamp(num / den, 0.0, 0.999) : 0.0;
   const double dof = static_cast<double>(m > n ? m - n : 1);
-  const double s2 = cost / dof * (1.0 + rho) / (1.0 - rho);
-  res.residual_autocorrelation = rho;
+  const double s2 = cost / dof * tau;
+  res.autocorrelation_time = tau;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::VectorXd inv_s = svd.singularValues();
   const double tol = 1e-12 * std::max(1.0, inv_s.maxCoeff());

@@ -45,10 +45,10 @@ struct LmResult {
   bool converged = false;
   std::string stop_reason;
   Eigen::MatrixXd jacobian;    // at the solution
-  // s^2 (J^T J)^-1, s^2 = cost / (m - n) inflated for the residuals' lag-1 autocorrelation;
+  // s^2 (J^T J)^-1, s^2 = cost / (m - n) times the residuals' integrated autocorrelation time;
   // pseudo-inverse if singular.
   Eigen::MatrixXd covariance;
-  double residual_autocorrelation = 0.0;
+  double autocorrelation_time = 1.0;  // in residual entries
   std::vector<double> std_error;
   std::vector<bool> at_bound;
 };

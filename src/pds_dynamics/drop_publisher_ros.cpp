@@ -44,8 +44,8 @@ geometry_msgs::Point point(double x, double y, double z) {
 }  // namespace
 
 DropPublisher::DropPublisher(ros::NodeHandle& nh, const dynamics::Scenario& scenario, const std::string& world_frame,
-                             double marker_rate_hz)
-    : scenario_(scenario), frames_(frameNames(world_frame, "")), marker_period_s_(1.0 / marker_rate_hz) {
+                             double marker_rate_hz, TopicCounts& counts)
+    : scenario_(scenario), counts_(counts), frames_(frameNames(world_frame, "")), marker_period_s_(1.0 / marker_rate_hz) {
   // Queue 0 (unbounded): a fast run must not drop samples on the way to a bag.
   clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 0);
   state_pub_ = nh.advertise<pds::PdsState>("state", 0);
@@ -63,21 +63,21 @@ std::vector<ros::Publisher> DropPublisher::publishers() const {
 void DropPublisher::publishStaticFrames(double t_s) {
   tf2_msgs::TFMessage m;
   m.transforms = staticFrames(scenario_, frames_, t_s);
-  tf_static_pub_.publish(m);
+  counts_.publish(tf_static_pub_, m);
 }
 
 void DropPublisher::publish(const dynamics::ModelSnapshot& s) {
   rosgraph_msgs::Clock clock;
   clock.clock = stampOf(s.t_s);
-  clock_pub_.publish(clock);
-  state_pub_.publish(toMsg(s));
-  parafoil_odom_pub_.publish(toOdometry(s.t_s, frames_.world, frames_.parafoil, s.canopy_pos_ned, s.canopy_vel_ned,
+  counts_.publish(clock_pub_, clock);
+  counts_.publish(state_pub_, toMsg(s));
+  counts_.publish(parafoil_odom_pub_, toOdometry(s.t_s, frames_.world, frames_.parafoil, s.canopy_pos_ned, s.canopy_vel_ned,
                                         s.R_np, s.omega_p_radps));
-  vehicle_odom_pub_.publish(toOdometry(s.t_s, frames_.world, frames_.vehicle, s.vehicle_pos_ned, s.vehicle_vel_ned,
+  counts_.publish(vehicle_odom_pub_, toOdometry(s.t_s, frames_.world, frames_.vehicle, s.vehicle_pos_ned, s.vehicle_vel_ned,
                                        s.R_nv, s.vehicle_rates_body_radps));
   tf2_msgs::TFMessage tf;
   tf.transforms = movingFrames(s, scenario_, frames_);
-  tf_pub_.publish(tf);
+  counts_.publish(tf_pub_, tf);
   if (s.t_s >= next_marker_t_s_) {
     publishMarkers(s);
     next_marker_t_s_ = s.t_s + marker_period_s_;
@@ -116,7 +116,7 @@ void DropPublisher::publishMarkers(const dynamics::ModelSnapshot& s) {
   vehicle.scale.y = kVehicleWidth_m;
   vehicle.scale.z = kVehicleHeight_m;
   a.markers.push_back(vehicle);
-  marker_pub_.publish(a);
+  counts_.publish(marker_pub_, a);
 }
 
 }  // namespace pds::rosio

@@ -16,13 +16,15 @@
 #include "pds_dynamics/pds_model.hpp"
 #include "pds_dynamics/scenario.hpp"
 #include "pds_ros/conversions_ros.hpp"
+#include "pds_ros/topic_counts_ros.hpp"
 
 namespace pds::rosio {
 
 class DropPublisher {
  public:
+  // Every message sent is counted in `counts`.
   DropPublisher(ros::NodeHandle& nh, const dynamics::Scenario& scenario, const std::string& world_frame,
-                double marker_rate_hz);
+                double marker_rate_hz, TopicCounts& counts);
 
   // The constant frames (latched on /tf_static), stamped at the first sample.
   void publishStaticFrames(double t_s);
@@ -36,6 +38,7 @@ class DropPublisher {
   void publishMarkers(const dynamics::ModelSnapshot& s);
 
   const dynamics::Scenario& scenario_;
+  TopicCounts& counts_;
   FrameNames frames_;
   double marker_period_s_;
   double next_marker_t_s_ = -1e300;

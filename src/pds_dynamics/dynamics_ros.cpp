@@ -6,7 +6,6 @@
 #include "pds/DropRecordMeta.h"
 #include "pds/RunStatus.h"
 #include "pds_analysis/simulated_record.hpp"
-#include "pds_dynamics/remote_stage_source_ros.hpp"
 #include "pds_ros/clock_hold_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
 #include "pds_ros/params_ros.hpp"
@@ -17,10 +16,6 @@ namespace pds::rosio {
 namespace {
 constexpr double kDefaultTimeout_s = 30.0;
 constexpr double kDefaultMarkerRate_hz = 10.0;
-// After the last sample the node stays up this long so the TCP queues to slow listeners (a bag
-// recorder) drain before its exit brings the launch down. Not a synchronisation: listeners wait
-// for run_status and count samples.
-constexpr double kDefaultLinger_s = 0.5;
 
 bool sameTable(const aero::AeroTable& a, const aero::AeroTable& b) {
   for (const auto c : {aero::Coefficient::kCL, aero::Coefficient::kCD, aero::Coefficient::kCM})
@@ -32,23 +27,27 @@ bool sameTable(const aero::AeroTable& a, const aero::AeroTable& b) {
 DynamicsNode::DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
   scenario_ = scenarioFromParams(nh_, pnh_);
   realtime_factor_ = nonNegativeParam(pnh_, "realtime_factor", 0.0);
-  linger_s_ = nonNegativeParam(pnh_, "linger_s", kDefaultLinger_s);
   const std::string world_frame = stringParam(pnh_, "world_frame", "world");
   const double marker_rate_hz = positiveParam(pnh_, "marker_rate_hz", kDefaultMarkerRate_hz);
   const double aero_timeout_s = positiveParam(pnh_, "aero_timeout_s", kDefaultTimeout_s);
   const double staging_timeout_s = positiveParam(pnh_, "staging_timeout_s", kDefaultTimeout_s);
+  stringListParam(pnh_, "end_after_topics");  // checked now, used at the end
+  boolParam(pnh_, "exit_at_end", true);
+  nonNegativeParam(pnh_, "linger_s", 0.0);
 
   takeAeroTable(aero_timeout_s);
   status_pub_ = nh_.advertise<pds::RunStatus>("run_status", 1, true);
   meta_pub_ = nh_.advertise<pds::DropRecordMeta>("record_meta", 1, true);
-  out_ = std::make_unique<DropPublisher>(nh_, scenario_, world_frame, marker_rate_hz);
+  out_ = std::make_unique<DropPublisher>(nh_, scenario_, world_frame, marker_rate_hz, counts_);
+  last_t_s_ = scenario_.release_time_s;
   publishStatus("waiting", "");
   meta_ = analysis::metaFromScenario(scenario_);
-  meta_pub_.publish(toMsg(meta_));
+  counts_.publish(meta_pub_, toMsg(meta_));
 
-  // Listeners under use_sim_time (a bag recorder, the staging node's) wait for a valid time.
+  // Listeners under use_sim_time (a bag recorder, the other nodes) wait for a valid time.
   const ClockHold hold(out_->clockPublisher(), scenario_.release_time_s);
   auto stages = std::make_unique<RemoteStageSource>(nh_, staging_timeout_s, scenario_.release_time_s);
+  stages_ = stages.get();
   sim_ = std::make_unique<dynamics::Simulator>(scenario_, dynamics::EffectList{}, std::move(stages));
 
   waitForTopics(nh_, pnh_);
@@ -83,7 +82,7 @@ void DynamicsNode::publishStatus(const std::string& state, const std::string& en
   s.samples_published = samples_;
   s.t_s = last_t_s_;
   s.ended_by = ended_by;
-  status_pub_.publish(s);
+  counts_.publishStatus(status_pub_, s);
 }
 
 void DynamicsNode::publishRealisedStages() {
@@ -93,11 +92,10 @@ void DynamicsNode::publishRealisedStages() {
     const auto k = static_cast<std::size_t>(events[events_seen_].stage_index);
     if (k < meta_.stages.size()) meta_.stages[k].start_s = events[events_seen_].fired_s;
   }
-  meta_pub_.publish(toMsg(meta_));
+  counts_.publish(meta_pub_, toMsg(meta_));
 }
 
 int DynamicsNode::run() {
-  last_t_s_ = scenario_.release_time_s;
   publishStatus("running", "");
   const ros::WallTime wall0 = ros::WallTime::now();
   auto emit = [&](const dynamics::ModelSnapshot& s) {
@@ -108,21 +106,24 @@ int DynamicsNode::run() {
     ++samples_;
     last_t_s_ = s.t_s;
   };
+  std::string failure;
   try {
     const dynamics::ModelSnapshot& first = sim_->start();
     out_->publishStaticFrames(first.t_s);
     emit(first);
     while (!sim_->done() && ros::ok()) emit(sim_->step());
   } catch (const std::exception& e) {
-    publishStatus("failed", e.what());
-    ros::WallDuration(linger_s_).sleep();
-    throw;
+    failure = e.what();
   }
-  const std::string ended_by = sim_->done() ? sim_->endedBy() : "shutdown";
-  publishStatus("ended", ended_by);
+  // The staging node's messages of this run, so a recorder knows when it holds them all.
+  counts_.add(stages_->statusTopic(), stages_->answers());
+  counts_.add(nh_.resolveName("staging/events"), static_cast<std::uint32_t>(sim_->stageEvents().size()));
+  const std::string ended_by = !failure.empty() ? failure : sim_->done() ? sim_->endedBy() : "shutdown";
+  publishStatus(failure.empty() && sim_->done() ? "ended" : "failed", ended_by);
   ROS_INFO_STREAM("drop '" << scenario_.name << "' ended by " << ended_by << " at t = " << last_t_s_ << " s: "
                            << samples_ << " samples in " << (ros::WallTime::now() - wall0).toSec() << " s wall");
-  ros::WallDuration(linger_s_).sleep();
+  awaitEnd(nh_, pnh_);
+  if (!failure.empty()) throw std::runtime_error(failure);
   return sim_->done() ? 0 : 1;
 }
 

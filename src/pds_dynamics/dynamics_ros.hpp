@@ -3,10 +3,14 @@
 // aero table taken once from the pds_aero node's latched topic. Drives sim time (/clock) as fast as
 // the computation allows, or at ~realtime_factor x real time when that is > 0.
 //   publishes  everything DropPublisher lists, plus record_meta (pds/DropRecordMeta, latched;
-//              republished as stages fire) and run_status (pds/RunStatus, latched)
+//              republished as stages fire) and run_status (pds/RunStatus, latched; the final one
+//              carries per-topic message counts, the staging node's answers and events included)
 //   parameters scenario, overlays, ~world_frame ("world"), ~realtime_factor (0), ~marker_rate_hz
-//              (10), ~aero_timeout_s (30), ~staging_timeout_s (30), ~linger_s (0.5),
-//              ~wait_for_subscribers, ~wait_for_topics, ~wait_timeout_s (see wait_ros.hpp)
+//              (10), ~aero_timeout_s (30), ~staging_timeout_s (30), start gate (wait_ros.hpp:
+//              ~wait_for_subscribers, ~wait_for_topics, ~wait_timeout_s), and the end:
+//              ~exit_at_end (true; false: stay up until shut down), ~end_after_topics (RunStatus
+//              topics, e.g. a recorder's, that must report "complete" before the exit), ~linger_s
+//              (0.5 s before the exit, so queues to slow listeners drain)
 #pragma once
 
 #include <ros/node_handle.h>
@@ -15,8 +19,10 @@
 #include <string>
 
 #include "pds_dynamics/drop_publisher_ros.hpp"
+#include "pds_dynamics/remote_stage_source_ros.hpp"
 #include "pds_dynamics/simulator.hpp"
 #include "pds_replay/drop_record.hpp"
+#include "pds_ros/topic_counts_ros.hpp"
 
 namespace pds::rosio {
 
@@ -36,9 +42,10 @@ class DynamicsNode {
   ros::NodeHandle nh_, pnh_;
   dynamics::Scenario scenario_;
   double realtime_factor_ = 0.0;
-  double linger_s_ = 0.0;
   std::uint32_t table_revision_ = 0;
+  TopicCounts counts_;
   std::unique_ptr<DropPublisher> out_;
+  const RemoteStageSource* stages_ = nullptr;  // owned by sim_
   std::unique_ptr<dynamics::Simulator> sim_;
   replay::DropRecordMeta meta_;
   std::size_t events_seen_ = 0;

@@ -57,6 +57,7 @@ const pds::StagingStatus& RemoteStageSource::exchange(bool reset, double t_s, do
   if (!answer_->error.empty())
     throw std::runtime_error("the staging node refused the request at t = " + std::to_string(t_s) +
                              " s: " + answer_->error);
+  ++answers_;
   last_ = *answer_;
   realised_ = realisedFromMsg(last_);  // assigned in place: the Simulator holds a reference to it
   next_timed_start_ = last_.has_next_timed_start ? std::optional<double>(last_.next_timed_start_s) : std::nullopt;

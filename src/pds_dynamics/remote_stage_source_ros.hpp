@@ -27,6 +27,9 @@ class RemoteStageSource : public dynamics::StageSource {
 
   // The last status the staging node sent (current stage, area, sequencer state).
   const pds::StagingStatus& lastStatus() const { return last_; }
+  // Answers received so far: the staging node published as many on statusTopic().
+  std::uint32_t answers() const { return answers_; }
+  std::string statusTopic() const { return status_sub_.getTopic(); }
 
  private:
   const pds::StagingStatus& exchange(bool reset, double t_s, double q_pa);
@@ -37,6 +40,7 @@ class RemoteStageSource : public dynamics::StageSource {
   ros::Subscriber status_sub_;
   double timeout_s_;
   std::uint64_t seq_;
+  std::uint32_t answers_ = 0;
   std::optional<pds::StagingStatus> answer_;
   pds::StagingStatus last_;
   staging::StageSchedule realised_;

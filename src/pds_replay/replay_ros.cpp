@@ -4,10 +4,7 @@
 #include <ros/ros.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include <optional>
-
 #include "pds/DropRecordMeta.h"
-#include "pds/RunStatus.h"
 #include "pds_common/input_error.hpp"
 #include "pds_replay/record_bag_ros.hpp"
 #include "pds_ros/clock_hold_ros.hpp"
@@ -18,8 +15,6 @@
 namespace pds::rosio {
 
 namespace {
-constexpr double kDefaultLinger_s = 0.5;  // as pds_dynamics: lets queues to a bag recorder drain
-
 replay::DropRecord loadDrop(const ros::NodeHandle& pnh, std::string& source) {
   const std::string record = stringParam(pnh, "record", "");
   const std::string bag = stringParam(pnh, "bag", "");
@@ -35,13 +30,15 @@ replay::DropRecord loadDrop(const ros::NodeHandle& pnh, std::string& source) {
     throw ParameterError(param, "'" + source + "' is unusable: " + e.what());
   }
 }
+
+bool isFinal(const std::string& state) { return state == "ended" || state == "stopped" || state == "failed"; }
 }  // namespace
 
 ReplayNode::ReplayNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
   replay::DropRecord record = loadDrop(pnh_, source_);
   drive_clock_ = boolParam(pnh_, "drive_clock", false);
   realtime_factor_ = nonNegativeParam(pnh_, "realtime_factor", 0.0);
-  linger_s_ = nonNegativeParam(pnh_, "linger_s", kDefaultLinger_s);
+  end_with_ = stringParam(pnh_, "end_with", "");
   samples_ = std::make_unique<ReplaySamples>(std::move(record), stringParam(pnh_, "world_frame", "world"),
                                              stringParam(pnh_, "frame_prefix", "flight/"));
   state_pub_ = nh_.advertise<pds::PdsState>("state", 0);
@@ -55,7 +52,7 @@ ReplayNode::ReplayNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : 
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 0);
     gate.push_back(clock_pub_);
   }
-  meta_pub_.publish(toMsg(samples_->record().meta));
+  counts_.publish(meta_pub_, toMsg(samples_->record().meta));
   ROS_INFO_STREAM("replaying '" << samples_->record().meta.name << "' (" << samples_->size() << " samples, t = "
                                 << samples_->time(0) << " .. " << samples_->time(samples_->size() - 1) << " s) from "
                                 << source_ << (drive_clock_ ? ", driving /clock" : ", following /clock"));
@@ -74,22 +71,22 @@ void ReplayNode::publishStatus(const std::string& state, const std::string& ende
   s.samples_published = static_cast<std::uint32_t>(next_);
   s.t_s = t;
   s.ended_by = ended_by;
-  status_pub_.publish(s);
+  counts_.publishStatus(status_pub_, s);
 }
 
 void ReplayNode::publishSample(std::size_t i) {
   if (drive_clock_) {
     rosgraph_msgs::Clock c;
     c.clock = stampOf(samples_->time(i));
-    clock_pub_.publish(c);
+    counts_.publish(clock_pub_, c);
   }
-  state_pub_.publish(samples_->state(i));
-  derived_pub_.publish(samples_->derived(i));
-  odom_pub_.publish(samples_->odometry(i));
+  counts_.publish(state_pub_, samples_->state(i));
+  counts_.publish(derived_pub_, samples_->derived(i));
+  counts_.publish(odom_pub_, samples_->odometry(i));
   if (const auto frame = samples_->vehicleFrame(i)) {
     tf2_msgs::TFMessage tf;
     tf.transforms.push_back(*frame);
-    tf_pub_.publish(tf);
+    counts_.publish(tf_pub_, tf);
   }
 }
 
@@ -98,6 +95,10 @@ void ReplayNode::publishUpTo(double t_s) {
 }
 
 void ReplayNode::onClock(const rosgraph_msgs::Clock::ConstPtr& c) { publishUpTo(c->clock.toSec()); }
+
+void ReplayNode::onSimulationStatus(const pds::RunStatus::ConstPtr& s) {
+  if (isFinal(s->state)) simulation_end_s_ = s->t_s;
+}
 
 int ReplayNode::run() {
   publishStatus("running", "");
@@ -110,14 +111,20 @@ int ReplayNode::run() {
       publishSample(next_);
     }
   } else {
-    // Beside the simulation: each /clock tick releases the samples it has reached.
+    // Beside the simulation: each /clock tick releases the samples it has reached; the simulation's
+    // end releases everything up to its last time (the last tick may not have arrived yet).
     clock_sub_ = nh_.subscribe("/clock", 0, &ReplayNode::onClock, this, ros::TransportHints().tcpNoDelay());
-    while (next_ < samples_->size() && ros::ok()) ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.1));
+    if (!end_with_.empty()) end_sub_ = nh_.subscribe(end_with_, 1, &ReplayNode::onSimulationStatus, this);
+    while (next_ < samples_->size() && ros::ok() && !simulation_end_s_)
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.1));
+    if (simulation_end_s_) publishUpTo(*simulation_end_s_);
   }
-  // Beside a simulation that ends first, the launch stops the replay: that is no failure.
   const bool complete = next_ == samples_->size();
-  publishStatus(complete ? "ended" : "stopped", complete ? "end of record" : "shutdown before the end of the record");
-  ros::WallDuration(linger_s_).sleep();
+  publishStatus(complete ? "ended" : "stopped",
+                complete ? "end of record" : simulation_end_s_ ? "end of the simulation" : "shutdown");
+  ROS_INFO_STREAM("replay '" << samples_->record().meta.name << "' " << (complete ? "ended" : "stopped") << " after "
+                             << next_ << " samples");
+  awaitEnd(nh_, pnh_);
   return 0;
 }
 

@@ -5,6 +5,7 @@
 #include <ros/ros.h>
 #include <sstream>
 
+#include "pds/RunStatus.h"
 #include "pds_ros/params_ros.hpp"
 
 namespace pds::rosio {
@@ -13,6 +14,9 @@ namespace {
 constexpr double kDefaultWaitTimeout_s = 60.0;
 // How often a waiting node re-checks its subscriber counts (a poll of a condition, not a delay).
 constexpr double kPollPeriod_s = 0.005;
+// Not a synchronisation: listeners wait for run_status and count samples, and a recorder is waited
+// for explicitly (~end_after_topics). This only lets queues to slow listeners drain before exit.
+constexpr double kDefaultLinger_s = 0.5;
 
 struct Need {
   ros::Publisher publisher;
@@ -88,6 +92,29 @@ void waitForTopics(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
       throw std::runtime_error("no message on " + nh.resolveName(t) + " within " + std::to_string(timeout_s) + " s (" +
                                pnh.resolveName("wait_for_topics") + ")");
   }
+}
+
+void awaitEnd(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
+  const double timeout_s = positiveParam(pnh, "wait_timeout_s", kDefaultWaitTimeout_s);
+  const double linger_s = nonNegativeParam(pnh, "linger_s", kDefaultLinger_s);
+  for (const std::string& topic : stringListParam(pnh, "end_after_topics")) {
+    ROS_INFO_STREAM("waiting for " << nh.resolveName(topic) << " to report complete");
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+    while (ros::ok()) {
+      const double left_s = (deadline - ros::WallTime::now()).toSec();
+      const auto s = left_s > 0.0 ? waitForMessageWall<pds::RunStatus>(nh, topic, left_s) : nullptr;
+      if (s && s->state == "complete") break;
+      if (!s) {
+        ROS_ERROR_STREAM(nh.resolveName(topic) << " did not report complete within " << timeout_s << " s");
+        break;
+      }
+    }
+  }
+  if (!boolParam(pnh, "exit_at_end", true)) {
+    ros::waitForShutdown();
+    return;
+  }
+  ros::WallDuration(linger_s).sleep();
 }
 
 }  // namespace pds::rosio

@@ -66,11 +66,14 @@ ResultTable buildTable(const Study& study, const std::vector<RunResult>& results
        [](std::vector<Column>& c, std::size_t& k, const RunResult& r) {
          c[k++].texts.push_back(r.status == RunStatus::kOk ? (r.high_trim ? "high" : "low") : "");
        }},
-      {"peak_line_load", {number("peak_line_load_n", "N"), number("peak_line_load_t_s", "s"), integer("peak_line_load_stage")},
+      {"peak_line_load",
+       {number("peak_line_load_n", "N"), number("peak_line_load_t_s", "s"), integer("peak_line_load_stage"),
+        number("peak_line_load_stage1_n", "N")},
        [](std::vector<Column>& c, std::size_t& k, const RunResult& r) {
          c[k++].numbers.push_back(r.peak_line_load_n);
          c[k++].numbers.push_back(r.peak_line_load_t_s);
          c[k++].numbers.push_back(r.peak_line_load_stage);
+         c[k++].numbers.push_back(r.peak_line_load_stage1_n);
        }},
       {"peak_q_area", {number("peak_q_area_n", "N")},
        [](std::vector<Column>& c, std::size_t& k, const RunResult& r) { c[k++].numbers.push_back(r.peak_q_area_n); }},

@@ -27,6 +27,9 @@ struct RunResult {
   double peak_line_load_n = kNaN;   // |force of the lines on the vehicle| (confluence force)
   double peak_line_load_t_s = kNaN;  // since release
   int peak_line_load_stage = 0;     // 1-based stage at the peak, 0 before stage 1
+  // Peak line load while stage 1 inflates and holds (until stage 2 fires): with stages combined,
+  // the load of the larger first opening the study asks to examine.
+  double peak_line_load_stage1_n = kNaN;
   double peak_q_area_n = kNaN;      // q * S'
   double peak_vehicle_accel_mps2 = kNaN;  // |inertial acceleration of the vehicle CG|
   double peak_load_factor_g = kNaN;       // |specific force at the CG| / g (what an accelerometer feels)

@@ -26,6 +26,7 @@ struct PeakTracker {
       r->peak_line_load_t_s = s.t_s - release_s;
       r->peak_line_load_stage = s.stage + 1;
     }
+    if (s.stage == 0 && !(load <= r->peak_line_load_stage1_n)) r->peak_line_load_stage1_n = load;
     const double q_area = s.q_pa * s.area_m2;
     if (!(q_area <= r->peak_q_area_n)) r->peak_q_area_n = q_area;
     const double acc = s.vehicle_acc_ned.norm();

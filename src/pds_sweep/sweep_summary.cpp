@@ -53,6 +53,7 @@ json counts(const std::vector<const Run*>& runs) {
 const std::vector<std::pair<const char*, double RunResult::*>>& loadQuantities() {
   static const std::vector<std::pair<const char*, double RunResult::*>> q{
       {"peak_line_load_n", &RunResult::peak_line_load_n},
+      {"peak_line_load_stage1_n", &RunResult::peak_line_load_stage1_n},
       {"peak_q_area_n", &RunResult::peak_q_area_n},
       {"peak_vehicle_accel_mps2", &RunResult::peak_vehicle_accel_mps2},
       {"peak_load_factor_g", &RunResult::peak_load_factor_g}};
@@ -201,33 +202,38 @@ json monteCarlo(const Study& study, const std::vector<const Run*>& runs) {
   return j;
 }
 
-json combinedComparison(const Study& study, const std::vector<Run>& all) {
-  std::map<std::string, long> crosstab;
+// Separate against combined, point by point, for one peak quantity.
+json pairedPeaks(const std::vector<Run>& all, double RunResult::*member) {
   std::vector<double> ratio, increase;
   std::vector<long> idx;
-  long higher = 0, both_ok = 0;
+  long higher = 0;
   for (std::size_t i = 0; i + 1 < all.size(); i += 2) {
-    const Run& sep = all[i];
-    const Run& com = all[i + 1];
-    ++crosstab[sep.outcome + " -> " + com.outcome];
-    if (sep.result->status != RunStatus::kOk || com.result->status != RunStatus::kOk) continue;
-    ++both_ok;
-    const double a = sep.result->peak_line_load_n, b = com.result->peak_line_load_n;
-    ratio.push_back(b / a);
-    increase.push_back(b - a);
-    idx.push_back(com.result->index);
-    higher += b > a;
+    const RunResult& a = *all[i].result;
+    const RunResult& b = *all[i + 1].result;
+    if (a.status != RunStatus::kOk || b.status != RunStatus::kOk) continue;
+    ratio.push_back(b.*member / a.*member);
+    increase.push_back(b.*member - a.*member);
+    idx.push_back(b.index);
+    higher += b.*member > a.*member;
   }
+  return {{"points", ratio.size()},
+          {"points_combined_higher", higher},
+          {"ratio_combined_over_base", stats(ratio, idx)},
+          {"increase", stats(increase, idx)}};
+}
+
+json combinedComparison(const Study& study, const std::vector<Run>& all) {
+  std::map<std::string, long> crosstab;
+  for (std::size_t i = 0; i + 1 < all.size(); i += 2) ++crosstab[all[i].outcome + " -> " + all[i + 1].outcome];
   std::string stages;
   for (int k : study.compare_combined) stages += (stages.empty() ? "" : ", ") + std::to_string(k);
+  json peaks = json::object();
+  for (const auto& [name, member] : loadQuantities()) peaks[name] = pairedPeaks(all, member);
   return {{"combined_stages", study.compare_combined},
           {"description", "each point run as the scenario has it (base) and with stage(s) " + stages +
                               " combined with the next (combined)"},
           {"outcomes_base_to_combined", crosstab},
-          {"points_both_ok", both_ok},
-          {"points_combined_peak_line_load_higher", higher},
-          {"peak_line_load_ratio_combined_over_base", stats(ratio, idx)},
-          {"peak_line_load_increase_n", stats(increase, idx)}};
+          {"peaks", peaks}};
 }
 
 json reasons(const std::vector<Run>& all, RunStatus status) {

@@ -1,0 +1,95 @@
+// Every built-in effect, hidden in two flights (noise on, parameters not the defaults), is found
+// by the diagnosis of the base model: it ranks first, is significant, its parameter comes back,
+// and adding it cuts the weighted error by at least half.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "diagnosis_test_support.hpp"
+
+using namespace pds;
+
+namespace {
+struct HiddenCase {
+  std::string name;
+  dynamics::EffectSpec hidden;
+  std::string checked_parameter;
+};
+
+std::ostream& operator<<(std::ostream& o, const HiddenCase& c) { return o << c.name; }
+
+class HiddenEffect : public ::testing::TestWithParam<HiddenCase> {};
+
+// The parameter must come back within 3 reported standard errors, or within 2% where the
+// standard error is smaller than the initial-state error of a noisy record (see the note in
+// README "Diagnosis").
+constexpr double kSigmas = 3.0;
+constexpr double kRelativeFloor = 0.02;
+}  // namespace
+
+TEST_P(HiddenEffect, RanksFirstIsSignificantAndHalvesTheError) {
+  const HiddenCase& c = GetParam();
+  const dynamics::Scenario base = test::configScenario("v132.yaml");
+  analysis::DiagnosisOptions opt;
+  const auto flights = test::hiddenEffectFlights({c.hidden}, base, opt.compare);
+  const analysis::DiagnosisResult r = analysis::diagnose(flights, opt);
+  ASSERT_FALSE(r.ranking.empty());
+  const analysis::CandidateVerdict& lead = r.ranking.front();
+  EXPECT_EQ(r.verdict, "effect_found") << r.explanation;
+  EXPECT_EQ(lead.candidate.effect, c.hidden.id) << "leader " << lead.candidate.label;
+  EXPECT_TRUE(lead.significant);
+  EXPECT_LE(lead.cost_after, 0.5 * lead.cost_before);
+  for (const auto& [name, value] : lead.candidate.settings)  // the stage, where the effect has one
+    for (const auto& [hname, hvalue] : c.hidden.params)
+      if (name == hname && name == "stage") EXPECT_EQ(value, hvalue);
+  double truth = NAN;
+  for (const auto& [name, value] : c.hidden.params)
+    if (name == c.checked_parameter) truth = value;
+  const double est = test::estimateOf(lead, c.checked_parameter);
+  const double tol = std::max(kSigmas * test::stdErrorOf(lead, c.checked_parameter), kRelativeFloor * std::abs(truth));
+  EXPECT_NEAR(est, truth, tol) << c.checked_parameter;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BuiltIns, HiddenEffect,
+    ::testing::Values(
+        HiddenCase{"stage_lift_loss", test::effect("stage_lift_loss", {{"stage", 1}, {"factor", 0.8}}), "factor"},
+        HiddenCase{"stage_drag_spike", test::effect("stage_drag_spike", {{"stage", 2}, {"delta_CD", 0.15}, {"duration_s", 3.0}}),
+                   "delta_CD"},
+        HiddenCase{"apparent_mass", test::effect("apparent_mass", {{"k", 1.3}}), "k"},
+        HiddenCase{"inflation_lag", test::effect("inflation_lag", {{"tau_s", 0.6}}), "tau_s"},
+        HiddenCase{"wind_estimate_error",
+                   test::effect("wind_estimate_error", {{"bias_n_mps", 4.0}, {"bias_e_mps", -2.5}}), "bias_n_mps"},
+        HiddenCase{"pitch_damping", test::effect("pitch_damping", {{"delta_Cm_q", -4.0}}), "delta_Cm_q"}),
+    [](const ::testing::TestParamInfo<HiddenCase>& i) { return i.param.name; });
+
+TEST(Diagnosis, NoHiddenEffectGivesNoMissingEffect) {
+  const dynamics::Scenario base = test::configScenario("v132.yaml");
+  analysis::DiagnosisOptions opt;
+  const auto flights = test::hiddenEffectFlights({}, base, opt.compare);
+  const analysis::DiagnosisResult r = analysis::diagnose(flights, opt);
+  EXPECT_EQ(r.verdict, "no_missing_effect") << r.explanation;
+  EXPECT_GT(r.noise_cost, 0.0);
+  EXPECT_LE(r.cost_before, opt.noise_factor * r.noise_cost);
+}
+
+TEST(Diagnosis, TwoHiddenEffectsAreFoundInTwoRounds) {
+  const std::vector<dynamics::EffectSpec> hidden = {
+      test::effect("inflation_lag", {{"tau_s", 0.7}}),
+      test::effect("wind_estimate_error", {{"bias_n_mps", 4.0}, {"bias_e_mps", -2.5}})};
+  dynamics::Scenario base = test::configScenario("v132.yaml");
+  analysis::DiagnosisOptions opt;
+  std::vector<std::string> found;
+  for (int round = 0; round < 2; ++round) {
+    const auto flights = test::hiddenEffectFlights(hidden, base, opt.compare);
+    const analysis::DiagnosisResult r = analysis::diagnose(flights, opt);
+    ASSERT_EQ(r.verdict, "effect_found") << "round " << round + 1 << ": " << r.explanation;
+    const analysis::CandidateVerdict& lead = r.ranking.front();
+    found.push_back(lead.candidate.effect);
+    std::vector<double> x;
+    for (const auto& p : lead.params) x.push_back(p.value);
+    base.effects.push_back(lead.candidate.spec(x));  // what the overlay adds
+  }
+  std::sort(found.begin(), found.end());
+  EXPECT_EQ(found, (std::vector<std::string>{"inflation_lag", "wind_estimate_error"}));
+}

@@ -1,0 +1,80 @@
+// A grid over the initial pitch of the default scenario: it crosses from the high to the low trim,
+// and the acceptable range the summary reports holds when its edge values are simulated directly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pds_dynamics/simulator.hpp"
+#include "pds_sweep/study.hpp"
+#include "pds_sweep/sweep_runner.hpp"
+#include "pds_sweep/sweep_summary.hpp"
+
+using namespace pds;
+using namespace pds::sweep;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+const std::string kSource = PDS_SOURCE_DIR;
+
+std::vector<RunResult> runAll(const dynamics::Scenario& sc, const Study& st) {
+  std::vector<long> todo;
+  for (long i = 0; i < st.runCount(); ++i) todo.push_back(i);
+  std::vector<RunResult> out(todo.size());
+  runParallel(sc, st, todo, 2, {}, [&](const RunResult& r) { out[static_cast<std::size_t>(r.index)] = r; });
+  return out;
+}
+
+// Straight from the dynamics, without the sweep's parameter paths.
+dynamics::TrimOutcome directTrim(double pitch_deg, double duration_s) {
+  dynamics::Scenario sc = dynamics::loadScenario(kSource + "/config/v132.yaml");
+  sc.initial.pitch_rad = pitch_deg * kDeg;
+  sc.duration_s = duration_s;
+  return dynamics::Simulator(sc).run().summary.trim;
+}
+}  // namespace
+
+TEST(SweepTrimRange, PitchGridCrossesFromHighToLowAndTheReportedEdgesHold) {
+  const dynamics::Scenario sc = dynamics::loadScenario(kSource + "/config/v132.yaml");
+  const Study st = loadStudy(kSource + "/test/sweep/pitch_grid.yaml", sc);
+  const std::vector<RunResult> results = runAll(sc, st);
+  const nlohmann::json summary = sweepSummary(st, sc, results);
+
+  const nlohmann::json& counts = summary["counts"]["base"];
+  EXPECT_GT(counts["low"].get<long>(), 0);
+  EXPECT_GT(counts["high"].get<long>(), 0);
+  EXPECT_EQ(counts["diverged"].get<long>() + counts["invalid"].get<long>(), 0);
+
+  const nlohmann::json& axis = summary["axes"]["base"][0];
+  ASSERT_EQ(axis["parameter"], "initial.pitch_deg");
+  ASSERT_FALSE(axis["transitions"].empty());
+  const nlohmann::json& range = axis["acceptable_range"];
+  ASSERT_TRUE(range.is_object()) << summary.dump(1);
+  ASSERT_TRUE(range["below"].is_object()) << "the low-trim range should end inside the grid";
+  EXPECT_EQ(range["below"]["outcome"], "high");
+  const double first_low = range["from"].get<double>();
+  const double last_high = range["below"]["value"].get<double>();
+  EXPECT_LT(last_high, first_low);
+  EXPECT_EQ(first_low - last_high, 2.0) << "the edge lies between neighbouring grid values";
+
+  // The reported edge, simulated directly: low at the range's first value, high just below it.
+  const dynamics::TrimOutcome at_edge = directTrim(first_low, *st.duration_s);
+  const dynamics::TrimOutcome beyond = directTrim(last_high, *st.duration_s);
+  EXPECT_FALSE(at_edge.high_trim) << "alpha " << at_edge.settled_alpha_rad / kDeg;
+  EXPECT_LT(at_edge.settled_alpha_rad, sc.trim_split_alpha_rad);
+  EXPECT_TRUE(beyond.high_trim) << "alpha " << beyond.settled_alpha_rad / kDeg;
+  // And every grid value inside the range is low: the range is contiguous.
+  for (const RunResult& r : results) {
+    const double pitch = runSpec(st, r.index).values[0];
+    if (pitch >= first_low && pitch <= range["to"].get<double>()) EXPECT_FALSE(r.high_trim) << "pitch " << pitch;
+  }
+}
+
+TEST(SweepTrimRange, ARunGivesWhatTheSimulatorGivesForTheSameScenario) {
+  const dynamics::Scenario sc = dynamics::loadScenario(kSource + "/config/v132.yaml");
+  const Study st = parseStudy("format: pds-study/1\nduration_s: 40\ngrid: {initial.pitch_deg: {values: [-7]}}\n", "t.yaml", sc);
+  const RunResult r = executeRun(sc, st, runSpec(st, 0));
+  const dynamics::TrimOutcome direct = directTrim(-7.0, 40.0);
+  ASSERT_EQ(r.status, RunStatus::kOk) << r.reason;
+  EXPECT_EQ(r.settled_alpha_deg, direct.settled_alpha_rad * (180.0 / M_PI));
+  EXPECT_EQ(r.high_trim, direct.high_trim);
+}
