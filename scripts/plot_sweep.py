@@ -270,14 +270,19 @@ class Report:
         if self.summary["kind"] != "monte_carlo" or "settled_alpha_deg" not in self.has:
             return
         n = len(self.params)
-        fig, axs = plt.subplots(1, n + 1, figsize=(4.2 * (n + 1), 3.8), squeeze=False)
+        cols = min(3, n + 1)
+        nrows = math.ceil((n + 1) / cols)
+        fig, grid = plt.subplots(nrows, cols, figsize=(4.6 * cols, 3.8 * nrows), squeeze=False)
+        axs = grid.flatten()
+        for ax in axs[n + 1:]:
+            ax.set_visible(False)
         ok = [r for r in self.rows_of("base") if r["status"] == "ok"]
-        axs[0, 0].hist([number(r["settled_alpha_deg"]) for r in ok], bins=40, color="0.4")
-        axs[0, 0].axvline(self.split, color="tab:purple", ls="--", lw=0.8)
-        axs[0, 0].set_xlabel("settled parafoil alpha (deg)")
-        axs[0, 0].set_ylabel("runs")
+        axs[0].hist([number(r["settled_alpha_deg"]) for r in ok], bins=40, color="0.4")
+        axs[0].axvline(self.split, color="tab:purple", ls="--", lw=0.8)
+        axs[0].set_xlabel("settled parafoil alpha (deg)")
+        axs[0].set_ylabel("runs")
         for k, p in enumerate(self.params):
-            ax = axs[0, k + 1]
+            ax = axs[k + 1]
             rows = self.rows_of("base")
             ax.scatter([number(r[p]) for r in rows],
                        [number(r["settled_alpha_deg"]) if r["status"] == "ok" else self.split for r in rows],
@@ -287,6 +292,16 @@ class Report:
             ax.set_ylabel("settled alpha (deg)")
         notes = []
         for variant, mc in self.summary["monte_carlo"].items():
+            rows = ["<table><tr><th>parameter</th><th>distribution</th><th>low trim: min</th><th>mean</th><th>max</th>"
+                    "<th>high trim: min</th><th>mean</th><th>max</th></tr>"]
+            for p, by in mc["parameters"].items():
+                cells = []
+                for o in ("low", "high"):
+                    st = by.get(o) or {}
+                    cells += [fmt(st.get("min")), fmt(st.get("mean")), fmt(st.get("max"))]
+                rows.append(f"<tr><td>{html.escape(p)}</td><td>{html.escape(by['distribution'])}</td>" +
+                            "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
+            notes.append("".join(rows) + "</table>")
             if "p_low" in mc:
                 lo, hi = mc["p_low_wilson95"]
                 notes.append(f"{variant}: low trim in {mc['low']} of {mc['ok']} finished runs: p = {mc['p_low']:.3f} "

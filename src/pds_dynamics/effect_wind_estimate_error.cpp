@@ -1,6 +1,8 @@
 // wind_estimate_error (a measurement effect, not physics): at high angle of attack the flush air
 // data system's inlets do not face the wind, and its wind estimate is off by a bias (the study,
-// "Identifying Flight Data and PDS Analysis Problems").
+// "Identifying Flight Data and PDS Analysis Problems"). The default threshold, 70 deg of vehicle
+// alpha, is the first stage's attitude (about 90 deg) rather than the 30 deg above which the
+// reduction stops trusting the estimate.
 #include <cmath>
 
 #include "pds_dynamics/effect.hpp"
@@ -14,7 +16,7 @@ class WindEstimateError final : public Effect {
   WindEstimateError() {
     declare({"bias_n_mps", 3.0, -15.0, 15.0, "m/s"});
     declare({"bias_e_mps", 0.0, -15.0, 15.0, "m/s"});
-    declare({"alpha_threshold_deg", 30.0, 10.0, 80.0, "deg vehicle alpha", false, 0.0, true, false});
+    declare({"alpha_threshold_deg", 70.0, 10.0, 85.0, "deg vehicle alpha", false, 0.0, true, false});
     parametersChanged();
   }
   std::string id() const override { return "wind_estimate_error"; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -84,6 +85,7 @@ class Sweep {
   std::unique_ptr<Loaded> in_;
   std::unique_ptr<ResumeLog> log_;  // rank 0 only
   long total_ = 0, already_ = 0, done_here_ = 0;
+  double elapsed_s_ = 0.0;  // running the runs, on this invocation
   int threads_ = 1;
 };
 
@@ -162,6 +164,7 @@ int Sweep::run() {
                          : o_.round_size > 0  ? o_.round_size
                                               : cluster_.size() * threads_ * kRunsPerThreadPerRound;
   bool stopped = false;
+  const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t start = 0; start < todo.size() && !stopped; start += static_cast<std::size_t>(per_round)) {
     const std::size_t end = std::min(todo.size(), start + static_cast<std::size_t>(per_round));
     std::vector<long> mine;
@@ -170,6 +173,7 @@ int Sweep::run() {
     runRound(mine, progress);
     stopped = cluster_.anyTrue(localStop());
   }
+  elapsed_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (root()) progress.finish(static_cast<long>(log_->finished().size()));
   return finish();
 }
@@ -201,8 +205,12 @@ int Sweep::finish() {
   log_->discard();
   std::map<std::string, long> counts;
   for (const RunResult& r : results) ++counts[outcome(r)];
-  std::printf("pds_sweep: %ld runs (%ld run now): %ld low trim, %ld high trim, %ld diverged, %ld invalid\n", total_, total_ - already_,
+  const long ran = total_ - already_;
+  std::printf("pds_sweep: %ld runs (%ld run now): %ld low trim, %ld high trim, %ld diverged, %ld invalid\n", total_, ran,
               counts["low"], counts["high"], counts["diverged"], counts["invalid"]);
+  if (ran > 0)
+    std::printf("ran %ld runs in %.3f s: %.1f runs/s on %d rank(s) x %d thread(s)\n", ran, elapsed_s_,
+                static_cast<double>(ran) / elapsed_s_, cluster_.size(), threads_);
   std::printf("wrote %s (results.csv%s, summary.json%s)\n", o_.out.c_str(),
 #ifdef PDS_SWEEP_HAVE_HDF5
               ", results.h5",

@@ -15,6 +15,9 @@ using nlohmann::json;
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr std::size_t kMaxSlices = 200;
 constexpr std::size_t kMaxReasons = 10;
+// A run whose parafoil alpha still varies by more than this over the settling window has not settled:
+// its trim is the window's mean, reported but counted apart.
+constexpr double kUnsettledSpread_deg = 2.0;
 
 
 struct Run {
@@ -43,9 +46,14 @@ json stats(std::vector<double> v, const std::vector<long>& runs) {
 
 json counts(const std::vector<const Run*>& runs) {
   std::map<std::string, long> c{{"low", 0}, {"high", 0}, {"diverged", 0}, {"invalid", 0}};
-  for (const Run* r : runs) ++c[r->outcome];
+  long unsettled = 0;
+  for (const Run* r : runs) {
+    ++c[r->outcome];
+    unsettled += r->result->status == RunStatus::kOk && r->result->alpha_spread_deg > kUnsettledSpread_deg;
+  }
   json j = c;
   j["total"] = runs.size();
+  j["unsettled"] = unsettled;  // ok runs whose alpha still swings more than kUnsettledSpread_deg at the end
   return j;
 }
 

@@ -41,7 +41,9 @@ TEST_P(HiddenEffect, RanksFirstIsSignificantAndHalvesTheError) {
   EXPECT_LE(lead.cost_after, 0.5 * lead.cost_before);
   for (const auto& [name, value] : lead.candidate.settings)  // the stage, where the effect has one
     for (const auto& [hname, hvalue] : c.hidden.params)
-      if (name == hname && name == "stage") EXPECT_EQ(value, hvalue);
+      if (name == hname && name == "stage") {
+        EXPECT_EQ(value, hvalue);
+      }
   double truth = NAN;
   for (const auto& [name, value] : c.hidden.params)
     if (name == c.checked_parameter) truth = value;
@@ -75,8 +77,7 @@ TEST(Diagnosis, NoHiddenEffectGivesNoMissingEffect) {
 
 TEST(Diagnosis, TwoHiddenEffectsAreFoundInTwoRounds) {
   const std::vector<dynamics::EffectSpec> hidden = {
-      test::effect("inflation_lag", {{"tau_s", 0.7}}),
-      test::effect("wind_estimate_error", {{"bias_n_mps", 4.0}, {"bias_e_mps", -2.5}})};
+      test::effect("inflation_lag", {{"tau_s", 0.7}}), test::effect("pitch_damping", {{"delta_Cm_q", -3.0}})};
   dynamics::Scenario base = test::configScenario("v132.yaml");
   analysis::DiagnosisOptions opt;
   std::vector<std::string> found;
@@ -91,5 +92,5 @@ TEST(Diagnosis, TwoHiddenEffectsAreFoundInTwoRounds) {
     base.effects.push_back(lead.candidate.spec(x));  // what the overlay adds
   }
   std::sort(found.begin(), found.end());
-  EXPECT_EQ(found, (std::vector<std::string>{"inflation_lag", "wind_estimate_error"}));
+  EXPECT_EQ(found, (std::vector<std::string>{"inflation_lag", "pitch_damping"}));
 }

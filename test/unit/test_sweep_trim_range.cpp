@@ -65,7 +65,9 @@ TEST(SweepTrimRange, PitchGridCrossesFromHighToLowAndTheReportedEdgesHold) {
   // And every grid value inside the range is low: the range is contiguous.
   for (const RunResult& r : results) {
     const double pitch = runSpec(st, r.index).values[0];
-    if (pitch >= first_low && pitch <= range["to"].get<double>()) EXPECT_FALSE(r.high_trim) << "pitch " << pitch;
+    if (pitch >= first_low && pitch <= range["to"].get<double>()) {
+      EXPECT_FALSE(r.high_trim) << "pitch " << pitch;
+    }
   }
 }
 

@@ -1,0 +1,27 @@
+# rostest suites: a real master and the real nodes. One checker executable per kind of check
+# (test/rostest/*_checker.cpp, gtest inside a ROS node), reused by every .test file of that kind;
+# every test/rostest/*.test is one rostest. Plus the batch-equals-ROS check, a script around
+# roslaunch (the launch with record:=true, pds_sim and pds_bag_to_record).
+set(pds_rostest_env "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;ROS_HOSTNAME=localhost")
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/ros_home)
+
+foreach(kind trim tf staging replay)
+  catkin_add_executable_with_gtest(pds_${kind}_checker test/rostest/${kind}_checker.cpp
+    test/rostest/checker_main.cpp EXCLUDE_FROM_ALL)
+  target_link_libraries(pds_${kind}_checker pds_ros)
+  add_dependencies(tests pds_${kind}_checker)
+endforeach()
+
+file(GLOB pds_rostest_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/rostest/*.test)
+foreach(file ${pds_rostest_files})
+  add_rostest(${file})
+  # The CTest name catkin gives it (see rostest-extras.cmake).
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${file})
+  string(REPLACE "/" "_" rel ${rel})
+  set_tests_properties(_ctest_${PROJECT_NAME}_rostest_${rel} PROPERTIES ENVIRONMENT "${pds_rostest_env}")
+endforeach()
+
+add_test(NAME rostest_batch_equals_ros
+  COMMAND ${PROJECT_SOURCE_DIR}/test/rostest/batch_equals_ros.sh ${CATKIN_DEVEL_PREFIX}
+    ${PROJECT_SOURCE_DIR}/test/rostest/scenarios/short_p3d5.yaml ${CMAKE_BINARY_DIR}/batch_equals_ros)
+set_tests_properties(rostest_batch_equals_ros PROPERTIES ENVIRONMENT "${pds_rostest_env}" TIMEOUT 180)

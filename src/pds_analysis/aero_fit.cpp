@@ -1,0 +1,424 @@
+#include "pds_analysis/aero_fit.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "pds_analysis/record_scenario.hpp"
+#include "pds_common/input_error.hpp"
+
+namespace pds::analysis {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kInf = INFINITY;
+constexpr double kMaxFdFraction = 0.05;  // finite-difference step at most this fraction of the bounds span
+constexpr double kMinRandomStepFraction = 1e-3;  // random search stops when its step falls below this
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double sumSquares(const std::vector<double>& r) {
+  double s = 0.0;
+  for (double v : r) s += v * v;
+  return s;
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+// The fitted entries of the table as a parameter vector, shared by every method.
+struct TableProblem {
+  const std::vector<FitFlight>* flights;
+  std::vector<std::size_t> use;  // flights in the fit
+  aero::AeroTable start;
+  std::vector<aero::TableEntry> entries;
+  std::vector<std::size_t> fit;  // entry indices
+  const CompareOptions* compare;
+
+  aero::AeroTable tableAt(const std::vector<double>& x) const {
+    aero::AeroTable t = start;
+    for (std::size_t k = 0; k < fit.size(); ++k) t.setValue(entries[fit[k]], x[k]);
+    return t;
+  }
+  bool residuals(const std::vector<double>& x, std::vector<double>& r) const {
+    r.clear();
+    const aero::AeroTable t = tableAt(x);
+    for (std::size_t f : use) {
+      dynamics::Scenario s = (*flights)[f].scenario;
+      s.aero = t;
+      try {
+        const WeightedResiduals w = evaluateModel(s, {}, (*flights)[f].target, *compare);
+        r.insert(r.end(), w.r.begin(), w.r.end());
+      } catch (const dynamics::SimulationError&) {
+        return false;
+      }
+    }
+    return true;
+  }
+  double cost(const std::vector<double>& x) const {
+    std::vector<double> r;
+    return residuals(x, r) ? sumSquares(r) : kInf;
+  }
+};
+
+struct MethodOutcome {
+  std::vector<double> x, std_error;
+  std::vector<bool> at_bound;
+  Eigen::MatrixXd covariance;
+  double cost = 0.0;
+  long simulations = 0;
+  int iterations = 0;
+  std::string stop_reason;
+};
+
+LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const FitBounds& b, const AeroFitOptions& o) {
+  LmProblem p;
+  for (std::size_t i : tp.fit) {
+    p.names.push_back(tp.entries[i].name);
+    p.lower.push_back(b.lower[i]);
+    p.upper.push_back(b.upper[i]);
+    p.fd_step.push_back(std::min(o.fd_step, kMaxFdFraction * (b.upper[i] - b.lower[i])));
+  }
+  p.x0 = x0;
+  p.residuals = [&tp](const std::vector<double>& x, std::vector<double>& r) { return tp.residuals(x, r); };
+  return p;
+}
+
+MethodOutcome runLm(const TableProblem& tp, const FitBounds& b, const AeroFitOptions& o, Clock::time_point t0,
+                    long sims_before, std::vector<CostPoint>* history, const std::string& label) {
+  const long per_eval = static_cast<long>(tp.use.size());
+  std::vector<double> x0;
+  for (std::size_t i : tp.fit) x0.push_back(tp.start.value(tp.entries[i]));
+  std::mt19937_64 rng(o.seed);
+  MethodOutcome best;
+  best.cost = kInf;
+  long sims = 0;
+  for (int s = 0; s < std::max(1, o.starts); ++s) {
+    std::vector<double> start = x0;
+    if (s > 0)
+      for (std::size_t k = 0; k < tp.fit.size(); ++k)
+        start[k] = std::uniform_real_distribution<double>(b.lower[tp.fit[k]], b.upper[tp.fit[k]])(rng);
+    LmOptions lm = o.lm;
+    const long sims_at_start = sims_before + sims;
+    lm.on_iteration = [&](const LmIteration& it) {
+      const long n = sims_at_start + it.evaluations * per_eval;
+      const double w = secondsSince(t0);
+      if (history && s == 0) history->push_back({n, it.cost, w});
+      if (o.progress)
+        o.progress(label + (o.starts > 1 ? "start " + std::to_string(s + 1) + " " : "") + "iter " +
+                   std::to_string(it.iteration) + ": cost " + fmt(it.cost) + " (lambda " + fmt(it.lambda) + ", " +
+                   std::to_string(n) + " simulations, " + fmt(w) + " s)");
+    };
+    LmResult r;
+    try {
+      r = levenbergMarquardt(lmProblem(tp, start, b, o), lm);
+    } catch (const std::runtime_error& e) {
+      if (s == 0) throw std::runtime_error(std::string("the model diverges with the starting table: ") + e.what());
+      sims += per_eval;
+      continue;  // a random start where the model cannot fly
+    }
+    sims += r.evaluations * per_eval;
+    if (history && s > 0 && r.cost < best.cost) history->push_back({sims_before + sims, r.cost, secondsSince(t0)});
+    if (r.cost < best.cost) {
+      best.x = r.x;
+      best.std_error = r.std_error;
+      best.at_bound = r.at_bound;
+      best.covariance = r.covariance;
+      best.cost = r.cost;
+      best.iterations = r.iterations;
+      best.stop_reason = r.stop_reason + (o.starts > 1 ? " (best of " + std::to_string(o.starts) + " starts: start " + std::to_string(s + 1) + ")" : "");
+    }
+  }
+  best.simulations = sims;
+  return best;
+}
+
+// The study's random search: every trial perturbs every fitted coefficient uniformly within +-step
+// of the best so far (clipped to its bounds) and keeps the trial if the cost falls; the step shrinks
+// after `random_patience` trials without improvement, and the search ends at the budget or when the
+// step has shrunk to nothing ("kept going until the cost stopped changing").
+MethodOutcome runRandom(const TableProblem& tp, const FitBounds& b, const AeroFitOptions& o, Clock::time_point t0,
+                        std::vector<CostPoint>& history) {
+  const long per_eval = static_cast<long>(tp.use.size());
+  const std::size_t n = tp.fit.size();
+  MethodOutcome out;
+  for (std::size_t i : tp.fit) out.x.push_back(tp.start.value(tp.entries[i]));
+  out.cost = tp.cost(out.x);
+  out.simulations = per_eval;
+  if (!std::isfinite(out.cost)) throw std::runtime_error("the model diverges with the starting table");
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double step = o.random_step;
+  int since_improvement = 0, trials = 0;
+  out.stop_reason = "simulation budget spent";
+  while (out.simulations + per_eval <= o.budget) {
+    std::vector<double> x = out.x;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = tp.fit[k];
+      x[k] = std::clamp(x[k] + step * (b.upper[i] - b.lower[i]) * u(rng), b.lower[i], b.upper[i]);
+    }
+    const double c = tp.cost(x);
+    out.simulations += per_eval;
+    ++trials;
+    if (c < out.cost) {
+      out.cost = c;
+      out.x = x;
+      since_improvement = 0;
+      history.push_back({out.simulations, c, secondsSince(t0)});
+    } else if (++since_improvement >= o.random_patience) {
+      step *= o.random_shrink;
+      since_improvement = 0;
+      if (step < kMinRandomStepFraction) {
+        out.stop_reason = "step shrank below " + fmt(kMinRandomStepFraction) + " of the bounds (cost stopped changing)";
+        break;
+      }
+    }
+    if (o.progress && trials % 100 == 0)
+      o.progress("trial " + std::to_string(trials) + ": best cost " + fmt(out.cost) + " (step " + fmt(step) + ", " +
+                 std::to_string(out.simulations) + " simulations, " + fmt(secondsSince(t0)) + " s)");
+  }
+  out.iterations = trials;
+  out.std_error.assign(n, NAN);
+  out.at_bound.assign(n, false);
+  for (std::size_t k = 0; k < n; ++k)
+    out.at_bound[k] = out.x[k] <= b.lower[tp.fit[k]] || out.x[k] >= b.upper[tp.fit[k]];
+  return out;
+}
+
+Eigen::MatrixXd correlationOf(const Eigen::MatrixXd& cov) {
+  const Eigen::Index n = cov.rows();
+  Eigen::MatrixXd c = Eigen::MatrixXd::Constant(n, n, NAN);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double d = std::sqrt(cov(i, i) * cov(j, j));
+      if (d > 0.0 && std::isfinite(d)) c(i, j) = cov(i, j) / d;
+    }
+  return c;
+}
+}  // namespace
+
+FitMethod fitMethodFromName(const std::string& name) {
+  if (name == "lm") return FitMethod::kLm;
+  if (name == "random") return FitMethod::kRandom;
+  if (name == "trendline") return FitMethod::kTrendline;
+  throw InputError("--method", name, "unknown fit method; expected lm, random or trendline");
+}
+
+const char* fitMethodName(FitMethod m) {
+  switch (m) {
+    case FitMethod::kLm: return "lm";
+    case FitMethod::kRandom: return "random";
+    case FitMethod::kTrendline: return "trendline";
+  }
+  return "?";
+}
+
+FitFlight prepareFitFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o) {
+  FitFlight f;
+  const std::string name = record.meta.name;
+  f.target = prepareFlight(std::move(record), o);
+  std::size_t usable = 0;
+  for (std::size_t c = 0; c < kChannelCount; ++c) {
+    if (!(o.weight[c] > 0.0)) continue;
+    for (std::size_t i = 0; i < f.target.compared[c].size(); ++i)
+      if (f.target.t_rel_s[i] > 0.0 && std::isfinite(f.target.compared[c][i])) ++usable;
+  }
+  if (usable == 0)
+    throw InputError(f.target.name.empty() ? name : f.target.name, "release_time_s",
+                     "the record has no usable sample after release (t = " + fmt(f.target.release_time_s) +
+                         " s): model and flight do not overlap in time, nothing to fit");
+  f.scenario = scenarioForRecord(base, f.target.record, f.target.reduction);
+  return f;
+}
+
+double flightCost(const FitFlight& f, const aero::AeroTable& table, const CompareOptions& o) {
+  dynamics::Scenario s = f.scenario;
+  s.aero = table;
+  try {
+    return evaluateModel(s, {}, f.target, o).cost;
+  } catch (const dynamics::SimulationError&) {
+    return kInf;
+  }
+}
+
+namespace {
+// Alpha window of breakpoint k of a table: half the spacing to each neighbour; the end breakpoints
+// extend outward (the table holds its end values beyond them).
+void entryWindow(const std::vector<double>& a, std::size_t k, double& lo, double& hi) {
+  lo = k == 0 ? -kInf : a[k] - 0.5 * (a[k] - a[k - 1]);
+  hi = k + 1 == a.size() ? kInf : a[k] + 0.5 * (a[k + 1] - a[k]);
+}
+
+template <typename F>
+void forVisitingSamples(const FitFlight& f, const AeroFitOptions& o, F&& fn) {
+  const std::vector<double>& alpha = f.target.values[index(Channel::kAlphaParafoil)];
+  const std::vector<double>& area = f.target.reduction.area_m2;
+  for (std::size_t i = 0; i < alpha.size() && i < area.size(); ++i)
+    if (f.target.t_rel_s[i] >= 0.0 && std::isfinite(alpha[i]) && area[i] >= o.visit_min_area_m2) fn(alpha[i]);
+}
+}  // namespace
+
+std::vector<std::vector<bool>> visitedEntries(const std::vector<FitFlight>& flights, const aero::AeroTable& table,
+                                              const AeroFitOptions& o) {
+  const std::vector<aero::TableEntry> entries = table.entries();
+  std::vector<std::vector<bool>> out;
+  for (const FitFlight& f : flights) {
+    std::vector<int> count(entries.size(), 0);
+    forVisitingSamples(f, o, [&](double a) {
+      for (std::size_t e = 0; e < entries.size(); ++e) {
+        double lo, hi;
+        entryWindow(table.table(entries[e].coefficient).alphaRad(), entries[e].index, lo, hi);
+        if (a >= lo && a < hi) ++count[e];
+      }
+    });
+    std::vector<bool> v(entries.size());
+    for (std::size_t e = 0; e < entries.size(); ++e) v[e] = count[e] >= o.visit_min_samples;
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<AlphaRange> visitedAlphaRanges(const FitFlight& f, const AeroFitOptions& o) {
+  std::map<int, int> bins;
+  forVisitingSamples(f, o, [&](double a) { ++bins[static_cast<int>(std::floor(a * kRadToDeg))]; });
+  std::vector<AlphaRange> out;
+  for (const auto& [b, n] : bins) {
+    if (n < o.visit_min_samples) continue;
+    if (!out.empty() && out.back().hi_deg >= b) out.back().hi_deg = b + 1;
+    else out.push_back({static_cast<double>(b), static_cast<double>(b + 1)});
+  }
+  return out;
+}
+
+AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::AeroTable& prior, const FitBounds& bounds,
+                           const AeroFitOptions& o) {
+  const Clock::time_point t0 = Clock::now();
+  if (flights.empty()) throw InputError("--flight", "", "no flight to fit to");
+  const std::vector<aero::TableEntry> entries = prior.entries();
+  if (bounds.selected.size() != entries.size()) throw std::invalid_argument("fitAeroTable: bounds do not match the table");
+  const std::vector<std::vector<bool>> visits = visitedEntries(flights, prior, o);
+
+  AeroFitResult res;
+  res.method = fitMethodName(o.method);
+  res.jacobian = o.method == FitMethod::kRandom ? "none (random search)" : "finite differences, parallel";
+  res.prior = prior;
+  for (const FitFlight& f : flights) res.visited_ranges.push_back(visitedAlphaRanges(f, o));
+
+  TableProblem all{&flights, {}, prior, entries, {}, &o.compare};
+  for (std::size_t k = 0; k < flights.size(); ++k) all.use.push_back(k);
+  std::vector<bool> visited(entries.size(), false);
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    for (const auto& v : visits) visited[e] = visited[e] || v[e];
+    if (bounds.selected[e] && visited[e]) all.fit.push_back(e);
+  }
+  if (all.fit.empty())
+    throw InputError("--bounds", "", "no selected coefficient lies at an alpha the flights visit (at S' >= " +
+                                         fmt(o.visit_min_area_m2) + " m^2): nothing can be identified");
+
+  for (const FitFlight& f : flights) res.flight_cost_before.push_back(flightCost(f, prior, o.compare));
+  res.initial_cost = 0.0;
+  for (double c : res.flight_cost_before) res.initial_cost += c;
+  if (!std::isfinite(res.initial_cost)) throw std::runtime_error("the model diverges with the prior table on some flight");
+  long sims = static_cast<long>(flights.size());
+  res.cost_history.push_back({sims, res.initial_cost, secondsSince(t0)});
+  if (o.progress)
+    o.progress(std::string(fitMethodName(o.method)) + ": " + std::to_string(all.fit.size()) + " coefficients, " +
+               std::to_string(flights.size()) + " flight(s), prior cost " + fmt(res.initial_cost));
+
+  std::vector<double> x(all.fit.size()), se(all.fit.size(), NAN);
+  std::vector<bool> at_bound(all.fit.size(), false);
+  Eigen::MatrixXd cov;
+  if (o.method == FitMethod::kLm) {
+    MethodOutcome m = runLm(all, bounds, o, t0, sims, &res.cost_history, "");
+    sims += m.simulations;
+    x = m.x, se = m.std_error, at_bound = m.at_bound, cov = m.covariance;
+    res.iterations = m.iterations;
+    res.stop_reason = m.stop_reason;
+  } else if (o.method == FitMethod::kRandom) {
+    MethodOutcome m = runRandom(all, bounds, o, t0, res.cost_history);
+    sims += m.simulations;
+    x = m.x, se = m.std_error, at_bound = m.at_bound;
+    res.iterations = m.iterations;
+    res.stop_reason = m.stop_reason;
+  } else {
+    // The study's per-flight fits, then one table: the mean of the flights' fitted values per entry
+    // (an entry only from the flights that visit it), its error the error of that mean.
+    std::vector<double> sum(all.fit.size(), 0.0), var(all.fit.size(), 0.0);
+    std::vector<int> n(all.fit.size(), 0);
+    for (std::size_t f = 0; f < flights.size(); ++f) {
+      TableProblem one = all;
+      one.use = {f};
+      one.fit.clear();
+      for (std::size_t e : all.fit)
+        if (visits[f][e]) one.fit.push_back(e);
+      if (one.fit.empty()) continue;
+      MethodOutcome m = runLm(one, bounds, o, t0, sims, nullptr, "flight " + flights[f].target.name + ": ");
+      sims += m.simulations;
+      for (std::size_t k = 0; k < one.fit.size(); ++k) {
+        const std::size_t j = static_cast<std::size_t>(std::find(all.fit.begin(), all.fit.end(), one.fit[k]) - all.fit.begin());
+        sum[j] += m.x[k];
+        var[j] += m.std_error[k] * m.std_error[k];
+        ++n[j];
+        at_bound[j] = at_bound[j] || m.at_bound[k];
+      }
+    }
+    for (std::size_t j = 0; j < all.fit.size(); ++j) {
+      x[j] = sum[j] / n[j];
+      se[j] = std::sqrt(var[j]) / n[j];
+    }
+    res.iterations = 0;
+    res.stop_reason = "mean of the per-flight fits";
+  }
+
+  res.table = all.tableAt(x);
+  res.flight_cost_after.clear();
+  res.final_cost = 0.0;
+  for (const FitFlight& f : flights) {
+    res.flight_cost_after.push_back(flightCost(f, res.table, o.compare));
+    res.final_cost += res.flight_cost_after.back();
+  }
+  sims += static_cast<long>(flights.size());
+  if (o.method == FitMethod::kTrendline) res.cost_history.push_back({sims, res.final_cost, secondsSince(t0)});
+
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    CoefficientFit c;
+    c.name = entries[e].name;
+    c.alpha_deg = entries[e].alpha_rad * kRadToDeg;
+    c.prior = prior.value(entries[e]);
+    c.fitted = res.table.value(entries[e]);
+    c.lower = bounds.lower[e];
+    c.upper = bounds.upper[e];
+    c.selected = bounds.selected[e];
+    c.visited = visited[e];
+    const auto it = std::find(all.fit.begin(), all.fit.end(), e);
+    c.fitted_flag = it != all.fit.end();
+    if (c.fitted_flag) {
+      const std::size_t k = static_cast<std::size_t>(it - all.fit.begin());
+      c.std_error = k < se.size() ? se[k] : NAN;
+      c.at_bound = k < at_bound.size() && at_bound[k];
+    }
+    res.coefficients.push_back(c);
+  }
+  for (std::size_t e : all.fit) res.fitted_names.push_back(entries[e].name);
+  if (cov.rows() != static_cast<Eigen::Index>(all.fit.size()) && o.method == FitMethod::kTrendline) {
+    cov = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(se.size()), static_cast<Eigen::Index>(se.size()));
+    for (std::size_t k = 0; k < se.size(); ++k) cov(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k)) = se[k] * se[k];
+  }
+  if (cov.rows() == static_cast<Eigen::Index>(all.fit.size())) {
+    res.covariance = cov;
+    res.correlation = correlationOf(cov);
+  }
+  res.simulations = sims;
+  res.wall_s = secondsSince(t0);
+  return res;
+}
+
+}  // namespace pds::analysis

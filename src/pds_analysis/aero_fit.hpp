@@ -1,0 +1,124 @@
+// Fitting the aero table to flights (the study, "Modifying and Optimizing PDS": "a routine ... changed
+// the 35 coefficients ... with random numbers within user-defined limits, reran the simulation, and
+// scored a weighted difference from flight data"), made fast and joint across flights, with
+// uncertainty. Three methods:
+//  - lm (default): bounded Levenberg-Marquardt on all flights' weighted residuals concatenated (one
+//    table for every flight); Jacobian by one-sided finite differences, columns in parallel;
+//  - random: the study's random search (baseline);
+//  - trendline: the study's per-flight fits, then the per-coefficient mean of the fitted values.
+// Table entries whose alpha no flight visits are flagged unidentified and left at their prior.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pds_analysis/comparison.hpp"
+#include "pds_analysis/levenberg_marquardt.hpp"
+#include "pds_aero/aero_table.hpp"
+#include "pds_dynamics/scenario.hpp"
+
+namespace pds::analysis {
+
+// Per table entry (in AeroTable::entries() order): whether it is fitted and its bounds.
+struct FitBounds {
+  std::vector<bool> selected;
+  std::vector<double> lower, upper;
+};
+
+// Every entry selected, bounds prior -+ max(relative |prior|, absolute_min).
+FitBounds relativeFitBounds(const aero::AeroTable& prior, double relative, double absolute_min);
+// A bounds file (format pds-fit-bounds/1):
+//   format: pds-fit-bounds/1
+//   default: {relative: 0.3, absolute_min: 0.05}     # optional: every entry, relative to its prior
+//   coefficients: {CL@10deg: {lower: 0.5, upper: 1.0}, ...}   # optional: these entries, absolute
+// Without `default`, only the listed entries are fitted. Throws pds::InputError naming the file and
+// key for an unknown coefficient name, lower >= upper, or a prior outside its bounds.
+FitBounds loadFitBounds(const std::string& path, const aero::AeroTable& prior);
+FitBounds parseFitBounds(const std::string& yaml_text, const std::string& source, const aero::AeroTable& prior);
+// Keeps only the named entries selected (pds::InputError for an unknown name).
+void restrictFitBounds(FitBounds& b, const aero::AeroTable& prior, const std::vector<std::string>& names);
+
+// A flight prepared once: its reduced target and its scenario (the base model with its metadata).
+struct FitFlight {
+  FlightTarget target;
+  dynamics::Scenario scenario;
+};
+
+// Throws pds::InputError when the record has no usable sample after release (nothing to compare).
+FitFlight prepareFitFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o);
+
+enum class FitMethod { kLm, kRandom, kTrendline };
+FitMethod fitMethodFromName(const std::string& name);  // pds::InputError for an unknown name
+const char* fitMethodName(FitMethod m);
+
+struct AeroFitOptions {
+  FitMethod method = FitMethod::kLm;
+  CompareOptions compare;
+  LmOptions lm;
+  int starts = 1;              // lm: multi-start (the first from the prior, the others random within bounds)
+  long budget = 2000;          // random: simulations (one per flight per trial)
+  double random_step = 0.1;    // random: initial half-width, as a fraction of each entry's bounds span
+  double random_shrink = 0.7;  // random: step factor after `random_patience` trials without improvement
+  int random_patience = 50;
+  std::uint64_t seed = 1;
+  double visit_min_area_m2 = 20.0;  // samples at lower S' do not count as visiting an alpha
+  int visit_min_samples = 5;        // samples within an entry's alpha window for it to count as visited
+  double fd_step = 0.01;            // finite-difference step of a coefficient (capped at 5% of its bounds span)
+  std::function<void(const std::string&)> progress;
+};
+
+struct CoefficientFit {
+  std::string name;
+  double alpha_deg = 0.0;
+  double prior = 0.0, fitted = 0.0, std_error = NAN, lower = 0.0, upper = 0.0;
+  bool selected = false;  // in the bounds
+  bool visited = false;   // some flight visits its alpha window
+  bool fitted_flag = false;  // selected and visited: changed by the fit
+  bool at_bound = false;
+};
+
+struct CostPoint {
+  long simulations;
+  double cost;
+  double wall_s;
+};
+
+struct AlphaRange {
+  double lo_deg, hi_deg;
+};
+
+struct AeroFitResult {
+  std::string method;
+  std::string jacobian;
+  aero::AeroTable prior, table;
+  std::vector<CoefficientFit> coefficients;  // all 35, entries() order
+  std::vector<std::string> fitted_names;     // the fitted ones, in the correlation's order
+  Eigen::MatrixXd covariance;   // of the fitted ones (empty for random)
+  Eigen::MatrixXd correlation;
+  std::vector<CostPoint> cost_history;       // starts with the prior's cost
+  double initial_cost = 0.0, final_cost = 0.0;
+  std::vector<double> flight_cost_before, flight_cost_after;
+  std::vector<std::vector<AlphaRange>> visited_ranges;  // per flight
+  long simulations = 0;
+  double wall_s = 0.0;
+  int iterations = 0;
+  std::string stop_reason;
+};
+
+// Which entries each flight visits (per flight, per entry).
+std::vector<std::vector<bool>> visitedEntries(const std::vector<FitFlight>& flights, const aero::AeroTable& table,
+                                              const AeroFitOptions& o);
+// The alpha ranges a flight visited (1 deg bins holding samples at S' >= visit_min_area_m2, merged).
+std::vector<AlphaRange> visitedAlphaRanges(const FitFlight& f, const AeroFitOptions& o);
+
+// Throws pds::InputError when nothing can be fitted (no flight, no selected entry visited).
+AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::AeroTable& prior, const FitBounds& bounds,
+                           const AeroFitOptions& options);
+
+// Sum of squares of the flight's weighted residuals with `table`; +inf when the simulation diverges.
+double flightCost(const FitFlight& f, const aero::AeroTable& table, const CompareOptions& o);
+
+}  // namespace pds::analysis

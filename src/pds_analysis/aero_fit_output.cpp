@@ -1,0 +1,247 @@
+#include "pds_analysis/aero_fit_output.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+#include "pds_common/atomic_file.hpp"
+
+namespace pds::analysis {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kCurveStep_deg = 0.5;
+const char* const kPlots[] = {"CL", "CD", "CM", "Cm_conf"};
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+std::string num(double v, int precision = 4) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream s;
+  s.precision(precision);
+  s << v;
+  return s.str();
+}
+
+int runProgram(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("cannot fork to run ") + args[0] + ": " + std::strerror(errno));
+  if (pid == 0) {
+    ::execv(argv[0], argv.data());
+    std::fprintf(stderr, "cannot run %s: %s\n", argv[0], std::strerror(errno));
+    std::_Exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error("waitpid failed for " + args[0]);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+std::vector<aero::Trim> trimsOf(const AeroFitRun& run, const aero::AeroTable& t) {
+  return aero::findTrims(t, run.geometry, run.trim_lo_rad, run.trim_hi_rad);
+}
+
+json trimsJson(const std::vector<aero::Trim>& trims) {
+  json a = json::array();
+  for (const aero::Trim& t : trims)
+    a.push_back({{"alpha_deg", t.alpha_rad * kRadToDeg}, {"slope_per_rad", t.slope_per_rad}, {"stable", t.stable()}});
+  return a;
+}
+
+// d(curve value at alpha)/d(fitted entry k), for curve 0..3 = CL, CD, CM, Cm_conf.
+double sensitivity(const AeroFitRun& run, const aero::TableEntry& e, int curve, double alpha_rad) {
+  const double w = run.result.table.table(e.coefficient).weightOf(e.index, alpha_rad);
+  if (curve < 3) return static_cast<int>(e.coefficient) == curve ? w : 0.0;
+  // Cm_conf is linear in the three coefficients: its derivative is the unit response.
+  aero::AeroCoefficients unit;
+  if (e.coefficient == aero::Coefficient::kCL) unit.CL = 1.0;
+  if (e.coefficient == aero::Coefficient::kCD) unit.CD = 1.0;
+  if (e.coefficient == aero::Coefficient::kCM) unit.CM = 1.0;
+  return w * (aero::cmConfluence(unit, alpha_rad, run.geometry) - aero::cmConfluence(aero::AeroCoefficients{}, alpha_rad, run.geometry));
+}
+
+double curveValue(const AeroFitRun& run, const aero::AeroTable& t, int curve, double a) {
+  const aero::AeroCoefficients c = t.at(a);
+  switch (curve) {
+    case 0: return c.CL;
+    case 1: return c.CD;
+    case 2: return c.CM;
+    default: return aero::cmConfluence(c, a, run.geometry);
+  }
+}
+}  // namespace
+
+void writeAeroFitCurves(const AeroFitRun& run, const fs::path& path) {
+  const AeroFitResult& r = run.result;
+  std::vector<aero::TableEntry> fitted;
+  for (const std::string& n : r.fitted_names)
+    for (const aero::TableEntry& e : r.table.entries())
+      if (e.name == n) fitted.push_back(e);
+  const bool have_cov = r.covariance.rows() == static_cast<Eigen::Index>(fitted.size()) && !fitted.empty();
+  writeFileAtomically(path, [&](std::ostream& o) {
+    o << "alpha_deg";
+    for (const char* p : kPlots) o << ',' << p << "_prior," << p << "_fitted," << p << "_sigma";
+    o << '\n';
+    for (double d = run.trim_lo_rad * kRadToDeg; d <= run.trim_hi_rad * kRadToDeg + 1e-9; d += kCurveStep_deg) {
+      const double a = d / kRadToDeg;
+      o << d;
+      for (int c = 0; c < 4; ++c) {
+        double sigma = NAN;
+        if (have_cov) {
+          Eigen::VectorXd g(static_cast<Eigen::Index>(fitted.size()));
+          for (std::size_t k = 0; k < fitted.size(); ++k) g(static_cast<Eigen::Index>(k)) = sensitivity(run, fitted[k], c, a);
+          sigma = std::sqrt(std::max(0.0, g.dot(r.covariance * g)));
+        }
+        o << ',' << curveValue(run, r.prior, c, a) << ',' << curveValue(run, r.table, c, a) << ',';
+        if (std::isfinite(sigma)) o << sigma;
+      }
+      o << '\n';
+    }
+  });
+}
+
+json aeroFitJson(const AeroFitRun& run) {
+  const AeroFitResult& r = run.result;
+  json j;
+  j["format"] = "pds-fit/1";
+  j["method"] = r.method;
+  j["jacobian"] = r.jacobian;
+  j["model"] = run.model_source;
+  j["bounds"] = run.bounds_source;
+  j["command_line"] = run.command_line;
+  j["flights"] = run.flight_names;
+  j["simulations"] = r.simulations;
+  j["wall_s"] = r.wall_s;
+  j["iterations"] = r.iterations;
+  j["stop_reason"] = r.stop_reason;
+  j["initial_cost"] = number(r.initial_cost);
+  j["final_cost"] = number(r.final_cost);
+  j["flight_cost_before"] = json::array();
+  j["flight_cost_after"] = json::array();
+  for (double c : r.flight_cost_before) j["flight_cost_before"].push_back(number(c));
+  for (double c : r.flight_cost_after) j["flight_cost_after"].push_back(number(c));
+  json coeffs = json::array();
+  for (const CoefficientFit& c : r.coefficients)
+    coeffs.push_back({{"name", c.name}, {"alpha_deg", c.alpha_deg}, {"prior", c.prior}, {"fitted", c.fitted},
+                      {"std_error", number(c.std_error)}, {"lower", c.selected ? number(c.lower) : json(nullptr)},
+                      {"upper", c.selected ? number(c.upper) : json(nullptr)}, {"selected", c.selected},
+                      {"visited", c.visited}, {"fitted_flag", c.fitted_flag}, {"at_bound", c.at_bound}});
+  j["coefficients"] = coeffs;
+  j["correlation"] = {{"names", r.fitted_names}, {"matrix", json::array()}};
+  for (Eigen::Index i = 0; i < r.correlation.rows(); ++i) {
+    json row = json::array();
+    for (Eigen::Index k = 0; k < r.correlation.cols(); ++k) row.push_back(number(r.correlation(i, k)));
+    j["correlation"]["matrix"].push_back(row);
+  }
+  json hist = json::array();
+  for (const CostPoint& p : r.cost_history) hist.push_back({{"simulations", p.simulations}, {"cost", number(p.cost)}, {"wall_s", p.wall_s}});
+  j["cost_history"] = hist;
+  json ranges = json::array();
+  for (std::size_t f = 0; f < r.visited_ranges.size(); ++f) {
+    json fr = json::array();
+    for (const AlphaRange& a : r.visited_ranges[f]) fr.push_back({a.lo_deg, a.hi_deg});
+    ranges.push_back({{"flight", f < run.flight_names.size() ? run.flight_names[f] : std::to_string(f)}, {"alpha_deg", fr}});
+  }
+  j["visited_alpha_ranges"] = ranges;
+  j["trims"] = {{"prior", trimsJson(trimsOf(run, r.prior))}, {"fitted", trimsJson(trimsOf(run, r.table))}};
+  return j;
+}
+
+std::string aeroFitHtml(const AeroFitRun& run, bool with_plots) {
+  const AeroFitResult& r = run.result;
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>pds_fit: " << r.method
+    << "</title><style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
+       "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}.unvisited{color:#999}</style></head><body>\n";
+  h << "<h1>Aero table fit (" << r.method << ")</h1>\n<p>Model " << run.model_source << "; flights:";
+  for (const auto& f : run.flight_names) h << " " << f;
+  h << ".<br>Cost " << num(r.initial_cost) << " &rarr; " << num(r.final_cost) << " in " << r.simulations
+    << " simulations, " << num(r.wall_s, 3) << " s (" << r.stop_reason << "). Jacobian: " << r.jacobian << ".</p>\n";
+  h << "<h2>Trims (Cm_conf = 0)</h2><table><tr><th>table</th><th>alpha, deg (stable / unstable)</th></tr>\n";
+  for (const auto& [label, tab] : {std::pair<const char*, const aero::AeroTable*>{"prior", &r.prior}, {"fitted", &r.table}}) {
+    h << "<tr><td>" << label << "</td><td>";
+    for (const aero::Trim& t : trimsOf(run, *tab)) h << num(t.alpha_rad * kRadToDeg, 3) << (t.stable() ? " (stable) " : " (unstable) ");
+    h << "</td></tr>\n";
+  }
+  h << "</table>\n<h2>Alpha ranges visited (S' &ge; 20 m&sup2;)</h2><ul>\n";
+  for (std::size_t f = 0; f < r.visited_ranges.size(); ++f) {
+    h << "<li>" << (f < run.flight_names.size() ? run.flight_names[f] : std::to_string(f)) << ":";
+    for (const AlphaRange& a : r.visited_ranges[f]) h << " [" << a.lo_deg << ", " << a.hi_deg << "]";
+    h << " deg</li>\n";
+  }
+  h << "</ul>\n";
+  if (with_plots) {
+    h << "<h2>Fitted table against the prior (band: &plusmn;2&sigma;; shaded: alpha visited)</h2>\n";
+    for (const char* p : kPlots) h << "<img src=\"plots/" << p << ".png\" width=\"640\">\n";
+    h << "<img src=\"plots/cost.png\" width=\"640\">\n";
+  } else {
+    h << "<p>No plots (no python given).</p>\n";
+  }
+  h << "<h2>Coefficients</h2><table><tr><th>name</th><th>alpha, deg</th><th>prior</th><th>fitted</th><th>std error</th>"
+       "<th>bounds</th><th>status</th></tr>\n";
+  for (const CoefficientFit& c : r.coefficients) {
+    const char* status = c.fitted_flag ? (c.at_bound ? "fitted, at bound" : "fitted")
+                         : !c.selected ? "not selected"
+                                       : "unvisited: left at prior";
+    h << "<tr" << (c.selected && !c.visited ? " class=\"unvisited\"" : "") << "><td>" << c.name << "</td><td>" << c.alpha_deg
+      << "</td><td>" << num(c.prior) << "</td><td>" << num(c.fitted) << "</td><td>" << num(c.std_error, 2) << "</td><td>"
+      << (c.selected ? "[" + num(c.lower) + ", " + num(c.upper) + "]" : std::string("-")) << "</td><td>" << status << "</td></tr>\n";
+  }
+  h << "</table>\n<h2>Model against flight, before and after</h2><p>Run <code>rosrun pds pds_compare --model " << run.model_source
+    << " --overlay DIR/overlay.yaml --flight ...</code>: overlay.yaml loads the fitted table.</p>\n";
+  h << "<p>Correlations of the fitted coefficients and the cost history are in fit.json.</p></body></html>\n";
+  return h.str();
+}
+
+void writeAeroFitOutputs(const AeroFitRun& run, const fs::path& out_dir, const fs::path& plot_script,
+                         const std::string& python, const std::function<void(const std::string&)>& progress) {
+  const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
+  fs::create_directories(parent);
+  const fs::path staging = parent / (out_dir.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+  try {
+    fs::create_directories(staging / "plots");
+    std::ostringstream comment;
+    comment << "fitted by pds_fit (" << run.result.method << ") to";
+    for (const auto& f : run.flight_names) comment << " " << f;
+    aero::saveAeroTable(run.result.table, staging / "fitted_table.yaml", comment.str());
+    writeFileAtomically(staging / "overlay.yaml", [](std::ostream& o) {
+      o << "# Scenario overlay: the model with the fitted table (pds_compare --overlay THIS, or a scenario's base)\n"
+           "format: pds-scenario/1\naero: {table: fitted_table.yaml}\n";
+    });
+    const std::string j = aeroFitJson(run).dump(1);
+    writeFileAtomically(staging / "fit.json", [&](std::ostream& o) { o << j << '\n'; });
+    writeAeroFitCurves(run, staging / "curves.csv");
+    const bool plots = !python.empty();
+    if (plots) {
+      if (progress) progress("plotting (" + plot_script.string() + ")...");
+      const int rc = runProgram({python, plot_script.string(), staging.string()});
+      if (rc != 0)
+        throw std::runtime_error("the plot script " + plot_script.string() + " failed (exit status " + std::to_string(rc) +
+                                 "); it needs " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)");
+      for (const char* p : kPlots)
+        if (!fs::exists(staging / "plots" / (std::string(p) + ".png")))
+          throw std::runtime_error(std::string("the plot script did not write plots/") + p + ".png");
+    }
+    const std::string html = aeroFitHtml(run, plots);
+    writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });
+    publishDirectoryAtomically(staging, out_dir);
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
+}
+
+}  // namespace pds::analysis

@@ -1,0 +1,38 @@
+// What pds_fit writes into DIR: fitted_table.yaml (loads with `aero: {table: FILE}`), overlay.yaml
+// (that scenario overlay, for `pds_compare --overlay`), fit.json (every coefficient with its
+// error, the correlation, the cost history, method, simulations, wall time), the table curves with
+// their +-2 sigma bands (curves.csv), plots (PNG, scripts/plot_fit.py) and report.html. Everything
+// is staged in DIR.tmp-PID and published by rename: complete or not at all.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "pds_analysis/aero_fit.hpp"
+#include "pds_aero/confluence_moment.hpp"
+
+namespace pds::analysis {
+
+struct AeroFitRun {
+  AeroFitResult result;
+  std::vector<std::string> flight_names;
+  std::string model_source, bounds_source, command_line;
+  aero::CanopyGeometry geometry;
+  double trim_lo_rad = -20.0 * M_PI / 180.0, trim_hi_rad = 100.0 * M_PI / 180.0;
+};
+
+nlohmann::json aeroFitJson(const AeroFitRun& run);
+std::string aeroFitHtml(const AeroFitRun& run, bool with_plots);
+// alpha_deg and, for CL, CD, CM and Cm_conf, prior, fitted and the fitted value's 1-sigma
+// (linear propagation of the fit's covariance through the table's interpolation).
+void writeAeroFitCurves(const AeroFitRun& run, const std::filesystem::path& path);
+
+// `python` empty: no plots (the report says so).
+void writeAeroFitOutputs(const AeroFitRun& run, const std::filesystem::path& out_dir,
+                         const std::filesystem::path& plot_script, const std::string& python,
+                         const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace pds::analysis

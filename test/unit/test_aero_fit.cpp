@@ -1,0 +1,225 @@
+// The aero-table fit on flights made by the model itself (known table, sensor noise on): it
+// recovers the changed coefficients within their reported uncertainty, the joint table keeps a
+// trim near each flight's own, entries no flight visits are flagged and left alone, and bad bounds
+// or a flight without samples after release are refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "diagnosis_test_support.hpp"
+#include "pds_analysis/aero_fit.hpp"
+#include "pds_analysis/run_summary.hpp"
+#include "pds_aero/confluence_moment.hpp"
+#include "pds_common/input_error.hpp"
+
+using namespace pds;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kSigmas = 3.0;
+// Floor of the recovery tolerance: the initial state is taken from a noisy record, which biases
+// the fit by about this fraction of a coefficient (see README "Aero fit").
+constexpr double kRelativeFloor = 0.03;
+constexpr double kSettleWindow_s = 10.0;
+
+// The truth: the prior with coefficients the two flights visit changed by 8%.
+const std::vector<std::pair<std::string, double>> kChanges = {
+    {"CL@10deg", 1.08}, {"CD@10deg", 1.08}, {"CL@50deg", 0.92}, {"CD@50deg", 1.08}};
+
+aero::TableEntry entryNamed(const aero::AeroTable& t, const std::string& name) {
+  for (const auto& e : t.entries())
+    if (e.name == name) return e;
+  throw std::logic_error("no entry " + name);
+}
+
+const analysis::CoefficientFit& coeff(const analysis::AeroFitResult& r, const std::string& name) {
+  for (const auto& c : r.coefficients)
+    if (c.name == name) return c;
+  throw std::logic_error("no coefficient " + name);
+}
+
+struct Flights {
+  dynamics::Scenario base;
+  aero::AeroTable prior, truth;
+  std::vector<analysis::FitFlight> flights;  // low trim (p3d5_like), high trim (p3d3_like)
+  std::vector<double> settled_alpha_rad;     // of each flight, from its record
+};
+
+double meanSettledAlpha(const analysis::FitFlight& f) {
+  const auto& a = f.target.values[analysis::index(analysis::Channel::kAlphaParafoil)];
+  const double t_end = f.target.t_rel_s.back();
+  double s = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (f.target.t_rel_s[i] >= t_end - kSettleWindow_s && std::isfinite(a[i])) s += a[i], ++n;
+  return s / n;
+}
+
+const Flights& flights() {
+  static const Flights f = [] {
+    Flights out;
+    out.base = test::configScenario("v132.yaml");
+    out.prior = out.base.aero;
+    out.truth = out.prior;
+    for (const auto& [name, factor] : kChanges) {
+      const aero::TableEntry e = entryNamed(out.truth, name);
+      out.truth.setValue(e, factor * out.truth.value(e));
+    }
+    std::uint64_t seed = 500;
+    for (const char* v : {"p3d5_like.yaml", "p3d3_like.yaml"}) {
+      dynamics::Scenario s = test::configScenario(v);
+      s.aero = out.truth;
+      out.flights.push_back(analysis::prepareFitFlight(out.base, test::syntheticFlight(s, {}, seed++), analysis::CompareOptions{}));
+      out.settled_alpha_rad.push_back(meanSettledAlpha(out.flights.back()));
+    }
+    return out;
+  }();
+  return f;
+}
+
+analysis::FitBounds boundsFor(const aero::AeroTable& prior, const std::vector<std::string>& names) {
+  analysis::FitBounds b = analysis::relativeFitBounds(prior, 0.3, 0.05);
+  analysis::restrictFitBounds(b, prior, names);
+  return b;
+}
+
+const analysis::AeroFitResult& jointFit() {
+  static const analysis::AeroFitResult r = [] {
+    const Flights& f = flights();
+    std::vector<std::string> names;
+    for (const auto& c : kChanges) names.push_back(c.first);
+    return analysis::fitAeroTable(f.flights, f.prior, boundsFor(f.prior, names), analysis::AeroFitOptions{});
+  }();
+  return r;
+}
+
+double settledAlphaWith(const dynamics::Scenario& s, const aero::AeroTable& table) {
+  dynamics::Scenario sc = s;
+  sc.aero = table;
+  const dynamics::SimulationResult r = dynamics::Simulator(sc).run();
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& m : r.samples)
+    if (m.t_s >= r.samples.back().t_s - kSettleWindow_s) sum += m.alpha_rad, ++n;
+  return sum / n;
+}
+}  // namespace
+
+TEST(AeroFit, FlightsSettleAtTheirOwnTrims) {
+  const Flights& f = flights();
+  for (const auto& fl : f.flights) {
+    const auto& v = fl.target.values;
+    const std::size_t i = v[0].size() - 100;
+    std::cerr << "DEBUG alpha " << v[analysis::index(analysis::Channel::kAlphaParafoil)][i] / kDeg << " pitch "
+              << v[analysis::index(analysis::Channel::kTrueParafoilPitch)][i] / kDeg << " gamma "
+              << v[analysis::index(analysis::Channel::kGamma)][i] / kDeg << " valpha "
+              << v[analysis::index(analysis::Channel::kAlphaVehicle)][i] / kDeg << " vpitch "
+              << v[analysis::index(analysis::Channel::kVehiclePitch)][i] / kDeg << " rig " << fl.target.record.meta.rigging_angle_deg
+              << " hang " << fl.target.record.meta.hanging_angle_deg << "\n";
+  }
+  EXPECT_LT(f.settled_alpha_rad[0], 25.0 * kDeg);
+  EXPECT_GT(f.settled_alpha_rad[1], 25.0 * kDeg);
+}
+
+TEST(AeroFit, JointLmRecoversTheTableWithinItsUncertainty) {
+  const Flights& f = flights();
+  const analysis::AeroFitResult& r = jointFit();
+  EXPECT_EQ(r.method, "lm");
+  EXPECT_LT(r.final_cost, r.initial_cost);
+  for (const auto& [name, factor] : kChanges) {
+    const analysis::CoefficientFit& c = coeff(r, name);
+    const double truth = f.truth.value(entryNamed(f.truth, name));
+    ASSERT_TRUE(c.fitted_flag) << name;
+    ASSERT_TRUE(std::isfinite(c.std_error) && c.std_error > 0.0) << name;
+    EXPECT_NEAR(c.fitted, truth, std::max(kSigmas * c.std_error, kRelativeFloor * std::abs(truth)))
+        << name << " prior " << c.prior << " std error " << c.std_error;
+    // Closer to the truth than the prior was.
+    EXPECT_LT(std::abs(c.fitted - truth), std::abs(c.prior - truth)) << name;
+  }
+  ASSERT_EQ(r.correlation.rows(), static_cast<Eigen::Index>(kChanges.size()));
+  for (Eigen::Index i = 0; i < r.correlation.rows(); ++i) EXPECT_NEAR(r.correlation(i, i), 1.0, 1e-9);
+}
+
+TEST(AeroFit, JointTableKeepsBothTrimsAndEachFlightSettlesAtItsOwn) {
+  const Flights& f = flights();
+  const analysis::AeroFitResult& r = jointFit();
+  const std::vector<aero::Trim> trims =
+      aero::findTrims(r.table, analysis::canopyGeometry(f.base), f.base.trim_search_lo_rad, f.base.trim_search_hi_rad);
+  for (std::size_t k = 0; k < f.flights.size(); ++k) {
+    double nearest = INFINITY;
+    for (const aero::Trim& t : trims)
+      if (t.stable()) nearest = std::min(nearest, std::abs(t.alpha_rad - f.settled_alpha_rad[k]));
+    EXPECT_LT(nearest, 2.0 * kDeg) << "flight " << k;
+    const double again = settledAlphaWith(f.flights[k].scenario, r.table);
+    EXPECT_NEAR(again, f.settled_alpha_rad[k], 2.0 * kDeg) << "flight " << k;
+  }
+}
+
+TEST(AeroFit, UnvisitedEntriesAreFlaggedAndLeftAtTheirPrior) {
+  const Flights& f = flights();
+  const std::vector<std::string> names = {"CL@-20deg", "CD@-20deg", "CM@-20deg", "CL@10deg"};
+  analysis::AeroFitOptions o;
+  const analysis::AeroFitResult r = analysis::fitAeroTable({f.flights[0]}, f.prior, boundsFor(f.prior, names), o);
+  for (const char* n : {"CL@-20deg", "CD@-20deg", "CM@-20deg"}) {
+    const analysis::CoefficientFit& c = coeff(r, n);
+    EXPECT_TRUE(c.selected) << n;
+    EXPECT_FALSE(c.visited) << n;
+    EXPECT_FALSE(c.fitted_flag) << n;
+    EXPECT_EQ(c.fitted, c.prior) << n;
+  }
+  EXPECT_TRUE(coeff(r, "CL@10deg").fitted_flag);
+  EXPECT_EQ(r.fitted_names, std::vector<std::string>{"CL@10deg"});
+  // Nothing visited at all: refused.
+  EXPECT_THROW(analysis::fitAeroTable({f.flights[0]}, f.prior, boundsFor(f.prior, {"CL@-20deg", "CM@-20deg"}), o),
+               InputError);
+}
+
+TEST(AeroFit, RandomSearchAndTrendlineImproveTheCost) {
+  const Flights& f = flights();
+  analysis::AeroFitOptions o;
+  o.method = analysis::FitMethod::kRandom;
+  o.budget = 60;
+  const analysis::FitBounds b = boundsFor(f.prior, {"CL@10deg", "CD@50deg"});
+  const analysis::AeroFitResult rr = analysis::fitAeroTable(f.flights, f.prior, b, o);
+  EXPECT_LE(rr.final_cost, rr.initial_cost);
+  EXPECT_LE(rr.simulations, o.budget + 2 * static_cast<long>(f.flights.size()));
+  o.method = analysis::FitMethod::kTrendline;
+  const analysis::AeroFitResult rt = analysis::fitAeroTable(f.flights, f.prior, b, o);
+  EXPECT_LT(rt.final_cost, rt.initial_cost);
+  EXPECT_TRUE(coeff(rt, "CL@10deg").fitted_flag);
+}
+
+TEST(AeroFit, BadBoundsAreRefusedNamingTheKey) {
+  const aero::AeroTable& prior = flights().prior;
+  auto refusedWith = [&](const std::string& text, const std::string& key) {
+    try {
+      analysis::parseFitBounds(text, "bounds.yaml", prior);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("bounds.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << "accepted: " << text;
+  };
+  refusedWith("format: pds-fit-bounds/1\ncoefficients: {CL@12deg: {lower: 0, upper: 1}}\n", "coefficients.CL@12deg");
+  refusedWith("format: pds-fit-bounds/1\ncoefficients: {CL@10deg: {lower: 0.9, upper: 0.8}}\n", "coefficients.CL@10deg");
+  refusedWith("format: pds-fit-bounds/1\ncoefficients: {CD@10deg: {lower: 0.5, upper: 0.9}}\n", "coefficients.CD@10deg");
+  refusedWith("format: pds-fit-bounds/1\ndefault: {relativ: 0.3}\n", "default.relativ");
+  const analysis::FitBounds ok = analysis::parseFitBounds(
+      "format: pds-fit-bounds/1\ncoefficients: {CL@10deg: {lower: 0.6, upper: 0.9}}\n", "bounds.yaml", prior);
+  int selected = 0;
+  for (bool s : ok.selected) selected += s;
+  EXPECT_EQ(selected, 1);
+}
+
+TEST(AeroFit, FlightWithoutSamplesAfterReleaseIsRefused) {
+  replay::DropRecord rec = flights().flights[0].target.record;
+  rec.meta.release_time_s = rec.time_s.back() + 5.0;
+  for (auto& st : rec.meta.stages) st.start_s += rec.time_s.back();
+  try {
+    analysis::prepareFitFlight(flights().base, rec, analysis::CompareOptions{});
+    ADD_FAILURE() << "accepted a record that ends before release";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("release"), std::string::npos) << e.what();
+  }
+}

@@ -1,0 +1,81 @@
+// pds_fit: fit the aero table (any subset of its 35 coefficients, within bounds) to one or more
+// flights, jointly by default, and write the fitted table, fit.json and an HTML report.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "pds_analysis/aero_fit_output.hpp"
+#include "pds_analysis/run_summary.hpp"
+#include "pds_common/input_error.hpp"
+
+using namespace pds;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fit the aero table (C_L, C_D, C_M breakpoints) to flights: one table for all flights (lm, default),\n"
+               "the study's random search (random), or per-flight fits averaged (trendline). Entries at alpha no\n"
+               "flight visits are flagged and left at their prior. Writes OUT/fitted_table.yaml, OUT/overlay.yaml,\n"
+               "OUT/fit.json, OUT/curves.csv, OUT/plots/ and OUT/report.html (atomically)."};
+  std::string model, out_dir, bounds_file, method = "lm", weights, python = "/usr/bin/python3";
+  std::vector<std::string> flights, coefficients;
+  double relative = 0.3, absolute_min = 0.05;
+  bool no_plots = false;
+  analysis::AeroFitOptions opt;
+  app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml); its table is the prior")->required()->check(CLI::ExistingFile);
+  app.add_option("--flight", flights, "drop record (NAME.csv, NAME.yaml or the stem); repeat for a joint fit")->required();
+  app.add_option("--out", out_dir, "output directory (replaced atomically when complete)")->required();
+  app.add_option("--bounds", bounds_file, "bounds YAML (pds-fit-bounds/1); default: every entry, prior -+ max(30%, 0.05)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--coefficients", coefficients, "fit only these entries (e.g. CL@10deg CD@10deg)");
+  app.add_option("--method", method, "lm | random | trendline")->capture_default_str();
+  app.add_option("--starts", opt.starts, "lm: number of starts (the prior, then random within bounds)")->capture_default_str();
+  app.add_option("--budget", opt.budget, "random: simulations (one per flight per trial)")->capture_default_str();
+  app.add_option("--seed", opt.seed, "random search and multi-start seed")->capture_default_str();
+  app.add_option("--max-iterations", opt.lm.max_iterations, "lm: iteration limit")->capture_default_str();
+  app.add_option("--threads", opt.lm.threads, "lm: Jacobian threads (0: all cores)")->capture_default_str();
+  app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
+  app.add_option("--python", python, "python with matplotlib for the plots")->capture_default_str();
+  app.add_flag("--no-plots", no_plots, "skip the PNG plots");
+  CLI11_PARSE(app, argc, argv);
+  opt.progress = [](const std::string& s) { std::cerr << "pds_fit: " << s << std::endl; };
+  try {
+    opt.method = analysis::fitMethodFromName(method);
+    if (opt.starts < 1) throw InputError("--starts", "", "expected at least 1");
+    if (opt.budget < 1) throw InputError("--budget", "", "expected at least 1 simulation");
+    if (!weights.empty()) analysis::loadWeights(opt.compare, weights);
+    const dynamics::Scenario base = dynamics::loadScenario(model);
+    analysis::FitBounds bounds = bounds_file.empty() ? analysis::relativeFitBounds(base.aero, relative, absolute_min)
+                                                     : analysis::loadFitBounds(bounds_file, base.aero);
+    if (!coefficients.empty()) analysis::restrictFitBounds(bounds, base.aero, coefficients);
+    std::vector<analysis::FitFlight> prepared;
+    analysis::AeroFitRun run;
+    for (std::size_t i = 0; i < flights.size(); ++i) {
+      std::cerr << "pds_fit: reading and reducing flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
+      prepared.push_back(analysis::prepareFitFlight(base, replay::readDropRecord(flights[i]), opt.compare));
+      run.flight_names.push_back(prepared.back().target.name);
+    }
+    run.result = analysis::fitAeroTable(prepared, base.aero, bounds, opt);
+    run.model_source = model;
+    run.bounds_source = bounds_file.empty() ? "default: relative 0.3, absolute_min 0.05" : bounds_file;
+    for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
+    run.geometry = analysis::canopyGeometry(base);
+    run.trim_lo_rad = base.trim_search_lo_rad;
+    run.trim_hi_rad = base.trim_search_hi_rad;
+    analysis::writeAeroFitOutputs(run, out_dir, std::string(PDS_SCRIPTS_DIR) + "/plot_fit.py", no_plots ? "" : python,
+                                  opt.progress);
+    int fitted = 0, unvisited = 0;
+    for (const auto& c : run.result.coefficients) {
+      fitted += c.fitted_flag;
+      unvisited += c.selected && !c.visited;
+    }
+    std::cout << run.result.method << ": cost " << run.result.initial_cost << " -> " << run.result.final_cost << ", "
+              << fitted << " coefficients fitted, " << unvisited << " unvisited (left at prior), "
+              << run.result.simulations << " simulations in " << run.result.wall_s << " s\n"
+              << "wrote " << out_dir << "/fitted_table.yaml, overlay.yaml, fit.json, report.html\n";
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "pds_fit: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "pds_fit: error: " << e.what() << "\n";
+    return 1;
+  }
+}
