@@ -5,7 +5,7 @@
 set(pds_rostest_env "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;ROS_HOSTNAME=localhost")
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/ros_home)
 
-foreach(kind trim tf staging replay)
+foreach(kind trim tf staging replay aero)
   catkin_add_executable_with_gtest(pds_${kind}_checker test/rostest/${kind}_checker.cpp
     test/rostest/checker_main.cpp EXCLUDE_FROM_ALL)
   target_link_libraries(pds_${kind}_checker pds_ros)
@@ -25,3 +25,9 @@ add_test(NAME rostest_batch_equals_ros
   COMMAND ${PROJECT_SOURCE_DIR}/test/rostest/batch_equals_ros.sh ${CATKIN_DEVEL_PREFIX}
     ${PROJECT_SOURCE_DIR}/test/rostest/scenarios/short_p3d5.yaml ${CMAKE_BINARY_DIR}/batch_equals_ros)
 set_tests_properties(rostest_batch_equals_ros PROPERTIES ENVIRONMENT "${pds_rostest_env}" TIMEOUT 180)
+
+# The converter and bag I/O (no master needed).
+catkin_add_gtest(test_ros_conversions test/ros/test_conversions.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_ros_conversions pds_ros ${GTEST_MAIN_LIBRARIES})
+target_compile_definitions(test_ros_conversions PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PDS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -133,12 +133,17 @@ class Report:
             fig, ax = plt.subplots(figsize=(7.5, 4.5))
             self.trim_lines(ax)
             for variant in self.variants:
-                for label, rows in self.lines_along(p, self.rows_of(variant)):
-                    rows.sort(key=lambda r: number(r[p]))
+                lines = self.lines_along(p, self.rows_of(variant))
+                for k, (label, rows) in enumerate(lines):
+                    rows = sorted((r for r in rows if r["status"] != "invalid"), key=lambda r: number(r[p]))
+                    if not rows:
+                        continue
                     x = [number(r[p]) for r in rows]
                     y = [number(r["settled_alpha_deg"]) for r in rows]
-                    ax.plot(x, y, "-" if variant == "base" else "--", lw=1, color="0.3" if variant == "base" else "tab:blue",
-                            label=(variant + (" " + label if label else "")) if len(self.variants) > 1 or label else None)
+                    colour = (plt.cm.viridis(k / max(1, len(lines) - 1)) if len(lines) > 1
+                              else "0.3" if variant == "base" else "tab:blue")
+                    ax.plot(x, y, "-" if variant == "base" else "--", lw=1, color=colour,
+                            label=" ".join(t for t in (variant if len(self.variants) > 1 else "", label) if t) or None)
                     ax.scatter(x, [v if math.isfinite(v) else self.split for v in y],
                                c=[OUTCOME_COLOURS.get(outcome(r), "k") for r in rows], s=18, zorder=3)
             notes = []

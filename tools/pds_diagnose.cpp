@@ -26,11 +26,17 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output directory (replaced atomically when complete)")->required();
   app.add_option("--overlay", overlays, "scenario overlay applied to the model first (e.g. an earlier round's overlay.yaml)");
   app.add_option("--effects", only, "only these effect ids (default: every registered effect)");
-  app.add_flag("--refit-aero", opt.refit_aero, "refit the visited aero table jointly with the leading candidates");
+  app.add_flag("--refit-aero", opt.refit_aero,
+               "refit the visited aero table jointly with the candidates (NOT IMPLEMENTED yet: refused)");
   app.add_option("--threads", opt.threads, "worker threads (0: all cores)");
   app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   opt.only_effects = only;
+  if (opt.refit_aero) {
+    std::cerr << "pds_diagnose: error: --refit-aero is not implemented yet (the joint table refit); run without it, or "
+                 "fit the table first with pds_fit and diagnose with --overlay on the fitted table\n";
+    return 2;
+  }
   opt.progress = [](const std::string& s) { std::cerr << "pds_diagnose: " << s << std::endl; };
   try {
     if (!weights.empty()) analysis::loadWeights(opt.compare, weights);

@@ -236,6 +236,16 @@ FitFlight prepareFitFlight(const dynamics::Scenario& base, replay::DropRecord re
                      "the record has no usable sample after release (t = " + fmt(f.target.release_time_s) +
                          " s): model and flight do not overlap in time, nothing to fit");
   f.scenario = scenarioForRecord(base, f.target.record, f.target.reduction);
+  try {
+    const dynamics::SimulationResult r = dynamics::Simulator(f.scenario).run();
+    for (const dynamics::ModelSnapshot& m : r.samples) {
+      if (m.t_s < f.scenario.release_time_s) continue;
+      f.model_alpha_rad.push_back(m.alpha_rad);
+      f.model_area_m2.push_back(m.area_m2);
+    }
+  } catch (const dynamics::SimulationError& e) {
+    throw std::runtime_error("the model diverges with the prior table on flight " + f.target.name + ": " + e.what());
+  }
   return f;
 }
 
@@ -259,6 +269,11 @@ void entryWindow(const std::vector<double>& a, std::size_t k, double& lo, double
 
 template <typename F>
 void forVisitingSamples(const FitFlight& f, const AeroFitOptions& o, F&& fn) {
+  if (o.visit_alpha_from_model) {
+    for (std::size_t i = 0; i < f.model_alpha_rad.size() && i < f.model_area_m2.size(); ++i)
+      if (std::isfinite(f.model_alpha_rad[i]) && f.model_area_m2[i] >= o.visit_min_area_m2) fn(f.model_alpha_rad[i]);
+    return;
+  }
   const std::vector<double>& alpha = f.target.values[index(Channel::kAlphaParafoil)];
   const std::vector<double>& area = f.target.reduction.area_m2;
   for (std::size_t i = 0; i < alpha.size() && i < area.size(); ++i)

@@ -45,6 +45,8 @@ void restrictFitBounds(FitBounds& b, const aero::AeroTable& prior, const std::ve
 struct FitFlight {
   FlightTarget target;
   dynamics::Scenario scenario;
+  // The model's own parafoil alpha and S' along this flight with the base (prior) table, after release.
+  std::vector<double> model_alpha_rad, model_area_m2;
 };
 
 // Throws pds::InputError when the record has no usable sample after release (nothing to compare).
@@ -64,9 +66,17 @@ struct AeroFitOptions {
   double random_shrink = 0.7;  // random: step factor after `random_patience` trials without improvement
   int random_patience = 50;
   std::uint64_t seed = 1;
+  // Which alpha decides whether an entry is visited: the model's own parafoil alpha along each
+  // flight with the prior table (true, the default: the alpha the table is looked up at, so where
+  // the fit's Jacobian columns are non-zero), or the flight's reduced alpha (the study's proxy,
+  // vehicle alpha - rigging - hanging angle; on the synthetic flights it reads 53 deg where the
+  // model flies at 9 deg, so it is not a reliable guide to the table's lookups).
+  bool visit_alpha_from_model = true;
   double visit_min_area_m2 = 20.0;  // samples at lower S' do not count as visiting an alpha
   int visit_min_samples = 5;        // samples within an entry's alpha window for it to count as visited
-  double fd_step = 0.01;            // finite-difference step of a coefficient (capped at 5% of its bounds span)
+  // Finite-difference step of a coefficient (capped at 5% of its bounds span). 0.01 is too coarse:
+  // on the synthetic flights the one-sided difference then points LM the wrong way (no progress).
+  double fd_step = 1e-3;
   std::function<void(const std::string&)> progress;
 };
 

@@ -405,6 +405,7 @@ DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::D
 DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   if (flights.empty()) throw std::invalid_argument("diagnose: no flight given");
+  if (opt.refit_aero) throw std::invalid_argument("diagnose: the joint aero-table refit is not implemented");
   DiagnosisResult res;
   std::size_t stages = 0;
   for (const DiagnosisFlight& f : flights) {

@@ -21,8 +21,7 @@ CompareOptions diagnosisCompareOptions();
 
 struct DiagnosisOptions {
   CompareOptions compare = diagnosisCompareOptions();
-  bool refit_aero = false;
-  int refit_top = 3;                     // with refit_aero: candidates refitted with the table
+  bool refit_aero = false;               // not implemented: diagnose() refuses it
   int threads = 0;                       // 0: all cores
   double parameter_penalty_pct = 2.0;    // subtracted from the held-out reduction per fitted parameter
   double significance_z = 3.0;           // a presence parameter at least this many std errors from its null

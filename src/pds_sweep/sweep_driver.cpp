@@ -1,5 +1,7 @@
 #include "pds_sweep/sweep_driver.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -41,6 +43,12 @@ std::vector<RunResult> parseResults(const std::string& text) {
   for (std::string line; std::getline(in, line);)
     if (!line.empty()) out.push_back(resultFromJson(nlohmann::json::parse(line)));
   return out;
+}
+
+double processCpuSeconds() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 int defaultThreads(const Cluster& c) {
@@ -85,7 +93,7 @@ class Sweep {
   std::unique_ptr<Loaded> in_;
   std::unique_ptr<ResumeLog> log_;  // rank 0 only
   long total_ = 0, already_ = 0, done_here_ = 0;
-  double elapsed_s_ = 0.0;  // running the runs, on this invocation
+  double elapsed_s_ = 0.0, cpu_s_ = 0.0;  // running the runs on this invocation: wall, and this rank's CPU
   int threads_ = 1;
 };
 
@@ -165,6 +173,7 @@ int Sweep::run() {
                                               : cluster_.size() * threads_ * kRunsPerThreadPerRound;
   bool stopped = false;
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = processCpuSeconds();
   for (std::size_t start = 0; start < todo.size() && !stopped; start += static_cast<std::size_t>(per_round)) {
     const std::size_t end = std::min(todo.size(), start + static_cast<std::size_t>(per_round));
     std::vector<long> mine;
@@ -174,6 +183,7 @@ int Sweep::run() {
     stopped = cluster_.anyTrue(localStop());
   }
   elapsed_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  cpu_s_ = processCpuSeconds() - cpu0;
   if (root()) progress.finish(static_cast<long>(log_->finished().size()));
   return finish();
 }
@@ -209,8 +219,8 @@ int Sweep::finish() {
   std::printf("pds_sweep: %ld runs (%ld run now): %ld low trim, %ld high trim, %ld diverged, %ld invalid\n", total_, ran,
               counts["low"], counts["high"], counts["diverged"], counts["invalid"]);
   if (ran > 0)
-    std::printf("ran %ld runs in %.3f s: %.1f runs/s on %d rank(s) x %d thread(s)\n", ran, elapsed_s_,
-                static_cast<double>(ran) / elapsed_s_, cluster_.size(), threads_);
+    std::printf("ran %ld runs in %.3f s: %.1f runs/s on %d rank(s) x %d thread(s); rank 0 used %.3f s of CPU\n", ran,
+                elapsed_s_, static_cast<double>(ran) / elapsed_s_, cluster_.size(), threads_, cpu_s_);
   std::printf("wrote %s (results.csv%s, summary.json%s)\n", o_.out.c_str(),
 #ifdef PDS_SWEEP_HAVE_HDF5
               ", results.h5",

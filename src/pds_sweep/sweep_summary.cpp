@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "pds_aero/confluence_moment.hpp"
 #include "pds_sweep/result_table.hpp"
@@ -138,18 +139,16 @@ json gridAxes(const Study& study, const std::vector<const Run*>& runs) {
         if (b != a) key.push_back(r->spec.values[b]);
       slices[key].emplace_back(r->spec.values[a], r->outcome);
     }
-    // A value is acceptable when every slice trims low there.
-    std::map<double, std::string> everywhere;
+    // A value is acceptable when every slice that flew trims low there.
+    std::map<double, std::set<std::string>> seen;
     for (auto& [key, line] : slices) {
       std::stable_sort(line.begin(), line.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-      for (const auto& [v, o] : line) {
-        auto it = everywhere.find(v);
-        if (it == everywhere.end())
-          everywhere[v] = o;
-        else if (it->second != o)
-          it->second = it->second == "low" || o == "low" ? "not low everywhere" : "mixed";
-      }
+      for (const auto& [v, o] : line)
+        if (o != "invalid") seen[v].insert(o);  // no flight: says nothing about this value
     }
+    std::map<double, std::string> everywhere;
+    for (const auto& [v, outcomes] : seen)
+      everywhere[v] = outcomes.size() == 1 ? *outcomes.begin() : outcomes.count("low") ? "low in part" : "not low";
     const std::vector<std::pair<double, std::string>> marginal(everywhere.begin(), everywhere.end());
     const json intervals = lowIntervals(marginal);
     json axis = {{"parameter", study.grid[a].path.text()},

@@ -22,9 +22,10 @@ constexpr double kSigmas = 3.0;
 constexpr double kRelativeFloor = 0.03;
 constexpr double kSettleWindow_s = 10.0;
 
-// The truth: the prior with coefficients the two flights visit changed by 8%.
+// The truth: the prior with the lift and drag at the two trims scaled by 8% (both together, so the
+// trims, where C_D cos(alpha + mu) = C_L sin(alpha + mu) roughly, stay put).
 const std::vector<std::pair<std::string, double>> kChanges = {
-    {"CL@10deg", 1.08}, {"CD@10deg", 1.08}, {"CL@50deg", 0.92}, {"CD@50deg", 1.08}};
+    {"CL@10deg", 1.08}, {"CD@10deg", 1.08}, {"CL@50deg", 1.08}, {"CD@50deg", 1.08}};
 
 aero::TableEntry entryNamed(const aero::AeroTable& t, const std::string& name) {
   for (const auto& e : t.entries())
@@ -38,6 +39,16 @@ const analysis::CoefficientFit& coeff(const analysis::AeroFitResult& r, const st
   throw std::logic_error("no coefficient " + name);
 }
 
+double settledAlphaWith(const dynamics::Scenario& s, const aero::AeroTable& table) {
+  dynamics::Scenario sc = s;
+  sc.aero = table;
+  const dynamics::SimulationResult r = dynamics::Simulator(sc).run();
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& m : r.samples)
+    if (m.t_s >= r.samples.back().t_s - kSettleWindow_s) sum += m.alpha_rad, ++n;
+  return sum / n;
+}
 struct Flights {
   dynamics::Scenario base;
   aero::AeroTable prior, truth;
@@ -45,15 +56,6 @@ struct Flights {
   std::vector<double> settled_alpha_rad;     // of each flight, from its record
 };
 
-double meanSettledAlpha(const analysis::FitFlight& f) {
-  const auto& a = f.target.values[analysis::index(analysis::Channel::kAlphaParafoil)];
-  const double t_end = f.target.t_rel_s.back();
-  double s = 0.0;
-  int n = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (f.target.t_rel_s[i] >= t_end - kSettleWindow_s && std::isfinite(a[i])) s += a[i], ++n;
-  return s / n;
-}
 
 const Flights& flights() {
   static const Flights f = [] {
@@ -70,7 +72,7 @@ const Flights& flights() {
       dynamics::Scenario s = test::configScenario(v);
       s.aero = out.truth;
       out.flights.push_back(analysis::prepareFitFlight(out.base, test::syntheticFlight(s, {}, seed++), analysis::CompareOptions{}));
-      out.settled_alpha_rad.push_back(meanSettledAlpha(out.flights.back()));
+      out.settled_alpha_rad.push_back(settledAlphaWith(s, out.truth));
     }
     return out;
   }();
@@ -88,35 +90,16 @@ const analysis::AeroFitResult& jointFit() {
     const Flights& f = flights();
     std::vector<std::string> names;
     for (const auto& c : kChanges) names.push_back(c.first);
-    return analysis::fitAeroTable(f.flights, f.prior, boundsFor(f.prior, names), analysis::AeroFitOptions{});
+    analysis::AeroFitOptions o;
+    return analysis::fitAeroTable(f.flights, f.prior, boundsFor(f.prior, names), o);
   }();
   return r;
 }
 
-double settledAlphaWith(const dynamics::Scenario& s, const aero::AeroTable& table) {
-  dynamics::Scenario sc = s;
-  sc.aero = table;
-  const dynamics::SimulationResult r = dynamics::Simulator(sc).run();
-  double sum = 0.0;
-  int n = 0;
-  for (const auto& m : r.samples)
-    if (m.t_s >= r.samples.back().t_s - kSettleWindow_s) sum += m.alpha_rad, ++n;
-  return sum / n;
-}
 }  // namespace
 
 TEST(AeroFit, FlightsSettleAtTheirOwnTrims) {
   const Flights& f = flights();
-  for (const auto& fl : f.flights) {
-    const auto& v = fl.target.values;
-    const std::size_t i = v[0].size() - 100;
-    std::cerr << "DEBUG alpha " << v[analysis::index(analysis::Channel::kAlphaParafoil)][i] / kDeg << " pitch "
-              << v[analysis::index(analysis::Channel::kTrueParafoilPitch)][i] / kDeg << " gamma "
-              << v[analysis::index(analysis::Channel::kGamma)][i] / kDeg << " valpha "
-              << v[analysis::index(analysis::Channel::kAlphaVehicle)][i] / kDeg << " vpitch "
-              << v[analysis::index(analysis::Channel::kVehiclePitch)][i] / kDeg << " rig " << fl.target.record.meta.rigging_angle_deg
-              << " hang " << fl.target.record.meta.hanging_angle_deg << "\n";
-  }
   EXPECT_LT(f.settled_alpha_rad[0], 25.0 * kDeg);
   EXPECT_GT(f.settled_alpha_rad[1], 25.0 * kDeg);
 }
@@ -125,7 +108,7 @@ TEST(AeroFit, JointLmRecoversTheTableWithinItsUncertainty) {
   const Flights& f = flights();
   const analysis::AeroFitResult& r = jointFit();
   EXPECT_EQ(r.method, "lm");
-  EXPECT_LT(r.final_cost, r.initial_cost);
+  EXPECT_LT(r.final_cost, r.initial_cost) << r.stop_reason << ", " << r.iterations << " iterations";
   for (const auto& [name, factor] : kChanges) {
     const analysis::CoefficientFit& c = coeff(r, name);
     const double truth = f.truth.value(entryNamed(f.truth, name));

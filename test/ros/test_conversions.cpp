@@ -1,0 +1,172 @@
+// The message converter and the bag I/O, without a master: exact round trips, NED/FRD -> ENU/FLU
+// done right (the tf tree reproduces the model's own positions and attitudes), records through
+// bags and back.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+
+#include "pds_common/input_error.hpp"
+#include "pds_dynamics/simulator.hpp"
+#include "pds_replay/record_bag_ros.hpp"
+#include "pds_replay/replay_samples_ros.hpp"
+#include "pds_ros/conversions_ros.hpp"
+
+namespace pds::rosio {
+namespace {
+
+namespace fs = std::filesystem;
+
+dynamics::Scenario scenario() { return dynamics::loadScenario(fs::path(PDS_SOURCE_DIR) / "config/p3d5_like.yaml"); }
+
+// A sample well into the drop, with every quantity non-trivial.
+dynamics::ModelSnapshot sampleOf(const dynamics::Scenario& sc, int steps) {
+  dynamics::Simulator sim(sc);
+  sim.start();
+  dynamics::ModelSnapshot s;
+  for (int i = 0; i < steps; ++i) s = sim.step();
+  return s;
+}
+
+Eigen::Isometry3d pose(const geometry_msgs::TransformStamped& t) {
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.translate(Eigen::Vector3d(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z));
+  p.rotate(Eigen::Quaterniond(t.transform.rotation.w, t.transform.rotation.x, t.transform.rotation.y,
+                              t.transform.rotation.z));
+  return p;
+}
+
+TEST(Conversions, StateRoundTripsExactly) {
+  const auto sc = scenario();
+  const dynamics::ModelSnapshot s = sampleOf(sc, 400);
+  const dynamics::ModelSnapshot back = snapshotFromMsg(toMsg(s));
+  EXPECT_EQ(back.t_s, s.t_s);
+  EXPECT_EQ(back.stage, s.stage);
+  EXPECT_EQ(back.R_np, s.R_np);
+  EXPECT_EQ(back.R_nv, s.R_nv);
+  EXPECT_EQ(back.canopy_pos_ned, s.canopy_pos_ned);
+  EXPECT_EQ(back.vehicle_specific_force_body, s.vehicle_specific_force_body);
+  EXPECT_EQ(back.line_force_ned, s.line_force_ned);
+  EXPECT_EQ(back.alpha_rad, s.alpha_rad);
+  EXPECT_EQ(back.cm_conf, s.cm_conf);
+  EXPECT_EQ(back.parafoil_inertia_kgm2, s.parafoil_inertia_kgm2);
+}
+
+TEST(Conversions, EnuIsEastNorthUp) {
+  const Eigen::Vector3d ned(100.0, 20.0, -5000.0);  // 100 m north, 20 m east, 5000 m up
+  const Eigen::Vector3d enu = enuFromNed(ned);
+  EXPECT_EQ(enu, Eigen::Vector3d(20.0, 100.0, 5000.0));
+  EXPECT_EQ(nedFromEnu(enu), ned);
+  // A level body heading east: FLU x points east, FLU z points up.
+  const Eigen::Matrix3d R = enuFluFromNedFrd(dynamics::rotationFromEulerZyx(0.0, 0.0, M_PI / 2));
+  EXPECT_TRUE(R.col(0).isApprox(Eigen::Vector3d(1, 0, 0), 1e-12));
+  EXPECT_TRUE(R.col(2).isApprox(Eigen::Vector3d(0, 0, 1), 1e-12));
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+}
+
+TEST(Conversions, TfTreeReproducesTheModelsBodies) {
+  const auto sc = scenario();
+  const dynamics::ModelSnapshot s = sampleOf(sc, 700);  // stage 3, the vehicle swinging
+  const FrameNames f = frameNames("world", "");
+  const auto fixed = staticFrames(sc, f, s.t_s);
+  const auto moving = movingFrames(s, sc, f);
+  ASSERT_EQ(fixed.size(), 2u);
+  ASSERT_EQ(moving.size(), 3u);
+  const Eigen::Isometry3d world_lines = pose(moving[0]) * pose(moving[1]);
+  const Eigen::Isometry3d world_parafoil = world_lines * pose(fixed[0]);
+  const Eigen::Isometry3d world_vehicle = world_lines * pose(moving[2]) * pose(fixed[1]);
+  // Positions the model computed its own way (canopy: r_c + R_np s_p; vehicle: r_c + R_nh d_h).
+  EXPECT_LT((world_parafoil.translation() - enuFromNed(s.canopy_pos_ned)).norm(), 1e-9);
+  EXPECT_LT((world_vehicle.translation() - enuFromNed(s.vehicle_pos_ned)).norm(), 1e-9);
+  EXPECT_LT((world_parafoil.rotation() - enuFluFromNedFrd(s.R_np)).norm(), 1e-12);
+  EXPECT_LT((world_vehicle.rotation() - enuFluFromNedFrd(s.R_nv)).norm(), 1e-12);
+}
+
+TEST(Conversions, OdometryTwistIsTheVelocityInTheBody) {
+  const auto sc = scenario();
+  const dynamics::ModelSnapshot s = sampleOf(sc, 300);
+  const nav_msgs::Odometry o =
+      toOdometry(s.t_s, "world", "vehicle", s.vehicle_pos_ned, s.vehicle_vel_ned, s.R_nv, s.vehicle_rates_body_radps);
+  const auto& q = o.pose.pose.orientation;
+  const Eigen::Matrix3d R = Eigen::Quaterniond(q.w, q.x, q.y, q.z).toRotationMatrix();
+  const Eigen::Vector3d v_world = R * fromVector3(o.twist.twist.linear);
+  EXPECT_LT((v_world - enuFromNed(s.vehicle_vel_ned)).norm(), 1e-9);
+  EXPECT_EQ(o.pose.pose.position.z, -s.vehicle_pos_ned.z());
+}
+
+TEST(Conversions, AeroTableRoundTripsAndBadTablesNameTheField) {
+  const auto sc = scenario();
+  const aero::CanopyGeometry g{28.0, 11.8, 0.1};
+  const pds::AeroTable m = toMsg(sc.aero, g, {{"lift_loss", {{"factor", 0.55}}}}, "src", 3);
+  const aero::AeroTable back = tableFromMsg(m, "topic");
+  for (const auto c : {aero::Coefficient::kCL, aero::Coefficient::kCD, aero::Coefficient::kCM})
+    EXPECT_EQ(back.table(c).values(), sc.aero.table(c).values());
+  ASSERT_EQ(m.effects.size(), 1u);
+  EXPECT_EQ(m.effects[0].param_values[0], 0.55);
+  pds::AeroTable bad = m;
+  std::swap(bad.CD_alpha_rad[3], bad.CD_alpha_rad[4]);
+  try {
+    tableFromMsg(bad, "topic /pds/aero_table");
+    FAIL() << "an unordered table was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("CD"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/pds/aero_table"), std::string::npos) << e.what();
+  }
+}
+
+replay::DropRecord sharedRecord() {
+  replay::DropRecord r = replay::readDropRecord(fs::path(PDS_SHARED_DIR) / "data/p3d3_like");
+  r.wind_n_mps.clear();  // an optional pair the record lacks
+  r.wind_e_mps.clear();
+  return r;
+}
+
+void expectSameRecord(const replay::DropRecord& a, const replay::DropRecord& b, double tol) {
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.time_s, b.time_s);
+  EXPECT_EQ(a.alt_m, b.alt_m);
+  EXPECT_EQ(a.vel_d_mps, b.vel_d_mps);
+  EXPECT_EQ(b.wind_n_mps.empty(), a.wind_n_mps.empty()) << "an absent column stays absent";
+  EXPECT_EQ(b.rho_kgpm3.size(), a.rho_kgpm3.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_NEAR(a.yaw_deg[i], b.yaw_deg[i], tol);
+    ASSERT_NEAR(a.q_dps[i], b.q_dps[i], tol);
+    ASSERT_EQ(a.az_mps2[i], b.az_mps2[i]);
+  }
+  EXPECT_EQ(a.meta.name, b.meta.name);
+  ASSERT_EQ(a.meta.stages.size(), b.meta.stages.size());
+  EXPECT_EQ(a.meta.stages.back().start_s, b.meta.stages.back().start_s);
+  EXPECT_EQ(a.meta.hanging_angle_deg, b.meta.hanging_angle_deg);
+}
+
+TEST(Conversions, RecordSurvivesStatesAndBack) {
+  const replay::DropRecord r = sharedRecord();
+  const ReplaySamples samples(r, "world", "flight/");
+  std::vector<pds::PdsState> states;
+  for (std::size_t i = 0; i < samples.size(); ++i) states.push_back(samples.state(i));
+  EXPECT_TRUE(std::isnan(states[10].sensed_wind_ned_mps.x)) << "no wind column: not measured";
+  EXPECT_TRUE(std::isnan(states[10].line_force_ned_n.z)) << "a record cannot know the line force";
+  // Degrees go through radians in the message: equal to a few ulp.
+  expectSameRecord(r, recordFromStates(states, r.meta), 1e-12);
+}
+
+TEST(Conversions, RecordSurvivesABagAndBack) {
+  const replay::DropRecord r = sharedRecord();
+  const fs::path dir = fs::temp_directory_path() / ("pds_test_bag_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path bag = dir / "drop.bag";
+  writeRecordBag(r, bag, "/flight", "world");
+  EXPECT_FALSE(fs::exists(bag.string() + ".partial"));
+  expectSameRecord(r, recordFromBag(bag), 1e-12);
+  try {
+    recordFromBag(bag, "/pds");
+    FAIL() << "a bag without /pds/state was read as a simulated drop";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/pds/state"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace pds::rosio
