@@ -21,7 +21,8 @@
 
   <group if="$(eval flight != '')">
     <group ns="flight">
-      <node pkg="pds" type="pds_replay" name="replay" output="screen">
+      <!-- required: a record that cannot be read ends the launch with its message -->
+      <node pkg="pds" type="pds_replay" name="replay" output="screen" required="true">
         <param if="$(eval flight.endswith('.bag'))" name="bag" value="$(arg flight)"/>
         <param unless="$(eval flight.endswith('.bag'))" name="record" value="$(arg flight)"/>
         <!-- Follows /clock; ends with the simulation and stays up until the launch ends. -->
@@ -42,7 +43,7 @@
       [state, parafoil/odom, vehicle/odom, markers, /tf, /tf_static, record_meta, run_status]</rosparam>
     <rosparam param="/pds/dynamics/end_after_topics">[/recorder/status]</rosparam>
     <rosparam param="/pds/staging/wait_for_subscribers">[staging/status:2, staging/events]</rosparam>
-    <node pkg="pds" type="pds_bag_recorder" name="recorder" output="screen">
+    <node pkg="pds" type="pds_bag_recorder" name="recorder" output="screen" required="true">
       <param name="bag" value="$(arg bag)"/>
       <rosparam unless="$(eval flight != '')" param="complete_when">[/pds/run_status]</rosparam>
       <rosparam if="$(eval flight != '')" param="complete_when">[/pds/run_status, /flight/run_status]</rosparam>
