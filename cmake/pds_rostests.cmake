@@ -23,7 +23,7 @@ endforeach()
 
 add_test(NAME rostest_batch_equals_ros
   COMMAND ${PROJECT_SOURCE_DIR}/test/rostest/batch_equals_ros.sh ${CATKIN_DEVEL_PREFIX}
-    ${PROJECT_SOURCE_DIR}/test/rostest/scenarios/short_p3d5.yaml ${CMAKE_BINARY_DIR}/batch_equals_ros)
+    ${PROJECT_SOURCE_DIR}/test/rostest/scenarios/short_effects.yaml ${CMAKE_BINARY_DIR}/batch_equals_ros)
 set_tests_properties(rostest_batch_equals_ros PROPERTIES ENVIRONMENT "${pds_rostest_env}" TIMEOUT 180)
 
 # The converter and bag I/O (no master needed).

@@ -3,6 +3,7 @@
 #include <ros/ros.h>
 
 #include "pds_common/input_error.hpp"
+#include "pds_dynamics/effect_registry.hpp"
 #include "pds_ros/conversions_ros.hpp"
 #include "pds_ros/params_ros.hpp"
 
@@ -36,6 +37,7 @@ AeroNode::Loaded AeroNode::load() const {
   Loaded l{scenario.aero,
            {scenario.parafoil.line_length_m, scenario.parafoil.chord_m, scenario.parafoil.rigging_angle_rad},
            scenario.effects,
+           dynamics::createEffects(scenario.effects, scenario.source),
            scenario.source};
   const std::string table_path = stringParam(pnh_, "table", "");
   if (!table_path.empty()) {
@@ -46,10 +48,6 @@ AeroNode::Loaded AeroNode::load() const {
     }
     l.source = table_path;
   }
-  if (!l.effects.empty())
-    ROS_WARN_STREAM("the scenario names " << l.effects.size()
-                                          << " effect(s); they are published with the table but no effect "
-                                             "registry is linked yet, so lookups answer without them");
   return l;
 }
 
@@ -59,7 +57,7 @@ void AeroNode::publish() {
   m.header.stamp = ros::Time::now();
   table_pub_.publish(m);
   ROS_INFO_STREAM("aero table '" << current_.table.name() << "' revision " << revision_ << " from "
-                                 << current_.source);
+                                 << current_.source << " with " << current_.effects.size() << " effect(s)");
 }
 
 void AeroNode::onPoll(const ros::WallTimerEvent&) {
@@ -79,7 +77,16 @@ void AeroNode::onPoll(const ros::WallTimerEvent&) {
 bool AeroNode::onLookup(pds::AeroLookup::Request& req, pds::AeroLookup::Response& res) {
   try {
     bool out_of_range = false;
-    const aero::AeroCoefficients c = current_.table.at(req.alpha_rad, out_of_range);
+    aero::AeroCoefficients c = current_.table.at(req.alpha_rad, out_of_range);
+    // As the model applies them (pds_model.cpp), quasi-steady: no pitch rate.
+    dynamics::EffectContext ctx;
+    ctx.t_s = req.time_in_stage_s;
+    ctx.stage_start_s = 0.0;
+    ctx.stage = req.stage;
+    ctx.alpha_rad = req.alpha_rad;
+    ctx.chord_m = current_.geometry.chord_m;
+    for (const auto& e : current_.effect_objects) e->modifyCanopyAero(ctx, c);
+    res.effects = static_cast<std::uint32_t>(current_.effect_objects.size());
     res.CL = c.CL;
     res.CD = c.CD;
     res.CM = c.CM;

@@ -1,7 +1,8 @@
 // The pds_aero node: owns the parafoil aero database and the scenario's effects. Publishes the
 // table latched, reloads it when its parameters change, and answers single lookups.
 //   publishes  aero_table  (pds/AeroTable, latched; revision increments at every reload)
-//   service    aero_lookup (pds/AeroLookup: alpha and stage in; C_L, C_D, C_M, Cm_conf out)
+//   service    aero_lookup (pds/AeroLookup: alpha, stage and time into it in; C_L, C_D, C_M and
+//              Cm_conf out, with the effects applied)
 //   parameters scenario, overlays, ~table (a pds-aero-table/1 file overriding the scenario's),
 //              ~param_poll_s (how often parameter changes are looked for, default 1 s)
 // The dynamics takes the table once from the latched topic; it never calls the service.
@@ -16,6 +17,7 @@
 #include "pds/AeroLookup.h"
 #include "pds_aero/aero_table.hpp"
 #include "pds_aero/confluence_moment.hpp"
+#include "pds_dynamics/effect.hpp"
 #include "pds_dynamics/scenario.hpp"
 
 namespace pds::rosio {
@@ -30,6 +32,7 @@ class AeroNode {
     aero::AeroTable table;
     aero::CanopyGeometry geometry;
     std::vector<dynamics::EffectSpec> effects;
+    dynamics::EffectList effect_objects;
     std::string source;
   };
   // The parameters that define the table, as text (a change of any reloads it).

@@ -6,6 +6,7 @@
 #include "pds/DropRecordMeta.h"
 #include "pds/RunStatus.h"
 #include "pds_analysis/simulated_record.hpp"
+#include "pds_dynamics/effect_registry.hpp"
 #include "pds_ros/clock_hold_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
 #include "pds_ros/params_ros.hpp"
@@ -21,6 +22,13 @@ bool sameTable(const aero::AeroTable& a, const aero::AeroTable& b) {
   for (const auto c : {aero::Coefficient::kCL, aero::Coefficient::kCD, aero::Coefficient::kCM})
     if (a.table(c).alphaRad() != b.table(c).alphaRad() || a.table(c).values() != b.table(c).values()) return false;
   return a.policy() == b.policy();
+}
+
+bool sameEffects(const std::vector<dynamics::EffectSpec>& a, const std::vector<dynamics::EffectSpec>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].id != b[i].id || a[i].params != b[i].params) return false;
+  return true;
 }
 }  // namespace
 
@@ -66,12 +74,20 @@ void DynamicsNode::takeAeroTable(double timeout_s) {
     ROS_WARN_STREAM("the aero node's table " << source << " differs from the one scenario " << scenario_.source
                                              << " names; this run uses the aero node's");
   scenario_.aero = table;
+  // The aero node owns the effects too: the Simulator builds the ones it names.
+  const auto effects = effectsFromMsg(m);
+  if (!sameEffects(effects, scenario_.effects))
+    ROS_WARN_STREAM("the aero node's effects " << source << " differ from scenario " << scenario_.source
+                                               << "'s; this run uses the aero node's");
+  scenario_.effects = effects;
+  dynamics::createEffects(scenario_.effects, source);  // refuses unknown ones now, naming the topic
   table_revision_ = m.revision;
   table_sub_ = nh_.subscribe<pds::AeroTable>("aero_table", 1, [this](const pds::AeroTable::ConstPtr& t) {
     if (t->revision != table_revision_)
       ROS_WARN_STREAM("aero table revision " << t->revision << " published during the run: it applies to the next run");
   });
-  ROS_INFO_STREAM("aero table '" << table.name() << "' from " << source);
+  ROS_INFO_STREAM("aero table '" << table.name() << "' and " << scenario_.effects.size() << " effect(s) from "
+                                  << source);
 }
 
 void DynamicsNode::publishStatus(const std::string& state, const std::string& ended_by) {

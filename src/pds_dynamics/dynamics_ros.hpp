@@ -1,6 +1,6 @@
 // The pds_dynamics node: integrates the drop with the core Simulator (SUNDIALS), exactly as the
 // batch pds_sim does, with the stage source answered by the pds_staging node (lockstep) and the
-// aero table taken once from the pds_aero node's latched topic. Drives sim time (/clock) as fast as
+// aero table and effects taken once from the pds_aero node's latched topic. Drives sim time (/clock) as fast as
 // the computation allows, or at ~realtime_factor x real time when that is > 0.
 //   publishes  everything DropPublisher lists, plus record_meta (pds/DropRecordMeta, latched;
 //              republished as stages fire) and run_status (pds/RunStatus, latched; the final one

@@ -350,6 +350,18 @@ aero::CanopyGeometry geometryFromMsg(const pds::AeroTable& m) {
   return {m.line_length_m, m.chord_m, m.rigging_angle_rad};
 }
 
+std::vector<dynamics::EffectSpec> effectsFromMsg(const pds::AeroTable& m) {
+  std::vector<dynamics::EffectSpec> out;
+  for (const auto& em : m.effects) {
+    dynamics::EffectSpec e;
+    e.id = em.id;
+    for (std::size_t i = 0; i < em.param_names.size() && i < em.param_values.size(); ++i)
+      e.params.emplace_back(em.param_names[i], em.param_values[i]);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
 // ---- Drop records ----
 
 pds::DropRecordMeta toMsg(const replay::DropRecordMeta& d) {

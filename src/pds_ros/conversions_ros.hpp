@@ -95,6 +95,7 @@ pds::AeroTable toMsg(const aero::AeroTable& table, const aero::CanopyGeometry& g
 // Throws pds::InputError (naming `source` and the field) when the message is not a usable table.
 aero::AeroTable tableFromMsg(const pds::AeroTable& m, const std::string& source);
 aero::CanopyGeometry geometryFromMsg(const pds::AeroTable& m);
+std::vector<dynamics::EffectSpec> effectsFromMsg(const pds::AeroTable& m);
 
 // ---- Drop records ----
 pds::DropRecordMeta toMsg(const replay::DropRecordMeta& meta);

@@ -1,6 +1,7 @@
 // The aero node: its latched table is the scenario's, the lookup service answers from it (the
-// breakpoint values exactly, linear between them, Cm_conf by the study's transfer), and a change
-// of its ~table parameter republishes the new table under a new revision.
+// breakpoint values exactly, linear between them, Cm_conf by the study's transfer, the scenario's
+// stage effect applied in its stage only), and a change of its ~table parameter republishes the
+// new table under a new revision.
 #include <ros/service.h>
 
 #include <cmath>
@@ -19,6 +20,9 @@ TEST(AeroNode, LookupAnswersFromTheLatchedTableAndReloadsOnParameterChange) {
   const aero::AeroTable expected = aero::loadAeroTable(requiredParam<std::string>("table"));
   const aero::AeroTable replacement = aero::loadAeroTable(requiredParam<std::string>("replacement_table"));
   const double tol = requiredParam<double>("tolerance");
+  // The scenario scales C_L by cl_factor in stage effect_stage (0-based), no other effect on C_L.
+  const int effect_stage = requiredParam<int>("effect_stage");
+  const double cl_factor = requiredParam<double>("cl_factor");
   ros::NodeHandle nh("/pds");
   std::optional<pds::AeroTable> latest;
   ros::Subscriber sub = nh.subscribe<pds::AeroTable>("aero_table", 1, [&](const pds::AeroTable::ConstPtr& t) {
@@ -27,6 +31,7 @@ TEST(AeroNode, LookupAnswersFromTheLatchedTableAndReloadsOnParameterChange) {
   ASSERT_TRUE(DropListener::spinUntil([&] { return latest.has_value(); }, 20.0, "latched aero table"));
   EXPECT_EQ(latest->CD, expected.table(aero::Coefficient::kCD).values());
   EXPECT_EQ(latest->CD_alpha_rad, expected.table(aero::Coefficient::kCD).alphaRad());
+  EXPECT_FALSE(latest->effects.empty()) << "the scenario's effects travel with the table";
   const std::uint32_t first_revision = latest->revision;
 
   ASSERT_TRUE(ros::service::waitForService("/pds/aero_lookup", ros::Duration(20.0)));
@@ -37,7 +42,8 @@ TEST(AeroNode, LookupAnswersFromTheLatchedTableAndReloadsOnParameterChange) {
       const double alpha = cl.alphaRad()[k] + f * (cl.alphaRad()[k + 1] - cl.alphaRad()[k]);
       pds::AeroLookup srv;
       srv.request.alpha_rad = alpha;
-      srv.request.stage = 4;
+      srv.request.stage = effect_stage + 2;  // a stage no effect acts in
+      srv.request.time_in_stage_s = 10.0;
       ASSERT_TRUE(ros::service::call("/pds/aero_lookup", srv));
       const aero::AeroCoefficients c = expected.at(alpha);
       EXPECT_NEAR(srv.response.CL, c.CL, tol) << "alpha " << alpha;
@@ -50,6 +56,13 @@ TEST(AeroNode, LookupAnswersFromTheLatchedTableAndReloadsOnParameterChange) {
       }
     }
   }
+  pds::AeroLookup in_effect;
+  in_effect.request.alpha_rad = cl.alphaRad()[4];
+  in_effect.request.stage = effect_stage;
+  ASSERT_TRUE(ros::service::call("/pds/aero_lookup", in_effect));
+  EXPECT_NEAR(in_effect.response.CL, cl_factor * cl.values()[4], tol) << "the stage effect acts in its stage";
+  EXPECT_GT(in_effect.response.effects, 0u);
+
   pds::AeroLookup outside;
   outside.request.alpha_rad = cl.maxAlphaRad() + 0.5;
   ASSERT_TRUE(ros::service::call("/pds/aero_lookup", outside));
