@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "pds_common/atomic_file.hpp"
+#include "pds_common/child_process.hpp"
 
 namespace pds::analysis {
 
@@ -29,23 +30,6 @@ std::string num(double v, int precision = 4) {
   s.precision(precision);
   s << v;
   return s.str();
-}
-
-int runProgram(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("cannot fork to run ") + args[0] + ": " + std::strerror(errno));
-  if (pid == 0) {
-    ::execv(argv[0], argv.data());
-    std::fprintf(stderr, "cannot run %s: %s\n", argv[0], std::strerror(errno));
-    std::_Exit(127);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error("waitpid failed for " + args[0]);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
 std::vector<aero::Trim> trimsOf(const AeroFitRun& run, const aero::AeroTable& t) {
@@ -227,7 +211,7 @@ void writeAeroFitOutputs(const AeroFitRun& run, const fs::path& out_dir, const f
     const bool plots = !python.empty();
     if (plots) {
       if (progress) progress("plotting (" + plot_script.string() + ")...");
-      const int rc = runProgram({python, plot_script.string(), staging.string()});
+      const int rc = pds::runProgram({python, plot_script.string(), staging.string()});
       if (rc != 0)
         throw std::runtime_error("the plot script " + plot_script.string() + " failed (exit status " + std::to_string(rc) +
                                  "); it needs " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)");

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "pds_common/atomic_file.hpp"
+#include "pds_common/child_process.hpp"
 
 namespace pds::analysis {
 
@@ -28,31 +29,6 @@ void put(std::ostream& o, double v) {
   o << b;
 }
 
-// Runs argv[0] with arguments; returns the exit status, or throws when it cannot be started.
-int runProgram(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("cannot fork to run ") + args[0] + ": " + std::strerror(errno));
-  if (pid == 0) {
-    ::execv(argv[0], argv.data());
-    std::fprintf(stderr, "cannot run %s: %s\n", argv[0], std::strerror(errno));
-    std::_Exit(127);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error("waitpid failed for " + args[0]);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
-
-fs::path makeStagingDir(const fs::path& out_dir) {
-  const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  std::string tmpl = (parent / (out_dir.filename().string() + ".tmp-XXXXXX")).string();
-  if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a staging directory beside " + out_dir.string());
-  return tmpl;
-}
 }  // namespace
 
 std::string alignedCsvName(const FlightComparison& f) { return f.id + "_aligned.csv"; }
@@ -143,7 +119,7 @@ void writeComparisonReport(const ComparisonRun& run, const fs::path& out_dir, co
   if (::access(python.c_str(), X_OK) != 0)
     throw std::runtime_error("the plots need " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)"
                              ", and " + python + " is not there");
-  const fs::path staging = makeStagingDir(out_dir);
+  const fs::path staging = pds::makeStagingDirectory(out_dir);
   try {
     fs::create_directories(staging / "plots");
     for (const FlightComparison& f : run.flights) {
@@ -153,7 +129,7 @@ void writeComparisonReport(const ComparisonRun& run, const fs::path& out_dir, co
     const std::string json = comparisonJson(run).dump(1);
     writeFileAtomically(staging / "comparison.json", [&](std::ostream& o) { o << json << '\n'; });
     say("plotting (" + plot_script.string() + ")...");
-    const int rc = runProgram({python, plot_script.string(), staging.string()});
+    const int rc = pds::runProgram({python, plot_script.string(), staging.string()});
     if (rc != 0)
       throw std::runtime_error("the plot script " + plot_script.string() + " failed (exit status " + std::to_string(rc) +
                                "); it needs " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)");

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "pds_common/atomic_file.hpp"
+#include "pds_common/child_process.hpp"
 #include "pds_sweep/sweep_summary.hpp"
 
 namespace pds::sweep {
@@ -17,31 +18,6 @@ namespace pds::sweep {
 namespace fs = std::filesystem;
 
 namespace {
-int runProgram(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("cannot fork to run " + args[0] + ": " + std::strerror(errno));
-  if (pid == 0) {
-    ::execv(argv[0], argv.data());
-    std::fprintf(stderr, "cannot run %s: %s\n", argv[0], std::strerror(errno));
-    std::_Exit(127);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error("waitpid failed for " + args[0]);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
-
-fs::path makeStagingDir(const fs::path& out_dir) {
-  const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  std::string tmpl = (parent / (out_dir.filename().string() + ".tmp-XXXXXX")).string();
-  if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a staging directory beside " + out_dir.string());
-  return tmpl;
-}
 }  // namespace
 
 void writeSweepOutputs(const fs::path& out_arg, const Study& study, const dynamics::Scenario& scenario,
@@ -54,7 +30,7 @@ void writeSweepOutputs(const fs::path& out_arg, const Study& study, const dynami
       throw std::runtime_error("the report needs " + o.python + " with matplotlib (Debian: apt-get install "
                                "python3-matplotlib), and " + o.python + " is not there; or pass --no-report");
   }
-  const fs::path staging = makeStagingDir(out_dir);
+  const fs::path staging = pds::makeStagingDirectory(out_dir);
   try {
     const ResultTable table = buildTable(study, results);
     writeFileAtomically(staging / "results.csv", [&](std::ostream& s) { writeCsv(table, s); });
@@ -64,7 +40,7 @@ void writeSweepOutputs(const fs::path& out_arg, const Study& study, const dynami
     writeFileAtomically(staging / "study.yaml", [&](std::ostream& s) { s << study.text; });
     if (o.extra_table_writer) o.extra_table_writer(table, staging);
     if (o.report) {
-      const int rc = runProgram({o.python, o.plot_script.string(), staging.string()});
+      const int rc = pds::runProgram({o.python, o.plot_script.string(), staging.string()});
       if (rc != 0)
         throw std::runtime_error("the plot script " + o.plot_script.string() + " failed (exit status " +
                                  std::to_string(rc) + "); it needs " + o.python + " with matplotlib");
