@@ -11,12 +11,14 @@
   <arg name="bag" default="pds_deployment.bag" doc="bag path (relative paths land in ROS_HOME)"/>
   <arg name="rviz" default="false" doc="show the two bodies, lines, frames and canopy in rviz"/>
   <arg name="realtime_factor" default="0" doc="0: as fast as possible; N: N x real time"/>
+  <arg name="overlay" default="" doc="scenario overlay YAML (e.g. the diagnosis' overlay.yaml: adds the found effect)"/>
 
   <param name="/use_sim_time" value="true"/>
 
   <include file="$(find pds)/launch/pds_nodes.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="realtime_factor" value="$(arg realtime_factor)"/>
+    <arg name="overlay" value="$(arg overlay)"/>
   </include>
 
   <group if="$(eval flight != '')">

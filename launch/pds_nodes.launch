@@ -6,9 +6,11 @@
   <arg name="scenario" doc="scenario YAML (format pds-scenario/1)"/>
   <arg name="required" default="true" doc="the launch ends when a node exits (false in rostests)"/>
   <arg name="realtime_factor" default="0" doc="0: as fast as the computation allows; N: N x real time"/>
+  <arg name="overlay" default="" doc="scenario overlay YAML applied on top (e.g. pds_diagnose's overlay.yaml)"/>
 
   <group ns="pds">
     <param name="scenario" value="$(arg scenario)"/>
+    <rosparam if="$(eval overlay != '')" param="overlays" subst_value="true">['$(arg overlay)']</rosparam>
     <node pkg="pds" type="pds_aero" name="aero" output="screen" required="$(arg required)"/>
     <node pkg="pds" type="pds_staging" name="staging" output="screen" required="$(arg required)"/>
     <node pkg="pds" type="pds_dynamics" name="dynamics" output="screen" required="$(arg required)">
