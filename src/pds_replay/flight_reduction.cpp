@@ -8,7 +8,7 @@
 
 #include "pds_common/us1976_atmosphere.hpp"
 #include "pds_replay/parafoil_attitude.hpp"
-#include "pds_replay/staged_area.hpp"
+#include "pds_staging/stage_schedule.hpp"
 
 namespace pds::replay {
 namespace {
@@ -168,14 +168,17 @@ FlightReduction reduceFlight(const DropRecord& r, const FlightReductionOptions& 
   FlightReduction f;
   resize(f, r.size());
   reportMissingColumns(r, o, has_wind, f);
+  staging::StageSchedule schedule;
+  schedule.initial_area_m2 = o.initial_area_m2;
+  schedule.stages = r.meta.stages;
   for (std::size_t i = 0; i < r.size(); ++i) {
     f.time_s[i] = r.time_s[i];
     const AirVelocity air = fillVelocities(r, o, has_wind, i, f);
     fillAttitude(r, o, air, i, f);
     f.rho_kgpm3[i] = densityAt(r, i);
     // Study: S' grows linearly during each stage's inflation (spec: from the previous stage's area).
-    f.area_m2[i] = stagedArea_m2(r.meta.stages, o.initial_area_m2, r.time_s[i]);
-    f.stage_index[i] = stageIndexAt(r.meta.stages, r.time_s[i]);
+    f.area_m2[i] = staging::areaAt(schedule, r.time_s[i]);
+    f.stage_index[i] = staging::stageIndexAt(schedule, r.time_s[i]);
   }
   const bool any_wind = std::find(f.wind_used.begin(), f.wind_used.end(), true) != f.wind_used.end();
   if (has_wind && !any_wind && o.velocity_source != HorizontalVelocitySource::kGroundOnly)

@@ -12,7 +12,7 @@
 #include "pds_replay/drop_record.hpp"
 #include "pds_replay/flight_reduction.hpp"
 #include "pds_replay/parafoil_attitude.hpp"
-#include "pds_replay/staged_area.hpp"
+#include "pds_staging/stage_schedule.hpp"
 
 namespace pds::replay {
 namespace {
@@ -222,6 +222,17 @@ TEST(FlightReduction, DensityFromColumnElseTableElseUs1976) {
 
 TEST(FlightReduction, StagedAreaRampsAndCoefficientsAreNaNWithoutCanopy) {
   const std::vector<staging::Stage> stages{{2.0, 100.0, 2.0}, {6.0, 300.0, 1.0}, {9.0, 400.0, 0.0}};
+  auto stagedArea_m2 = [](const std::vector<staging::Stage>& st, double initial_m2, double t_s) {
+    staging::StageSchedule s;
+    s.initial_area_m2 = initial_m2;
+    s.stages = st;
+    return staging::areaAt(s, t_s);
+  };
+  auto stageIndexAt = [](const std::vector<staging::Stage>& st, double t_s) {
+    staging::StageSchedule s;
+    s.stages = st;
+    return staging::stageIndexAt(s, t_s);
+  };
   EXPECT_DOUBLE_EQ(stagedArea_m2(stages, 0.0, 1.0), 0.0);
   EXPECT_DOUBLE_EQ(stagedArea_m2(stages, 10.0, 1.0), 10.0);
   EXPECT_DOUBLE_EQ(stagedArea_m2(stages, 0.0, 3.0), 50.0);
