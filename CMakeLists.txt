@@ -15,7 +15,7 @@ if(PDS_SANITIZE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs nav_msgs rosgraph_msgs
-  visualization_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs tf2_eigen message_generation rostest)
+  visualization_msgs std_srvs tf2 tf2_ros tf2_msgs tf2_geometry_msgs tf2_eigen topic_tools message_generation rostest)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED CONFIG)
 find_package(yaml-cpp REQUIRED)
@@ -24,8 +24,8 @@ find_package(Threads REQUIRED)
 
 include(cmake/pds_messages.cmake OPTIONAL)
 
-catkin_package(CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs rosgraph_msgs visualization_msgs std_srvs
-  message_runtime)
+catkin_package(CATKIN_DEPENDS roscpp rosbag std_msgs geometry_msgs nav_msgs rosgraph_msgs visualization_msgs std_srvs
+  tf2_msgs tf2_ros topic_tools message_runtime)
 
 # ---- ROS-free core libraries: they link no catkin library, so no ros/ include can build. ----
 function(pds_core_library name)

@@ -20,6 +20,8 @@
   <depend>tf2</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>tf2_eigen</depend>
+  <depend>tf2_msgs</depend>
+  <depend>topic_tools</depend>
   <depend>tf2_ros</depend>
   <depend>eigen</depend>
   <depend>sundials</depend>
@@ -28,4 +30,6 @@
   <exec_depend>rostopic</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>python3-yaml</test_depend>
 </package>
