@@ -201,14 +201,10 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
   v.cost_after = fit.cost;
   v.lm_cost_history = fit.cost_history;
   v.cost_reduction_pct = cost_before > 0.0 ? 100.0 * (cost_before - fit.cost) / cost_before : 0.0;
-  double best_z = 0.0;
   for (std::size_t i = 0; i < cand.fitted.size(); ++i) {
     const FittedParameter& fp = cand.fitted[i];
     ParameterEstimate pe{fp.name, fp.unit, fit.x[i], fit.std_error[i], fp.null_value, fit.at_bound[i], NAN};
-    if (fp.tests_presence) {
-      pe.z = std::abs(fit.x[i] - fp.null_value) / std::max(fit.std_error[i], 1e-300);
-      best_z = std::max(best_z, pe.z);
-    }
+    if (fp.tests_presence) pe.z = std::abs(fit.x[i] - fp.null_value) / std::max(fit.std_error[i], 1e-300);
     v.params.push_back(pe);
   }
   std::vector<std::vector<double>> subset_estimates;
@@ -225,7 +221,7 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
     pe.std_error = std::sqrt(pe.std_error * pe.std_error + jack_var);
     if (std::isfinite(pe.z)) pe.z = std::abs(pe.value - pe.null_value) / std::max(pe.std_error, 1e-300);
   }
-  best_z = 0.0;
+  double best_z = 0.0;
   for (const ParameterEstimate& pe : v.params)
     if (std::isfinite(pe.z)) best_z = std::max(best_z, pe.z);
   v.score = v.held_out_reduction_pct - opt.parameter_penalty_pct * static_cast<double>(cand.fitted.size());
