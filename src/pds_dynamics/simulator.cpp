@@ -20,6 +20,12 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kTimeEps_s = 1e-9;
 
 bool isKink(double t, const std::optional<double>& k) { return k && std::abs(*k - t) <= kTimeEps_s; }
+
+std::string formatNumber(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 }  // namespace
 
 TrimOutcome settledTrim(const std::vector<ModelSnapshot>& samples, double window_s, double split_alpha_rad) {
@@ -146,39 +152,41 @@ const ModelSnapshot& Simulator::step() {
 }
 
 void Simulator::checkHealth(const ModelSnapshot& s) const {
+  // Runs at every output sample: no stream is built unless something went bad.
   std::string bad;
   double value = 0.0;
+  std::string why;
   for (int i = 0; i < State::kSize; ++i)
     if (!std::isfinite(x_[i])) {
       bad = stateName(i);
       value = x_[i];
+      why = "is not finite";
       break;
     }
-  std::ostringstream why;
   if (bad.empty()) {
     for (int i = 0; i < 3; ++i)
       if (std::abs(x_[State::kOmega + i]) > kMaxBodyRate_radps) {
         bad = stateName(State::kOmega + i);
         value = x_[State::kOmega + i];
-        why << "exceeds " << kMaxBodyRate_radps << " rad/s: the canopy is tumbling";
+        why = "exceeds " + formatNumber(kMaxBodyRate_radps) + " rad/s: the canopy is tumbling";
         break;
       }
   }
   if (bad.empty() && s.airspeed_mps > kMaxAirspeed_mps) {
     bad = "airspeed_mps";
     value = s.airspeed_mps;
-    why << "exceeds " << kMaxAirspeed_mps << " m/s";
+    why = "exceeds " + formatNumber(kMaxAirspeed_mps) + " m/s";
   }
   if (bad.empty() && std::abs(x_[State::kRelPitch]) > kMaxRelativePitch_rad) {
     bad = stateName(State::kRelPitch);
     value = x_[State::kRelPitch];
-    why << "exceeds " << kMaxRelativePitch_rad * kRadToDeg << " deg: the vehicle swung over the confluence point";
+    why = "exceeds " + formatNumber(kMaxRelativePitch_rad * kRadToDeg) +
+          " deg: the vehicle swung over the confluence point";
   }
   if (bad.empty()) return;
-  if (why.str().empty()) why << "is not finite";
   std::ostringstream msg;
   msg << "simulation '" << model_.scenario().name << "' diverged at t = " << t_s_ << " s in stage " << s.stage + 1
-      << ": state " << bad << " = " << value << " " << why.str();
+      << ": state " << bad << " = " << value << " " << why;
   throw SimulationError(msg.str(), t_s_, s.stage, bad);
 }
 
