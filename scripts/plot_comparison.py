@@ -5,6 +5,7 @@ names, writes every PNG listed under flights[i].plots. Called by pds_compare wit
 Channel plots: model against flight with the stages shaded, residual (model - flight) below.
 Coefficient plots: C_L, C_D and Cm_conf against parafoil alpha, flight-derived against the model's
 (reduced from the simulated drop, and the aero table)."""
+import array
 import csv
 import json
 import math
@@ -29,7 +30,8 @@ def read_csv(path):
         rows = [line for line in f if not line.startswith("#")]
     reader = csv.reader(rows)
     header = next(reader)
-    cols = {h: [] for h in header}
+    # Packed doubles, not lists of float objects: a long record's columns cost 8 bytes a value, not 32.
+    cols = {h: array.array("d") for h in header}
     for row in reader:
         for h, v in zip(header, row):
             cols[h].append(float(v) if v != "" else math.nan)
