@@ -13,6 +13,19 @@ if(PDS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets in fuzz/ (cmake/pds_fuzz.cmake, scripts/run_fuzz.sh). Every target gets the
+# coverage instrumentation, whose callbacks the sanitizer runtime provides.
+option(PDS_FUZZ "Build the libFuzzer targets in fuzz/ (clang and PDS_SANITIZE=ON)" OFF)
+if(PDS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PDS_FUZZ=ON needs clang (libFuzzer), found ${CMAKE_CXX_COMPILER_ID}: "
+      "configure with CC=clang CXX=clang++, as scripts/run_fuzz.sh does")
+  endif()
+  if(NOT PDS_SANITIZE)
+    message(FATAL_ERROR "PDS_FUZZ=ON needs PDS_SANITIZE=ON (the fuzz targets run under ASan and UBSan)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs nav_msgs rosgraph_msgs
   visualization_msgs std_srvs tf2 tf2_ros tf2_msgs tf2_geometry_msgs tf2_eigen topic_tools message_generation rostest)
@@ -47,7 +60,7 @@ target_link_libraries(pds_aero PUBLIC pds_common yaml-cpp)
 
 pds_core_library(pds_dynamics)
 target_link_libraries(pds_dynamics PUBLIC pds_aero pds_staging pds_common Eigen3::Eigen
-  SUNDIALS::cvode SUNDIALS::nvecserial)
+  SUNDIALS::cvodes SUNDIALS::nvecserial)
 
 pds_core_library(pds_replay)
 target_link_libraries(pds_replay PUBLIC pds_staging pds_common yaml-cpp)
@@ -82,7 +95,13 @@ if(CATKIN_ENABLE_TESTING)
       PDS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   endforeach()
   include(cmake/pds_rostests.cmake OPTIONAL)
+  include(cmake/pds_node_faults.cmake OPTIONAL)
+  include(cmake/pds_corpus.cmake OPTIONAL)
 endif()
 
+include(cmake/pds_fuzz.cmake OPTIONAL)
 include(cmake/pds_bench.cmake OPTIONAL)
 include(cmake/pds_sweep.cmake OPTIONAL)
+if(CATKIN_ENABLE_TESTING)
+  include(cmake/pds_determinism.cmake OPTIONAL)  # after pds_sweep: the tool tests depend on every tool
+endif()

@@ -48,8 +48,9 @@ int main(int argc, char** argv) {
               rr.simulations, rr.wall_s);
   o.method = analysis::FitMethod::kLm;
   const analysis::AeroFitResult rl = analysis::fitAeroTable(flights, prior, bounds, o);
-  std::printf("lm (%d threads): cost %.4g -> %.4g, %ld simulations, %.2f s, %d iterations (%s)\n", threads,
-              rl.initial_cost, rl.final_cost, rl.simulations, rl.wall_s, rl.iterations, rl.stop_reason.c_str());
+  std::printf("lm (%d threads, %s): cost %.4g -> %.4g, %ld simulations (%ld with sensitivities), %.2f s, %d iterations (%s)\n",
+              threads, rl.jacobian.c_str(), rl.initial_cost, rl.final_cost, rl.simulations, rl.sensitivity_simulations,
+              rl.wall_s, rl.iterations, rl.stop_reason.c_str());
   bool reached = false;
   for (const analysis::CostPoint& p : rl.cost_history)
     if (p.cost <= rr.final_cost) {
@@ -59,6 +60,12 @@ int main(int argc, char** argv) {
       break;
     }
   if (!reached) std::printf("lm did not reach random's final cost %.4g\n", rr.final_cost);
+  if (std::getenv("PDS_BENCH_FD")) {
+    o.jacobian = analysis::JacobianMethod::kFiniteDifferences;
+    const analysis::AeroFitResult rf = analysis::fitAeroTable(flights, prior, bounds, o);
+    std::printf("lm with finite differences: cost %.4g -> %.4g, %ld simulations, %.2f s, %d iterations (%s)\n",
+                rf.initial_cost, rf.final_cost, rf.simulations, rf.wall_s, rf.iterations, rf.stop_reason.c_str());
+  }
   double err_r = 0.0, err_l = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < rl.coefficients.size(); ++i) {

@@ -18,6 +18,11 @@ target_include_directories(pds_sweep PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(pds_sweep PUBLIC pds_dynamics pds_aero pds_staging pds_common nlohmann_json::nlohmann_json
   Threads::Threads)
 set_target_properties(pds_sweep PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(PDS_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s std::regex when the code is
+  # ASan-instrumented; the plain build keeps the warning for this file.
+  set_source_files_properties(${pds_sweep_dir}/parameter_path.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 
 set(pds_sweep_hdf5 0)
 # The tool: its target is pds_sweep_tool (pds_sweep is the library); the binary is pds_sweep.

@@ -3,7 +3,8 @@
        drop replayed beside it in /flight (flight:=), a bag of every pds topic and tf (record:=true)
        and rviz (rviz:=true). Sim time (/clock, use_sim_time) runs as fast as the computation
        allows. The launch ends by itself when the drop ends (and, with record:=true, once the bag
-       holds every message of it).
+       holds every message of it). Every node is required: when one dies mid-drop, roslaunch ends
+       the whole scenario, and the recorder closes what it holds as BAG.partial (readable).
        Example: roslaunch pds deployment.launch flight:=/path/to/shared/data/p3d5_like record:=true -->
   <arg name="scenario" default="$(find pds)/config/p3d5_like.yaml" doc="scenario YAML"/>
   <arg name="flight" default="" doc="drop record (NAME.csv, NAME.yaml or stem) or .bag to replay alongside"/>
@@ -12,6 +13,7 @@
   <arg name="rviz" default="false" doc="show the two bodies, lines, frames and canopy in rviz"/>
   <arg name="realtime_factor" default="0" doc="0: as fast as possible; N: N x real time"/>
   <arg name="overlay" default="" doc="scenario overlay YAML (e.g. the diagnosis' overlay.yaml: adds the found effect)"/>
+  <arg name="required" default="true" doc="false: a node that dies does not end the launch (the node_fault watchdog test)"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -19,12 +21,13 @@
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="realtime_factor" value="$(arg realtime_factor)"/>
     <arg name="overlay" value="$(arg overlay)"/>
+    <arg name="required" value="$(arg required)"/>
   </include>
 
   <group if="$(eval flight != '')">
     <group ns="flight">
       <!-- required: a record that cannot be read ends the launch with its message -->
-      <node pkg="pds" type="pds_replay" name="replay" output="screen" required="true">
+      <node pkg="pds" type="pds_replay" name="replay" output="screen" required="$(arg required)">
         <param if="$(eval flight.endswith('.bag'))" name="bag" value="$(arg flight)"/>
         <param unless="$(eval flight.endswith('.bag'))" name="record" value="$(arg flight)"/>
         <!-- Follows /clock; ends with the simulation and stays up until the launch ends. -->
@@ -45,7 +48,7 @@
       [state, parafoil/odom, vehicle/odom, markers, /tf, /tf_static, record_meta, run_status]</rosparam>
     <rosparam param="/pds/dynamics/end_after_topics">[/recorder/status]</rosparam>
     <rosparam param="/pds/staging/wait_for_subscribers">[staging/status:2, staging/events]</rosparam>
-    <node pkg="pds" type="pds_bag_recorder" name="recorder" output="screen" required="true">
+    <node pkg="pds" type="pds_bag_recorder" name="recorder" output="screen" required="$(arg required)">
       <param name="bag" value="$(arg bag)"/>
       <rosparam unless="$(eval flight != '')" param="complete_when">[/pds/run_status]</rosparam>
       <rosparam if="$(eval flight != '')" param="complete_when">[/pds/run_status, /flight/run_status]</rosparam>

@@ -17,7 +17,7 @@
       <rosparam if="$(arg record)" param="end_after_topics">[/recorder/status]</rosparam>
     </node>
   </group>
-  <node if="$(arg record)" pkg="pds" type="pds_bag_recorder" name="recorder" output="screen">
+  <node if="$(arg record)" pkg="pds" type="pds_bag_recorder" name="recorder" output="screen" required="true">
     <param name="bag" value="$(arg bag)"/>
     <param name="regex" value="/flight/.*|/tf"/>
     <rosparam param="complete_when">[/flight/run_status]</rosparam>

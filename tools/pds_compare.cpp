@@ -55,6 +55,10 @@ analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const
   run.command_line = cmd;
   std::optional<dynamics::Scenario> base;
   if (!a.model.empty()) base = dynamics::loadScenario(a.model);
+  if (base) {  // a bad overlay is refused before any flight is read or simulated
+    dynamics::Scenario probe = *base;
+    for (const auto& ov : a.overlays) dynamics::applyScenarioOverlay(probe, ov);
+  }
   const std::size_t n = a.flights.size();
   for (std::size_t i = 0; i < n; ++i) {
     const std::string of = " " + std::to_string(i + 1) + "/" + std::to_string(n);
@@ -108,7 +112,8 @@ int main(int argc, char** argv) {
                "its own metadata and initial state, reduce model and flight the same way, align on time since release\n"
                "and report per channel, per stage, per parafoil-alpha bin, the worst time windows and the coefficient\n"
                "view. Writes OUT/report.html, OUT/plots/*.png, OUT/comparison.json and the aligned channels (CSV).\n"
-               "ROS bags: convert them first with pds_bag_to_record (a simulated bag gives a model record)."};
+               "ROS bags: convert them first with pds_bag_to_record (a simulated bag gives a model record).\n"
+               "Single-threaded; the same inputs give byte-identical files."};
   Args a;
   analysis::CompareOptions o;
   app.add_option("--model", a.model, "scenario YAML whose model is compared (e.g. config/v132.yaml); the record's metadata "

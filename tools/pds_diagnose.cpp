@@ -10,6 +10,7 @@
 #include "pds_analysis/diagnosis_report.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/interruption.hpp"
 
 namespace fs = std::filesystem;
 using namespace pds;
@@ -17,7 +18,9 @@ using namespace pds;
 int main(int argc, char** argv) {
   CLI::App app{"Find the physical effect the model is missing: fit each candidate effect (every registered effect,\n"
                "per stage where it has a stage) to all flights together, judge it on held-out data, and write\n"
-               "OUT/diagnosis.json, OUT/report.html, OUT/overlay.yaml (the leader, fitted) and OUT/compare/."};
+               "OUT/diagnosis.json, OUT/report.html and OUT/overlay.yaml (the leader, fitted), atomically: an interrupted\n"
+               "or failed run leaves OUT as it was. Same inputs, same bytes, whatever --threads. Ctrl-C stops after\n"
+               "the current simulations (exit status 130)."};
   std::string model, out_dir, weights;
   std::vector<std::string> flights, overlays, only;
   analysis::DiagnosisOptions opt;
@@ -28,7 +31,10 @@ int main(int argc, char** argv) {
   app.add_option("--effects", only, "only these effect ids (default: every registered effect)");
   app.add_flag("--refit-aero", opt.refit_aero,
                "refit the visited aero table jointly with the candidates (NOT IMPLEMENTED yet: refused)");
-  app.add_option("--threads", opt.threads, "worker threads (0: all cores)");
+  app.add_option("--threads", opt.threads, "worker threads, one candidate each (0: all cores)");
+  app.add_option("--max-iterations", opt.lm.max_iterations,
+                 "iteration limit of each candidate's fit (its held-out fits: at most 8)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   opt.only_effects = only;
@@ -38,32 +44,46 @@ int main(int argc, char** argv) {
     return 2;
   }
   opt.progress = [](const std::string& s) { std::cerr << "pds_diagnose: " << s << std::endl; };
+  installInterruptHandler("pds_diagnose");
+  // The report is staged and renamed: whatever stops the run, OUT is either what it was or complete.
+  auto interrupted = [&] {
+    std::cerr << "pds_diagnose: interrupted: "
+              << (fs::exists(out_dir) ? "kept previous output in " + out_dir : std::string("no output written")) << "\n";
+    return 128 + interruptSignal();
+  };
   try {
     if (!weights.empty()) analysis::loadWeights(opt.compare, weights);
     dynamics::Scenario base = dynamics::loadScenario(model);
     for (const auto& o : overlays) dynamics::applyScenarioOverlay(base, o);
     std::vector<analysis::DiagnosisFlight> prepared;
     for (std::size_t i = 0; i < flights.size(); ++i) {
+      throwIfInterrupted();
       std::cerr << "pds_diagnose: reading and reducing flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
       prepared.push_back(analysis::prepareDiagnosisFlight(base, replay::readDropRecord(flights[i]), opt.compare));
     }
     const analysis::DiagnosisResult result = analysis::diagnose(prepared, opt);
+    throwIfInterrupted();  // a Ctrl-C once the report is being written lets it finish
     analysis::writeDiagnosisReport(result, prepared, opt, base, model, overlays, flights, out_dir);
     std::cout << "verdict: " << result.verdict << "\n" << result.explanation << "\n";
     for (std::size_t i = 0; i < result.ranking.size() && i < 5; ++i) {
       const auto& v = result.ranking[i];
       std::cout << "  " << i + 1 << ". " << v.candidate.label << ": cost " << v.cost_before << " -> " << v.cost_after << " ("
                 << v.cost_reduction_pct << "%, held out " << v.held_out_reduction_pct << "%)"
-                << (v.significant ? " significant" : "") << "\n";
+                << (v.significant ? " significant" : "")
+                << (v.diverged_evaluations ? " (" + std::to_string(v.diverged_evaluations) + " diverged trials)" : "")
+                << (v.failed ? " FAILED: " + v.failure : "") << "\n";
     }
     std::cout << result.simulations << " simulations in " << result.wall_s << " s\n";
     std::cout << "wrote " << out_dir << "/diagnosis.json, report.html" << (result.verdict == "effect_found" ? ", overlay.yaml" : "")
               << "\n";
     return 0;
+  } catch (const Interrupted&) {
+    return interrupted();
   } catch (const InputError& e) {
     std::cerr << "pds_diagnose: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
+    if (interruptRequested()) return interrupted();
     std::cerr << "pds_diagnose: error: " << e.what() << "\n";
     return 1;
   }

@@ -1,11 +1,13 @@
 // pds_fit: fit the aero table (any subset of its 35 coefficients, within bounds) to one or more
 // flights, jointly by default, and write the fitted table, fit.json and an HTML report.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "pds_analysis/aero_fit_output.hpp"
 #include "pds_analysis/run_summary.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/interruption.hpp"
 
 using namespace pds;
 
@@ -13,8 +15,10 @@ int main(int argc, char** argv) {
   CLI::App app{"Fit the aero table (C_L, C_D, C_M breakpoints) to flights: one table for all flights (lm, default),\n"
                "the study's random search (random), or per-flight fits averaged (trendline). Entries at alpha no\n"
                "flight visits are flagged and left at their prior. Writes OUT/fitted_table.yaml, OUT/overlay.yaml,\n"
-               "OUT/fit.json, OUT/curves.csv, OUT/plots/ and OUT/report.html (atomically)."};
-  std::string model, out_dir, bounds_file, method = "lm", weights, python = "/usr/bin/python3";
+               "OUT/fit.json, OUT/curves.csv, OUT/plots/ and OUT/report.html (atomically: an interrupted or failed fit\n"
+               "leaves OUT as it was). Same inputs, same bytes, whatever --threads. Ctrl-C stops after the current\n"
+               "simulation (exit status 130)."};
+  std::string model, out_dir, bounds_file, method = "lm", jacobian = "sensitivities", weights, python = "/usr/bin/python3";
   std::vector<std::string> flights, coefficients;
   double relative = 0.3, absolute_min = 0.05;
   bool no_plots = false;
@@ -26,6 +30,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--coefficients", coefficients, "fit only these entries (e.g. CL@10deg CD@10deg)");
   app.add_option("--method", method, "lm | random | trendline")->capture_default_str();
+  app.add_option("--jacobian", jacobian,
+                 "lm: sensitivities (CVODES forward sensitivities, one run per flight per Jacobian) | fd (finite "
+                 "differences, one run per flight per coefficient)")
+      ->capture_default_str();
   app.add_option("--starts", opt.starts, "lm: number of starts (the prior, then random within bounds)")->capture_default_str();
   app.add_option("--budget", opt.budget, "random: simulations (one per flight per trial)")->capture_default_str();
   app.add_option("--seed", opt.seed, "random search and multi-start seed")->capture_default_str();
@@ -36,8 +44,17 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plots", no_plots, "skip the PNG plots");
   CLI11_PARSE(app, argc, argv);
   opt.progress = [](const std::string& s) { std::cerr << "pds_fit: " << s << std::endl; };
+  installInterruptHandler("pds_fit");
+  // Outputs are staged and renamed: whatever stops the fit, OUT is either what it was or complete.
+  auto interrupted = [&] {
+    std::cerr << "pds_fit: interrupted: "
+              << (std::filesystem::exists(out_dir) ? "kept previous output in " + out_dir : std::string("no output written"))
+              << "\n";
+    return 128 + interruptSignal();
+  };
   try {
     opt.method = analysis::fitMethodFromName(method);
+    opt.jacobian = analysis::jacobianMethodFromName(jacobian);
     if (opt.starts < 1) throw InputError("--starts", "", "expected at least 1");
     if (opt.budget < 1) throw InputError("--budget", "", "expected at least 1 simulation");
     if (!weights.empty()) analysis::loadWeights(opt.compare, weights);
@@ -48,6 +65,7 @@ int main(int argc, char** argv) {
     std::vector<analysis::FitFlight> prepared;
     analysis::AeroFitRun run;
     for (std::size_t i = 0; i < flights.size(); ++i) {
+      throwIfInterrupted();
       std::cerr << "pds_fit: reading and reducing flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
       prepared.push_back(analysis::prepareFitFlight(base, replay::readDropRecord(flights[i]), opt.compare));
       run.flight_names.push_back(prepared.back().target.name);
@@ -59,6 +77,7 @@ int main(int argc, char** argv) {
     run.geometry = analysis::canopyGeometry(base);
     run.trim_lo_rad = base.trim_search_lo_rad;
     run.trim_hi_rad = base.trim_search_hi_rad;
+    throwIfInterrupted();  // a Ctrl-C once the outputs are being written lets them finish
     analysis::writeAeroFitOutputs(run, out_dir, std::string(PDS_SCRIPTS_DIR) + "/plot_fit.py", no_plots ? "" : python,
                                   opt.progress);
     int fitted = 0, unvisited = 0;
@@ -68,13 +87,19 @@ int main(int argc, char** argv) {
     }
     std::cout << run.result.method << ": cost " << run.result.initial_cost << " -> " << run.result.final_cost << ", "
               << fitted << " coefficients fitted, " << unvisited << " unvisited (left at prior), "
-              << run.result.simulations << " simulations in " << run.result.wall_s << " s\n"
+              << run.result.simulations << " simulations (" << run.result.sensitivity_simulations
+              << " of them with sensitivities) in " << run.result.wall_s << " s; "
+              << run.result.diverged_trials << " trial tables diverged (counted as infinite cost), "
+              << run.result.rejected_steps << " steps rejected, " << run.result.diverged_starts << " starts skipped\n"
               << "wrote " << out_dir << "/fitted_table.yaml, overlay.yaml, fit.json, report.html\n";
     return 0;
+  } catch (const Interrupted&) {
+    return interrupted();
   } catch (const InputError& e) {
     std::cerr << "pds_fit: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
+    if (interruptRequested()) return interrupted();  // e.g. the plot script got the Ctrl-C too
     std::cerr << "pds_fit: error: " << e.what() << "\n";
     return 1;
   }

@@ -17,7 +17,9 @@ using namespace pds;
 int main(int argc, char** argv) {
   CLI::App app{"Simulate a staged parafoil deployment (8-DOF PDS model) and write the drop as a drop record\n"
                "(format pds-drop-record/1: OUT/NAME.csv + OUT/NAME.yaml), the parafoil states\n"
-               "(OUT/NAME_parafoil.csv) and OUT/NAME_summary.json."};
+               "(OUT/NAME_parafoil.csv) and OUT/NAME_summary.json. Single-threaded; the same inputs give byte-identical\n"
+               "files (the wall time is only printed). A diverging run stops with the time, stage and state that went\n"
+               "bad and writes nothing."};
   std::string scenario_path, out_dir, name;
   std::vector<std::string> overlays;
   app.add_option("scenario", scenario_path, "scenario YAML (format pds-scenario/1), e.g. config/v132.yaml")->required();
@@ -52,7 +54,7 @@ int main(int argc, char** argv) {
     }
     replay::writeDropRecord(record, out_dir, name, comments);
     analysis::writeParafoilStates(result, fs::path(out_dir) / (name + "_parafoil.csv"));
-    const std::string summary = analysis::summaryJson(sc, result, wall_s).dump(2);
+    const std::string summary = analysis::summaryJson(sc, result).dump(2);
     writeFileAtomically(fs::path(out_dir) / (name + "_summary.json"), [&](std::ostream& o) { o << summary << "\n"; });
     std::cout << analysis::summaryText(sc, result);
     std::cout << "simulated " << result.samples.back().t_s - sc.release_time_s << " s in " << wall_s * 1e3 << " ms ("

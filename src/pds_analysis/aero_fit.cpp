@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "pds_analysis/record_scenario.hpp"
+#include "pds_analysis/sensitivity_jacobian.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/interruption.hpp"
 
 namespace pds::analysis {
 
@@ -49,6 +51,7 @@ struct TableProblem {
     return t;
   }
   bool residuals(const std::vector<double>& x, std::vector<double>& r) const {
+    throwIfInterrupted();
     r.clear();
     const aero::AeroTable t = tableAt(x);
     for (std::size_t f : use) {
@@ -67,6 +70,39 @@ struct TableProblem {
     std::vector<double> r;
     return residuals(x, r) ? sumSquares(r) : kInf;
   }
+  // One forward-sensitivity run per flight (flights in parallel), rows stacked in flight order.
+  bool residualsAndJacobian(const std::vector<double>& x, const std::vector<double>& steps, int threads,
+                            std::vector<double>& r, Eigen::MatrixXd& J) const {
+    throwIfInterrupted();
+    const aero::AeroTable t = tableAt(x);
+    std::vector<aero::TableEntry> fitted;
+    for (std::size_t k : fit) fitted.push_back(entries[k]);
+    std::vector<SensitivityResiduals> per(use.size());
+    std::vector<char> ok(use.size(), 1);
+    parallelFor(use.size(), threads, [&](std::size_t k) {
+      dynamics::Scenario s = (*flights)[use[k]].scenario;
+      s.aero = t;
+      try {
+        per[k] = sensitivityResiduals(s, (*flights)[use[k]].target, *compare, fitted, steps);
+      } catch (const dynamics::SimulationError&) {
+        ok[k] = 0;
+      }
+    });
+    Eigen::Index rows = 0;
+    for (std::size_t k = 0; k < use.size(); ++k) {
+      if (!ok[k]) return false;
+      rows += per[k].J.rows();
+    }
+    r.clear();
+    J.resize(rows, static_cast<Eigen::Index>(fit.size()));
+    Eigen::Index at = 0;
+    for (const SensitivityResiduals& f : per) {
+      r.insert(r.end(), f.r.begin(), f.r.end());
+      J.middleRows(at, f.J.rows()) = f.J;
+      at += f.J.rows();
+    }
+    return true;
+  }
 };
 
 struct MethodOutcome {
@@ -75,6 +111,9 @@ struct MethodOutcome {
   Eigen::MatrixXd covariance;
   double cost = 0.0;
   long simulations = 0;
+  long sensitivity_simulations = 0;  // of `simulations`: runs that also integrated the sensitivities
+  long diverged_trials = 0;
+  int rejected_steps = 0, diverged_starts = 0;
   int iterations = 0;
   std::string stop_reason;
 };
@@ -89,6 +128,14 @@ LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const
   }
   p.x0 = x0;
   p.residuals = [&tp](const std::vector<double>& x, std::vector<double>& r) { return tp.residuals(x, r); };
+  if (o.jacobian == JacobianMethod::kSensitivities) {
+    const std::vector<double> steps = p.fd_step;
+    const int threads = o.lm.threads;
+    p.residuals_and_jacobian = [&tp, steps, threads](const std::vector<double>& x, std::vector<double>& r,
+                                                      Eigen::MatrixXd& J) {
+      return tp.residualsAndJacobian(x, steps, threads, r, J);
+    };
+  }
   return p;
 }
 
@@ -123,9 +170,14 @@ MethodOutcome runLm(const TableProblem& tp, const FitBounds& b, const AeroFitOpt
     } catch (const std::runtime_error& e) {
       if (s == 0) throw std::runtime_error(std::string("the model diverges with the starting table: ") + e.what());
       sims += per_eval;
+      ++best.diverged_starts;
+      if (o.progress) o.progress(label + "start " + std::to_string(s + 1) + ": the model diverges there, start skipped");
       continue;  // a random start where the model cannot fly
     }
-    sims += r.evaluations * per_eval;
+    sims += (r.evaluations + r.jacobian_evaluations) * per_eval;
+    best.sensitivity_simulations += r.jacobian_evaluations * per_eval;
+    best.diverged_trials += r.failed_evaluations;
+    best.rejected_steps += r.rejected_steps;
     if (history && s > 0 && r.cost < best.cost) history->push_back({sims_before + sims, r.cost, secondsSince(t0)});
     if (r.cost < best.cost) {
       best.x = r.x;
@@ -167,6 +219,7 @@ MethodOutcome runRandom(const TableProblem& tp, const FitBounds& b, const AeroFi
     }
     const double c = tp.cost(x);
     out.simulations += per_eval;
+    out.diverged_trials += std::isfinite(c) ? 0 : 1;
     ++trials;
     if (c < out.cost) {
       out.cost = c;
@@ -204,6 +257,18 @@ Eigen::MatrixXd correlationOf(const Eigen::MatrixXd& cov) {
   return c;
 }
 }  // namespace
+
+JacobianMethod jacobianMethodFromName(const std::string& name) {
+  if (name == "sensitivities") return JacobianMethod::kSensitivities;
+  if (name == "fd") return JacobianMethod::kFiniteDifferences;
+  throw InputError("--jacobian", "", "expected 'sensitivities' or 'fd', got '" + name + "'");
+}
+
+const char* jacobianMethodDescription(JacobianMethod m) {
+  return m == JacobianMethod::kSensitivities
+             ? "CVODES forward sensitivities (staggered, error-controlled): one run per flight per Jacobian"
+             : "finite differences, one run per flight per coefficient, parallel";
+}
 
 FitMethod fitMethodFromName(const std::string& name) {
   if (name == "lm") return FitMethod::kLm;
@@ -250,6 +315,7 @@ FitFlight prepareFitFlight(const dynamics::Scenario& base, replay::DropRecord re
 }
 
 double flightCost(const FitFlight& f, const aero::AeroTable& table, const CompareOptions& o) {
+  throwIfInterrupted();
   dynamics::Scenario s = f.scenario;
   s.aero = table;
   try {
@@ -323,7 +389,7 @@ AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::Ae
 
   AeroFitResult res;
   res.method = fitMethodName(o.method);
-  res.jacobian = o.method == FitMethod::kRandom ? "none (random search)" : "finite differences, parallel";
+  res.jacobian = o.method == FitMethod::kRandom ? "none (random search)" : jacobianMethodDescription(o.jacobian);
   res.prior = prior;
   for (const FitFlight& f : flights) res.visited_ranges.push_back(visitedAlphaRanges(f, o));
 
@@ -351,15 +417,23 @@ AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::Ae
   std::vector<double> x(all.fit.size()), se(all.fit.size(), NAN);
   std::vector<bool> at_bound(all.fit.size(), false);
   Eigen::MatrixXd cov;
+  auto addFaults = [&res](const MethodOutcome& m) {
+    res.sensitivity_simulations += m.sensitivity_simulations;
+    res.diverged_trials += m.diverged_trials;
+    res.rejected_steps += m.rejected_steps;
+    res.diverged_starts += m.diverged_starts;
+  };
   if (o.method == FitMethod::kLm) {
     MethodOutcome m = runLm(all, bounds, o, t0, sims, &res.cost_history, "");
     sims += m.simulations;
+    addFaults(m);
     x = m.x, se = m.std_error, at_bound = m.at_bound, cov = m.covariance;
     res.iterations = m.iterations;
     res.stop_reason = m.stop_reason;
   } else if (o.method == FitMethod::kRandom) {
     MethodOutcome m = runRandom(all, bounds, o, t0, res.cost_history);
     sims += m.simulations;
+    addFaults(m);
     x = m.x, se = m.std_error, at_bound = m.at_bound;
     res.iterations = m.iterations;
     res.stop_reason = m.stop_reason;
@@ -377,6 +451,7 @@ AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::Ae
       if (one.fit.empty()) continue;
       MethodOutcome m = runLm(one, bounds, o, t0, sims, nullptr, "flight " + flights[f].target.name + ": ");
       sims += m.simulations;
+      addFaults(m);
       for (std::size_t k = 0; k < one.fit.size(); ++k) {
         const std::size_t j = static_cast<std::size_t>(std::find(all.fit.begin(), all.fit.end(), one.fit[k]) - all.fit.begin());
         sum[j] += m.x[k];

@@ -56,8 +56,16 @@ enum class FitMethod { kLm, kRandom, kTrendline };
 FitMethod fitMethodFromName(const std::string& name);  // pds::InputError for an unknown name
 const char* fitMethodName(FitMethod m);
 
+// How lm gets its Jacobian: CVODES forward sensitivities of the state to the fitted entries (one
+// run per flight gives every column, with the solver's error control on the sensitivities), or
+// one-sided finite differences of re-run drops (one run per flight per column; kept for comparison).
+enum class JacobianMethod { kSensitivities, kFiniteDifferences };
+JacobianMethod jacobianMethodFromName(const std::string& name);  // "sensitivities" | "fd"
+const char* jacobianMethodDescription(JacobianMethod m);
+
 struct AeroFitOptions {
   FitMethod method = FitMethod::kLm;
+  JacobianMethod jacobian = JacobianMethod::kSensitivities;
   CompareOptions compare;
   LmOptions lm;
   int starts = 1;              // lm: multi-start (the first from the prior, the others random within bounds)
@@ -113,7 +121,14 @@ struct AeroFitResult {
   std::vector<double> flight_cost_before, flight_cost_after;
   std::vector<std::vector<AlphaRange>> visited_ranges;  // per flight
   long simulations = 0;
-  double wall_s = 0.0;
+  long sensitivity_simulations = 0;  // of `simulations`: lm Jacobian runs that integrated the sensitivities
+  // Faults: trial tables the model could not fly (a simulation diverged), each counted as an
+  // infinite cost; lm steps rejected (lambda raised); multi-starts abandoned because the model
+  // diverges at their start.
+  long diverged_trials = 0;
+  int rejected_steps = 0;
+  int diverged_starts = 0;
+  double wall_s = 0.0;  // run metadata: printed by pds_fit, not written into its outputs
   int iterations = 0;
   std::string stop_reason;
 };

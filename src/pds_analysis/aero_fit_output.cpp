@@ -106,9 +106,15 @@ json aeroFitJson(const AeroFitRun& run) {
   j["command_line"] = run.command_line;
   j["flights"] = run.flight_names;
   j["simulations"] = r.simulations;
-  j["wall_s"] = r.wall_s;
+  j["sensitivity_simulations"] = r.sensitivity_simulations;
+  // No wall time here (pds_fit prints it): the same inputs give the same bytes.
   j["iterations"] = r.iterations;
   j["stop_reason"] = r.stop_reason;
+  j["faults"] = {{"diverged_trials", r.diverged_trials},
+                 {"rejected_steps", r.rejected_steps},
+                 {"diverged_starts", r.diverged_starts},
+                 {"note", "a trial table whose simulation diverges counts as an infinite cost: the step is rejected "
+                          "and lambda raised (lm), or the trial is not kept (random)"}};
   j["initial_cost"] = number(r.initial_cost);
   j["final_cost"] = number(r.final_cost);
   j["flight_cost_before"] = json::array();
@@ -129,7 +135,7 @@ json aeroFitJson(const AeroFitRun& run) {
     j["correlation"]["matrix"].push_back(row);
   }
   json hist = json::array();
-  for (const CostPoint& p : r.cost_history) hist.push_back({{"simulations", p.simulations}, {"cost", number(p.cost)}, {"wall_s", p.wall_s}});
+  for (const CostPoint& p : r.cost_history) hist.push_back({{"simulations", p.simulations}, {"cost", number(p.cost)}});
   j["cost_history"] = hist;
   json ranges = json::array();
   for (std::size_t f = 0; f < r.visited_ranges.size(); ++f) {
@@ -151,7 +157,8 @@ std::string aeroFitHtml(const AeroFitRun& run, bool with_plots) {
   h << "<h1>Aero table fit (" << r.method << ")</h1>\n<p>Model " << run.model_source << "; flights:";
   for (const auto& f : run.flight_names) h << " " << f;
   h << ".<br>Cost " << num(r.initial_cost) << " &rarr; " << num(r.final_cost) << " in " << r.simulations
-    << " simulations, " << num(r.wall_s, 3) << " s (" << r.stop_reason << "). Jacobian: " << r.jacobian << ".</p>\n";
+    << " simulations (" << r.stop_reason << "; " << r.diverged_trials
+    << " trial tables diverged, counted as infinite cost). Jacobian: " << r.jacobian << ".</p>\n";
   h << "<h2>Trims (Cm_conf = 0)</h2><table><tr><th>table</th><th>alpha, deg (stable / unstable)</th></tr>\n";
   for (const auto& [label, tab] : {std::pair<const char*, const aero::AeroTable*>{"prior", &r.prior}, {"fitted", &r.table}}) {
     h << "<tr><td>" << label << "</td><td>";

@@ -1,7 +1,8 @@
 // What pds_fit writes into DIR: fitted_table.yaml (loads with `aero: {table: FILE}`), overlay.yaml
 // (that scenario overlay, for `pds_compare --overlay`), fit.json (every coefficient with its
-// error, the correlation, the cost history, method, simulations, wall time), the table curves with
-// their +-2 sigma bands (curves.csv), plots (PNG, scripts/plot_fit.py) and report.html. Everything
+// error, the correlation, the cost history, method, simulations, faults), the table curves with
+// their +-2 sigma bands (curves.csv), plots (PNG, scripts/plot_fit.py) and report.html. No wall time
+// goes into them (pds_fit prints it): the same inputs give byte-identical files. Everything
 // is staged in DIR.tmp-PID and published by rename: complete or not at all.
 #pragma once
 

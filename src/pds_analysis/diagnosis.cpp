@@ -9,6 +9,7 @@
 
 #include "pds_analysis/noise_floor.hpp"
 #include "pds_analysis/record_scenario.hpp"
+#include "pds_common/interruption.hpp"
 
 namespace pds::analysis {
 
@@ -126,9 +127,9 @@ std::vector<double> bestStart(const FlightSet& set, const EffectCandidate& cand,
 // `estimates` receives the parameters fitted on each training subset.
 double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const EffectCandidate& cand,
                            const std::vector<double>& x_joint, const DiagnosisOptions& opt, long& sims,
-                           std::vector<std::vector<double>>& estimates) {
+                           std::vector<std::vector<double>>& estimates, long& diverged) {
   LmOptions lm = opt.lm;
-  lm.max_iterations = kHeldOutIterations;
+  lm.max_iterations = std::min(kHeldOutIterations, opt.lm.max_iterations);
   lm.threads = 1;
   lm.on_iteration = nullptr;
   std::vector<double> reductions;
@@ -139,6 +140,7 @@ double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const Ef
         if (j != k) train.use.push_back(j);
       const LmResult fit = levenbergMarquardt(candidateProblem(train, cand, x_joint, opt.compare), lm);
       sims += fit.evaluations * static_cast<long>(train.use.size());
+      diverged += fit.failed_evaluations;
       estimates.push_back(fit.x);
       std::vector<double> r;
       FlightSet test{&flights, {k}, {}};
@@ -159,6 +161,7 @@ double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const Ef
       FlightSet train{&flights, {0}, {train_mask}};
       const LmResult fit = levenbergMarquardt(candidateProblem(train, cand, x_joint, opt.compare), lm);
       sims += fit.evaluations;
+      diverged += fit.failed_evaluations;
       estimates.push_back(fit.x);
       std::vector<double> r0, r1;
       FlightSet none{&flights, {0}, {}};
@@ -198,6 +201,7 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
     return v;
   }
   v.simulations = fit.evaluations * static_cast<long>(flights.size()) + start_sims;
+  v.diverged_evaluations = fit.failed_evaluations;
   v.cost_after = fit.cost;
   v.lm_cost_history = fit.cost_history;
   v.cost_reduction_pct = cost_before > 0.0 ? 100.0 * (cost_before - fit.cost) / cost_before : 0.0;
@@ -208,7 +212,14 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
     v.params.push_back(pe);
   }
   std::vector<std::vector<double>> subset_estimates;
-  v.held_out_reduction_pct = heldOutReductionPct(flights, cand, fit.x, opt, v.simulations, subset_estimates);
+  try {
+    v.held_out_reduction_pct = heldOutReductionPct(flights, cand, fit.x, opt, v.simulations, subset_estimates,
+                                                   v.diverged_evaluations);
+  } catch (const std::exception& e) {  // a held-out fit the model cannot start: this candidate only
+    v.failed = true;
+    v.failure = std::string("held-out fit: ") + e.what();
+    return v;
+  }
   // The residual-based standard error misses what differs from flight to flight (initial state,
   // wind, sensor errors): add the jackknife spread of the subset fits (Efron & Stein 1981).
   const double g = static_cast<double>(subset_estimates.size());
@@ -369,6 +380,7 @@ CompareOptions diagnosisCompareOptions() {
 
 bool flightResiduals(const DiagnosisFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,
                      std::vector<double>& r, const aero::AeroTable* table) {
+  throwIfInterrupted();
   dynamics::Scenario s = f.scenario;
   s.effects.insert(s.effects.end(), extra.begin(), extra.end());
   if (table) s.aero = *table;

@@ -75,6 +75,7 @@ struct CandidateVerdict {
   bool failed = false;
   std::string failure;
   long simulations = 0;
+  long diverged_evaluations = 0;  // parameter sets where the model diverged: counted as infinite cost
   std::vector<double> lm_cost_history;
   bool aero_refitted = false;
   WhereItActs acts;                                         // leader only
@@ -91,7 +92,7 @@ struct DiagnosisResult {
   // The residual's signature (always filled): cost per channel, per stage, per alpha bin.
   std::vector<std::pair<std::string, double>> channel_cost, stage_cost, alpha_bin_cost;
   long simulations = 0;
-  double wall_s = 0.0;
+  double wall_s = 0.0;  // run metadata: printed by pds_diagnose, not written into its outputs
 };
 
 DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& options);

@@ -30,6 +30,7 @@ nlohmann::json candidateJson(const CandidateVerdict& v) {
                       {"score", v.score},
                       {"significant", v.significant},
                       {"simulations", v.simulations},
+                      {"diverged_evaluations", v.diverged_evaluations},
                       {"lm_cost_history", v.lm_cost_history}};
   if (v.failed) j["failure"] = v.failure;
   if (!v.acts.stages.empty())
@@ -79,8 +80,7 @@ nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<Diagnos
                   {"significance_z", o.significance_z},
                   {"min_held_out_reduction_pct", o.min_held_out_reduction_pct},
                   {"held_out", flights.size() >= 2 ? "leave one flight out" : "alternate time windows"}};
-  j["simulations"] = r.simulations;
-  j["wall_s"] = r.wall_s;
+  j["simulations"] = r.simulations;  // no wall time (pds_diagnose prints it): same inputs, same bytes
   return j;
 }
 
@@ -121,7 +121,7 @@ std::string diagnosisHtml(const DiagnosisResult& r, const std::vector<DiagnosisF
   for (const DiagnosisFlight& f : flights) h << " " << f.target.name << " (cost " << f.cost_before << ", noise floor " << f.noise_cost << ")";
   h << ". Candidates fitted to all flights together; held-out: "
     << (flights.size() >= 2 ? "fitted without a flight, scored on it" : "fitted on alternate 10 s windows, scored on the others")
-    << ". Simulations: " << r.simulations << ", wall time " << r.wall_s << " s.</p>";
+    << ". Simulations: " << r.simulations << ".</p>";
   if (!compare_link.empty())
     h << "<p><a href=\"" << compare_link << "\">Model against flight, before and after adding the leader</a> (channels, stages, coefficients).</p>";
   h << "<h2>Ranking</h2><table><tr><th>#</th><th>candidate</th><th>fitted parameters</th><th>cost before</th>"

@@ -17,7 +17,9 @@ dynamics::EffectSpec EffectCandidate::spec(const std::vector<double>& values) co
 namespace {
 bool sameSettings(const dynamics::EffectSpec& have, const EffectCandidate& c) {
   if (have.id != c.effect) return false;
-  for (const auto& [name, value] : c.settings) {
+  for (const auto& setting : c.settings) {
+    const std::string& name = setting.first;
+    const double value = setting.second;
     const auto it = std::find_if(have.params.begin(), have.params.end(), [&](const auto& kv) { return kv.first == name; });
     // The scenario's effect uses the default when it does not name the parameter.
     const double v = it != have.params.end() ? it->second : dynamics::EffectRegistry::instance().create(c.effect)->parameter(name);

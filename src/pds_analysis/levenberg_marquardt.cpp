@@ -60,21 +60,47 @@ LmResult levenbergMarquardt(const LmProblem& p, const LmOptions& o) {
       throw std::invalid_argument("levenbergMarquardt: parameter " + std::to_string(i) + " has empty bounds or step");
 
   LmResult res;
-  std::atomic<long> evaluations{0};
+  std::atomic<long> evaluations{0}, failed{0};
   auto evaluate = [&](const std::vector<double>& x, std::vector<double>& r) {
     ++evaluations;
-    return p.residuals(x, r);
+    const bool ok = p.residuals(x, r);
+    if (!ok) ++failed;
+    return ok;
   };
 
   std::vector<double> x = clampToBounds(p, p.x0), r;
-  if (!evaluate(x, r)) throw std::runtime_error("levenbergMarquardt: the model cannot be evaluated at the start point");
+  Eigen::MatrixXd J;
+  long jacobian_evaluations = 0;
+  bool start_ok = false;
+  if (p.residuals_and_jacobian) {
+    ++jacobian_evaluations;
+    start_ok = p.residuals_and_jacobian(x, r, J);
+  } else {
+    start_ok = evaluate(x, r);
+  }
+  if (!start_ok) throw std::runtime_error("levenbergMarquardt: the model cannot be evaluated at the start point");
   const std::size_t m = r.size();
   double cost = sumSquares(r);
   res.initial_cost = cost;
   res.cost_history.push_back(cost);
 
-  Eigen::MatrixXd J(m, n);
+  if (!p.residuals_and_jacobian) J.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(n));
   auto jacobian = [&](const std::vector<double>& at, const std::vector<double>& r_at) {
+    if (p.residuals_and_jacobian) {
+      std::vector<double> r_again;
+      Eigen::MatrixXd J_at;
+      ++jacobian_evaluations;
+      // r_at came from a plain run; a sensitivity run of the same point differs by the solver's
+      // tolerance only, and its Jacobian is what is used.
+      if (p.residuals_and_jacobian(at, r_again, J_at) && J_at.rows() == static_cast<Eigen::Index>(m) &&
+          J_at.cols() == static_cast<Eigen::Index>(n)) {
+        J = J_at;
+      } else {
+        ++failed;
+        J.setZero();  // no information: the next trial steps are plain descent on lambda alone
+      }
+      return;
+    }
     parallelFor(n, o.threads, [&](std::size_t j) {
       std::vector<double> xj = at, rj;
       double h = p.fd_step[j];
@@ -89,7 +115,7 @@ LmResult levenbergMarquardt(const LmProblem& p, const LmOptions& o) {
   };
 
   double lambda = o.initial_lambda, nu = 2.0;
-  jacobian(x, r);
+  if (!p.residuals_and_jacobian) jacobian(x, r);
   Eigen::Map<const Eigen::VectorXd> rv0(r.data(), static_cast<Eigen::Index>(m));
   Eigen::MatrixXd A = J.transpose() * J;
   Eigen::VectorXd g = J.transpose() * rv0;
@@ -123,7 +149,7 @@ LmResult levenbergMarquardt(const LmProblem& p, const LmOptions& o) {
         lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
         nu = 2.0;
         res.cost_history.push_back(cost);
-        if (o.on_iteration) o.on_iteration({it, cost, lambda, evaluations.load()});
+        if (o.on_iteration) o.on_iteration({it, cost, lambda, evaluations.load() + jacobian_evaluations});
         if (improvement < o.relative_cost_tolerance) {
           res.converged = true;
           res.stop_reason = "cost change below tolerance";
@@ -136,6 +162,7 @@ LmResult levenbergMarquardt(const LmProblem& p, const LmOptions& o) {
         A = J.transpose() * J;
         g = J.transpose() * rv;
       } else {
+        ++res.rejected_steps;
         lambda *= nu;
         nu *= 2.0;
       }
@@ -151,6 +178,8 @@ LmResult levenbergMarquardt(const LmProblem& p, const LmOptions& o) {
   res.x = x;
   res.cost = cost;
   res.evaluations = evaluations.load();
+  res.jacobian_evaluations = jacobian_evaluations;
+  res.failed_evaluations = failed.load();
   res.jacobian = J;
   // Residuals of smoothed 50 Hz records are correlated in time, so they hold fewer independent
   // samples than entries: the variance estimate is scaled by the integrated autocorrelation time

@@ -1,6 +1,6 @@
 // Bounded Levenberg-Marquardt on a residual vector (Marquardt 1963; Nielsen's damping update,
-// IMM-REP-1999-05), with the Jacobian by one-sided finite differences whose columns are evaluated
-// in parallel. A failed evaluation (a diverged simulation) counts as an infinite cost: the step
+// IMM-REP-1999-05), with the Jacobian from the problem (e.g. forward sensitivities) or by
+// one-sided finite differences whose columns are evaluated in parallel. A failed evaluation (a diverged simulation) counts as an infinite cost: the step
 // is rejected and the damping raised.
 #pragma once
 
@@ -17,13 +17,16 @@ struct LmProblem {
   std::vector<double> fd_step;  // absolute finite-difference step per parameter
   // Fills r (same length every call); returns false when the model cannot be evaluated there.
   std::function<bool(const std::vector<double>& x, std::vector<double>& r)> residuals;
+  // Optional: the residuals and their Jacobian (r.size() x n) from one evaluation. When set, it
+  // replaces the finite differences; a point where it fails (the model diverges) counts as failed.
+  std::function<bool(const std::vector<double>& x, std::vector<double>& r, Eigen::MatrixXd& J)> residuals_and_jacobian;
 };
 
 struct LmIteration {
   int iteration;
   double cost;
   double lambda;
-  long evaluations;
+  long evaluations;  // so far: plain residual evaluations plus Jacobian evaluations
 };
 
 struct LmOptions {
@@ -42,8 +45,13 @@ struct LmResult {
   std::vector<double> cost_history;  // after each accepted iteration, starting with the initial cost
   int iterations = 0;
   long evaluations = 0;  // residual evaluations (each one model run per flight)
+  long jacobian_evaluations = 0;  // residuals_and_jacobian calls (each one model run per flight)
   bool converged = false;
   std::string stop_reason;
+  // Evaluations the model could not make (a diverged simulation): each counted as an infinite cost
+  // (a trial step rejected, or a Jacobian column set to zero).
+  long failed_evaluations = 0;
+  int rejected_steps = 0;  // trial steps that did not lower the cost (lambda raised)
   Eigen::MatrixXd jacobian;    // at the solution
   // s^2 (J^T J)^-1, s^2 = cost / (m - n) times the residuals' integrated autocorrelation time;
   // pseudo-inverse if singular.

@@ -58,22 +58,25 @@ double median(std::vector<double> v) {
   return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)));
 }
 
-// The rho_kgpm3 column as a density table in altitude: sorted, samples at the same altitude
-// (to the centimetre) averaged, so that the altitudes strictly increase.
+// The rho_kgpm3 column as a density table in altitude: samples averaged in altitude bins of
+// kDensityBin_m (each bin at its mean altitude), so that the altitudes strictly increase and the
+// sensor's noise does not become a rough rho(h) whose local slopes the dynamics would feel.
+constexpr double kDensityBin_m = 25.0;
+
 dynamics::AtmosphereSpec densityTable(const replay::DropRecord& rec) {
-  std::map<long long, std::pair<double, int>> by_cm;  // altitude (cm) -> (sum rho, count)
+  std::map<long long, std::pair<double, int>> by_bin;  // altitude bin -> (sum rho, count)
   std::map<long long, double> alt_sum;
   for (std::size_t i = 0; i < rec.size(); ++i) {
     if (!std::isfinite(rec.alt_m[i]) || !(rec.rho_kgpm3[i] > 0.0)) continue;
-    const long long key = std::llround(rec.alt_m[i] * 100.0);
-    auto& e = by_cm[key];
+    const long long key = static_cast<long long>(std::floor(rec.alt_m[i] / kDensityBin_m));
+    auto& e = by_bin[key];
     e.first += rec.rho_kgpm3[i];
     ++e.second;
     alt_sum[key] += rec.alt_m[i];
   }
   dynamics::AtmosphereSpec a;
   a.model = dynamics::AtmosphereSpec::Model::kTable;
-  for (const auto& [key, e] : by_cm) {
+  for (const auto& [key, e] : by_bin) {
     a.alt_m.push_back(alt_sum[key] / e.second);
     a.rho_kgpm3.push_back(e.first / e.second);
   }

@@ -17,7 +17,7 @@ std::vector<aero::Trim> tableTrims(const dynamics::Scenario& s) {
   return aero::findTrims(s.aero, canopyGeometry(s), s.trim_search_lo_rad, s.trim_search_hi_rad);
 }
 
-nlohmann::json summaryJson(const dynamics::Scenario& sc, const dynamics::SimulationResult& r, double wall_s) {
+nlohmann::json summaryJson(const dynamics::Scenario& sc, const dynamics::SimulationResult& r) {
   nlohmann::json j;
   j["scenario"] = sc.name;
   j["source"] = sc.source;
@@ -44,7 +44,6 @@ nlohmann::json summaryJson(const dynamics::Scenario& sc, const dynamics::Simulat
   j["rhs_evaluations"] = r.summary.rhs_evaluations;
   j["integrator_steps"] = r.summary.steps;
   j["aero_out_of_range_samples"] = r.summary.aero_out_of_range_samples;
-  j["wall_s"] = wall_s;
   return j;
 }
 

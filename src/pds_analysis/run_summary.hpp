@@ -13,8 +13,8 @@ namespace pds::analysis {
 aero::CanopyGeometry canopyGeometry(const dynamics::Scenario& scenario);
 std::vector<aero::Trim> tableTrims(const dynamics::Scenario& scenario);
 
-nlohmann::json summaryJson(const dynamics::Scenario& scenario, const dynamics::SimulationResult& result,
-                           double wall_s);
+// No wall time in it (pds_sim prints that): the same scenario gives the same bytes.
+nlohmann::json summaryJson(const dynamics::Scenario& scenario, const dynamics::SimulationResult& result);
 // Human-readable lines: trims of the table, stage times, settled trim.
 std::string summaryText(const dynamics::Scenario& scenario, const dynamics::SimulationResult& result);
 

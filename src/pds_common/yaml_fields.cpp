@@ -97,11 +97,19 @@ std::vector<double> YamlFields::numbers(const YAML::Node& parent, const std::str
   return out;
 }
 
+std::string YamlFields::key(const YAML::Node& key_node, const std::string& parent_path) const {
+  if (!key_node.IsScalar()) {
+    const char* found = key_node.IsSequence() ? "a list" : key_node.IsMap() ? "a mapping" : "an empty key";
+    fail(parent_path, std::string("expected text keys, found ") + found + " as a key");
+  }
+  return key_node.Scalar();
+}
+
 void YamlFields::onlyKeys(const YAML::Node& node, const std::vector<std::string>& allowed,
                           const std::string& path) const {
   if (!node.IsMap()) fail(path, "expected a mapping");
   for (const auto& kv : node) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = key(kv.first, path);
     if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;

@@ -31,6 +31,8 @@ class YamlFields {
   std::vector<double> numbers(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;
   const YAML::Node require(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;
   const YAML::Node requireMap(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;
+  // The text of a mapping key; a list or mapping used as a key is refused (yaml-cpp allows it).
+  std::string key(const YAML::Node& key_node, const std::string& parent_path) const;
   // Refuses keys of `node` outside `allowed` (catches typos such as "are_m2").
   void onlyKeys(const YAML::Node& node, const std::vector<std::string>& allowed, const std::string& path) const;
 

@@ -1,6 +1,6 @@
 #include "pds_dynamics/cvode_integrator.hpp"
 
-#include <cvode/cvode.h>
+#include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -42,6 +42,13 @@ struct CvodeIntegrator::Impl {
   double t_now = 0.0;
   long rhs_evals_before_restart = 0;  // CVodeReInit resets the counters
   long steps_before_restart = 0;
+  // Forward sensitivities (ns == 0: off).
+  int ns = 0;
+  SensitivityRhs sensitivity_rhs;
+  std::vector<double> p_scale;
+  N_Vector* yS = nullptr;
+  SUNNonlinearSolver NLS_sens = nullptr;
+  std::vector<double> s_now;  // [j * n + i]
 
   // Keeps C++ exceptions on this side of the C boundary (cf. Cantera FuncEval::evalNoThrow).
   static int callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
@@ -58,6 +65,29 @@ struct CvodeIntegrator::Impl {
     }
   }
 
+  static int sensitivityCallback(int ns, sunrealtype t, N_Vector y, N_Vector ydot, N_Vector* yS, N_Vector* ySdot,
+                                 void* user, N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(user);
+    try {
+      for (int j = 0; j < ns; ++j) {
+        self->sensitivity_rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), j, N_VGetArrayPointer(yS[j]),
+                              N_VGetArrayPointer(ySdot[j]));
+        const double* d = N_VGetArrayPointer(ySdot[j]);
+        for (int i = 0; i < self->n; ++i)
+          if (!std::isfinite(d[i])) return kRecoverable;
+      }
+      return 0;
+    } catch (...) {
+      self->pending = std::current_exception();
+      return -1;
+    }
+  }
+
+  void loadSensitivities() {
+    for (int j = 0; j < ns; ++j)
+      std::memcpy(N_VGetArrayPointer(yS[j]), s_now.data() + static_cast<std::size_t>(j) * n, sizeof(double) * n);
+  }
+
   void check(int flag, const char* what) const {
     if (flag < 0) {
       std::ostringstream s;
@@ -68,6 +98,8 @@ struct CvodeIntegrator::Impl {
 
   ~Impl() {
     if (mem) CVodeFree(&mem);
+    if (NLS_sens) SUNNonlinSolFree(NLS_sens);
+    if (yS) N_VDestroyVectorArray(yS, ns);
     if (NLS) SUNNonlinSolFree(NLS);
     if (LS) SUNLinSolFree(LS);
     if (A) SUNMatDestroy(A);
@@ -101,6 +133,10 @@ void CvodeIntegrator::restart(double t0, const double* x0) {
     m.rhs_evals_before_restart += evals;
     m.steps_before_restart += steps;
     m.check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
+    if (m.ns > 0) {
+      m.loadSensitivities();  // x(t0) is continuous across the kink, and so is dx/dp
+      m.check(CVodeSensReInit(m.mem, CV_STAGGERED, m.yS), "CVodeSensReInit");
+    }
     return;
   }
   m.check(CVodeInit(m.mem, &Impl::callback, t0, m.y), "CVodeInit");
@@ -115,6 +151,20 @@ void CvodeIntegrator::restart(double t0, const double* x0) {
     m.A = SUNDenseMatrix(m.n, m.n, m.ctx);
     m.LS = SUNLinSol_Dense(m.y, m.A, m.ctx);
     m.check(CVodeSetLinearSolver(m.mem, m.LS, m.A), "CVodeSetLinearSolver");
+  }
+  if (m.ns > 0) {
+    m.yS = N_VCloneVectorArray(m.ns, m.y);
+    if (!m.yS) throw std::runtime_error("CVODES sensitivity vectors: allocation failed");
+    m.loadSensitivities();
+    m.check(CVodeSensInit(m.mem, m.ns, CV_STAGGERED, &Impl::sensitivityCallback, m.yS), "CVodeSensInit");
+    m.check(CVodeSetSensParams(m.mem, nullptr, m.p_scale.data(), nullptr), "CVodeSetSensParams");
+    m.check(CVodeSensEEtolerances(m.mem), "CVodeSensEEtolerances");
+    m.check(CVodeSetSensErrCon(m.mem, SUNTRUE), "CVodeSetSensErrCon");
+    if (m.settings.method == IntegratorSettings::Method::kAdams) {
+      // Adams has no linear solver here: the staggered sensitivity corrector iterates as the state's does.
+      m.NLS_sens = SUNNonlinSol_FixedPointSens(m.ns, m.y, kFixedPointAccelerationDepth, m.ctx);
+      m.check(CVodeSetNonlinearSolverSensStg(m.mem, m.NLS_sens), "CVodeSetNonlinearSolverSensStg");
+    }
   }
   m.initialised = true;
 }
@@ -138,7 +188,30 @@ void CvodeIntegrator::advanceTo(double t_out, double t_stop, double* x_out) {
   }
   m.t_now = t_ret;
   std::memcpy(x_out, N_VGetArrayPointer(m.y), sizeof(double) * static_cast<std::size_t>(m.n));
+  if (m.ns > 0) {
+    double t_sens = t_ret;
+    m.check(CVodeGetSens(m.mem, &t_sens, m.yS), "CVodeGetSens");
+    for (int j = 0; j < m.ns; ++j)
+      std::memcpy(m.s_now.data() + static_cast<std::size_t>(j) * m.n, N_VGetArrayPointer(m.yS[j]), sizeof(double) * m.n);
+  }
 }
+
+void CvodeIntegrator::enableSensitivities(int ns, SensitivityRhs sensitivity_rhs, const std::vector<double>& p_scale) {
+  Impl& m = *impl_;
+  if (m.initialised) throw std::logic_error("CvodeIntegrator::enableSensitivities after the first restart");
+  if (ns <= 0 || static_cast<int>(p_scale.size()) != ns)
+    throw std::invalid_argument("CvodeIntegrator::enableSensitivities: need ns > 0 and one scale per parameter");
+  for (double v : p_scale)
+    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument("CvodeIntegrator: parameter scales must be > 0");
+  m.ns = ns;
+  m.sensitivity_rhs = std::move(sensitivity_rhs);
+  m.p_scale = p_scale;
+  m.s_now.assign(static_cast<std::size_t>(ns) * m.n, 0.0);
+}
+
+int CvodeIntegrator::sensitivityCount() const { return impl_->ns; }
+
+const std::vector<double>& CvodeIntegrator::sensitivities() const { return impl_->s_now; }
 
 long CvodeIntegrator::rhsEvaluations() const {
   long n = 0;

@@ -1,6 +1,8 @@
-// The one place that talks to SUNDIALS CVODE (6.x API). Owns the solver with RAII, keeps C++
+// The one place that talks to SUNDIALS CVODES (6.x API). Owns the solver with RAII, keeps C++
 // exceptions from crossing the C boundary, and restarts the solver where the right-hand side has
-// a kink (stage events). Outputs are interpolated by CVODE (CV_NORMAL), never forced by the step.
+// a kink (stage events). Outputs are interpolated by CVODES (CV_NORMAL), never forced by the step.
+// Optionally integrates forward sensitivities dx/dp alongside the state (staggered corrector,
+// sensitivity error control on), carried across restarts.
 #pragma once
 
 #include <exception>
@@ -8,6 +10,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "pds_dynamics/scenario.hpp"
 
@@ -28,6 +31,9 @@ class CvodeIntegrator {
   // rhs(t, x, xdot) may throw; the exception is rethrown from advanceTo().
   using Rhs = std::function<void(double, const double*, double*)>;
 
+  // sensitivity_rhs(t, x, xdot, j, s_j, sdot_j) fills sdot_j = (df/dx) s_j + df/dp_j.
+  using SensitivityRhs = std::function<void(double, const double*, const double*, int, const double*, double*)>;
+
   CvodeIntegrator(int n, Rhs rhs, const IntegratorSettings& settings);
   ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;
@@ -37,6 +43,13 @@ class CvodeIntegrator {
   void restart(double t0, const double* x0);
   // Integrates to t_out (<= t_stop) without stepping past t_stop, writing x(t_out).
   void advanceTo(double t_out, double t_stop, double* x_out);
+
+  // Before the first restart(): integrate ns sensitivities from zero; p_scale[j] is the typical
+  // magnitude of parameter j (it scales the sensitivities' error tolerances, CVodeSensEEtolerances).
+  void enableSensitivities(int ns, SensitivityRhs sensitivity_rhs, const std::vector<double>& p_scale);
+  int sensitivityCount() const;
+  // dx/dp at the last output of advanceTo() (zeros before it), row-major: [j * n + i] = dx_i/dp_j.
+  const std::vector<double>& sensitivities() const;
 
   long rhsEvaluations() const;
   long steps() const;

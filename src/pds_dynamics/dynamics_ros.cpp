@@ -2,6 +2,8 @@
 
 #include <ros/ros.h>
 
+#include <sstream>
+
 #include "pds/AeroTable.h"
 #include "pds/DropRecordMeta.h"
 #include "pds/RunStatus.h"
@@ -10,12 +12,17 @@
 #include "pds_ros/clock_hold_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
 #include "pds_ros/params_ros.hpp"
+#include "pds_ros/peer_watch_ros.hpp"
 #include "pds_ros/wait_ros.hpp"
 
 namespace pds::rosio {
 
 namespace {
 constexpr double kDefaultTimeout_s = 30.0;
+// During the drop: an answer normally takes well under a millisecond.
+constexpr double kDefaultAnswerTimeout_s = 2.0;
+// How often, in wall time, the drop checks that the aero node is still there.
+constexpr double kPeerCheckPeriod_s = 0.25;
 constexpr double kDefaultMarkerRate_hz = 10.0;
 
 bool sameTable(const aero::AeroTable& a, const aero::AeroTable& b) {
@@ -39,6 +46,7 @@ DynamicsNode::DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   const double marker_rate_hz = positiveParam(pnh_, "marker_rate_hz", kDefaultMarkerRate_hz);
   const double aero_timeout_s = positiveParam(pnh_, "aero_timeout_s", kDefaultTimeout_s);
   const double staging_timeout_s = positiveParam(pnh_, "staging_timeout_s", kDefaultTimeout_s);
+  const double answer_timeout_s = positiveParam(pnh_, "staging_answer_timeout_s", kDefaultAnswerTimeout_s);
   stringListParam(pnh_, "end_after_topics");  // checked now, used at the end
   boolParam(pnh_, "exit_at_end", true);
   nonNegativeParam(pnh_, "linger_s", 0.0);
@@ -54,7 +62,8 @@ DynamicsNode::DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
 
   // Listeners under use_sim_time (a bag recorder, the other nodes) wait for a valid time.
   const ClockHold hold(out_->clockPublisher(), scenario_.release_time_s);
-  auto stages = std::make_unique<RemoteStageSource>(nh_, staging_timeout_s, scenario_.release_time_s);
+  auto stages =
+      std::make_unique<RemoteStageSource>(nh_, staging_timeout_s, answer_timeout_s, scenario_.release_time_s);
   stages_ = stages.get();
   sim_ = std::make_unique<dynamics::Simulator>(scenario_, dynamics::EffectList{}, std::move(stages));
 
@@ -82,6 +91,7 @@ void DynamicsNode::takeAeroTable(double timeout_s) {
   scenario_.effects = effects;
   dynamics::createEffects(scenario_.effects, source);  // refuses unknown ones now, naming the topic
   table_revision_ = m.revision;
+  aero_watch_ = PeerWatch(publishersOf(nh_.resolveName("aero_table")));
   table_sub_ = nh_.subscribe<pds::AeroTable>("aero_table", 1, [this](const pds::AeroTable::ConstPtr& t) {
     if (t->revision != table_revision_)
       ROS_WARN_STREAM("aero table revision " << t->revision << " published during the run: it applies to the next run");
@@ -114,20 +124,29 @@ void DynamicsNode::publishRealisedStages() {
 int DynamicsNode::run() {
   publishStatus("running", "");
   const ros::WallTime wall0 = ros::WallTime::now();
+  ros::WallTime next_check = wall0;
   auto emit = [&](const dynamics::ModelSnapshot& s) {
     if (realtime_factor_ > 0.0)
       ros::WallTime::sleepUntil(wall0 + ros::WallDuration((s.t_s - scenario_.release_time_s) / realtime_factor_));
+    if (ros::WallTime::now() > next_check) {
+      next_check = ros::WallTime::now() + ros::WallDuration(kPeerCheckPeriod_s);
+      checkAeroNode(s.t_s);
+    }
     out_->publish(s);
     publishRealisedStages();
     ++samples_;
     last_t_s_ = s.t_s;
   };
   std::string failure;
+  bool peer_lost = false;
   try {
     const dynamics::ModelSnapshot& first = sim_->start();
     out_->publishStaticFrames(first.t_s);
     emit(first);
     while (!sim_->done() && ros::ok()) emit(sim_->step());
+  } catch (const PeerLost& e) {
+    failure = e.what();
+    peer_lost = true;
   } catch (const std::exception& e) {
     failure = e.what();
   }
@@ -138,9 +157,19 @@ int DynamicsNode::run() {
   publishStatus(failure.empty() && sim_->done() ? "ended" : "failed", ended_by);
   ROS_INFO_STREAM("drop '" << scenario_.name << "' ended by " << ended_by << " at t = " << last_t_s_ << " s: "
                            << samples_ << " samples in " << (ros::WallTime::now() - wall0).toSec() << " s wall");
-  awaitEnd(nh_, pnh_);
+  // A drop that lost a node ends the node too, even one told to stay up (~exit_at_end false).
+  awaitEnd(nh_, pnh_, !peer_lost);
   if (!failure.empty()) throw std::runtime_error(failure);
   return sim_->done() ? 0 : 1;
+}
+
+void DynamicsNode::checkAeroNode(double t_s) const {
+  const auto loss = aero_watch_.lost();
+  if (!loss) return;
+  std::ostringstream msg;
+  msg << loss->who << " (the aero table's owner, " << nh_.resolveName("aero_table") << ") stopped answering at t = "
+      << t_s << " s (" << loss->why << "): ending the drop";
+  throw PeerLost(msg.str());
 }
 
 }  // namespace pds::rosio

@@ -67,6 +67,8 @@ class PdsModel {
 
   const Scenario& scenario() const { return scenario_; }
   const EffectList& effects() const { return effects_; }
+  // Moves one value of the aero table (forward sensitivities perturb the table in place).
+  void setTableValue(const aero::TableEntry& e, double v) { scenario_.aero.setValue(e, v); }
 
  private:
   void compute(double t_s, const double* x, const StagingInputs& st, double* xdot, ModelSnapshot* snap) const;

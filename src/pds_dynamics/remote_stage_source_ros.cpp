@@ -12,22 +12,32 @@ namespace pds::rosio {
 
 namespace {
 constexpr double kPollPeriod_s = 0.05;
-}
+// An answer normally takes well under a millisecond; one this late has the staging node's
+// liveness checked (again at this period) while the bounded wait goes on.
+constexpr double kProbePeriod_s = 0.2;
+}  // namespace
 
-RemoteStageSource::RemoteStageSource(const ros::NodeHandle& nh, double timeout_s, double t0_s)
-    : nh_(nh), timeout_s_(timeout_s),
+RemoteStageSource::RemoteStageSource(const ros::NodeHandle& nh, double start_timeout_s, double answer_timeout_s,
+                                     double t0_s)
+    : nh_(nh), start_timeout_s_(start_timeout_s), answer_timeout_s_(answer_timeout_s),
       // Unique per run, so an answer latched for an earlier run is never taken for this one's.
       seq_(ros::WallTime::now().toNSec()) {
   // Latched both ways: a request or answer sent before the connection is up arrives when it is.
   request_pub_ = nh_.advertise<pds::StagingRequest>("staging/request", 0, true);
   ros::SubscribeOptions ops;
-  ops.init<pds::StagingStatus>("staging/status", 0, [this](const pds::StagingStatus::ConstPtr& m) {
-    if (m->seq == seq_) answer_ = *m;
-  });
+  ops.initByFullCallbackType<const ros::MessageEvent<const pds::StagingStatus>&>(
+      "staging/status", 0, [this](const ros::MessageEvent<const pds::StagingStatus>& e) { onStatus(e); });
   ops.callback_queue = &queue_;
   ops.transport_hints = ros::TransportHints().tcpNoDelay();
   status_sub_ = nh_.subscribe(ops);
   exchange(true, t0_s, 0.0);
+  if (!answerer_.empty()) watch_ = PeerWatch({answerer_});
+}
+
+void RemoteStageSource::onStatus(const ros::MessageEvent<const pds::StagingStatus>& e) {
+  if (e.getConstMessage()->seq != seq_) return;
+  answer_ = *e.getConstMessage();
+  answerer_ = e.getPublisherName();
 }
 
 std::vector<staging::StageEvent> RemoteStageSource::update(double t_s, const staging::FlightCondition& condition) {
@@ -42,15 +52,35 @@ const pds::StagingStatus& RemoteStageSource::exchange(bool reset, double t_s, do
   req.dynamic_pressure_pa = q_pa;
   answer_.reset();
   request_pub_.publish(req);
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s_);
+  const ros::WallTime asked = ros::WallTime::now();
+  const double timeout_s = reset ? start_timeout_s_ : answer_timeout_s_;
+  ros::WallTime next_probe = asked + ros::WallDuration(kProbePeriod_s);
   while (!answer_) {
     if (!ros::ok()) throw std::runtime_error("shut down while waiting for the staging node");
-    if (ros::WallTime::now() > deadline) {
+    const ros::WallTime now = ros::WallTime::now();
+    if (reset && now > asked + ros::WallDuration(timeout_s)) {
       std::ostringstream msg;
-      msg << "no answer from the staging node (pds_staging, " << status_sub_.getTopic() << ") within " << timeout_s_
+      msg << "no answer from the staging node (pds_staging, " << status_sub_.getTopic() << ") within " << timeout_s
           << " s to the request at t = " << t_s << " s on " << request_pub_.getTopic()
           << ": is pds_staging running with the same scenario?";
       throw std::runtime_error(msg.str());
+    }
+    if (!reset) {
+      std::optional<PeerLoss> loss;
+      if (now > next_probe) {
+        next_probe = now + ros::WallDuration(kProbePeriod_s);
+        loss = watch_.lost();
+      }
+      if (loss || now > asked + ros::WallDuration(timeout_s)) {
+        std::ostringstream msg;
+        msg << (loss ? loss->who : "node " + answerer_) << " stopped answering at t = " << t_s << " s (";
+        if (loss)
+          msg << loss->why;
+        else
+          msg << "no stage update for " << timeout_s << " s";
+        msg << " on " << status_sub_.getTopic() << "): ending the drop";
+        throw PeerLost(msg.str());
+      }
     }
     queue_.callAvailable(ros::WallDuration(kPollPeriod_s));
   }

@@ -5,21 +5,27 @@
 #pragma once
 
 #include <ros/callback_queue.h>
+#include <ros/message_event.h>
 #include <ros/node_handle.h>
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "pds/StagingStatus.h"
 #include "pds_dynamics/stage_source.hpp"
+#include "pds_ros/peer_watch_ros.hpp"
 
 namespace pds::rosio {
 
 class RemoteStageSource : public dynamics::StageSource {
  public:
   // Starts a new run on the staging node (a reset request) and waits for its answer: the initial
-  // area and the first timed start. timeout_s bounds every exchange (wall time).
-  RemoteStageSource(const ros::NodeHandle& nh, double timeout_s, double t0_s);
+  // area and the first timed start. start_timeout_s bounds that first exchange (the staging node
+  // may still be starting), answer_timeout_s every later one (wall time). During the drop a late
+  // answer also has the answering node's liveness checked, so a killed staging node ends the
+  // drop at once with a PeerLost naming it.
+  RemoteStageSource(const ros::NodeHandle& nh, double start_timeout_s, double answer_timeout_s, double t0_s);
 
   std::vector<staging::StageEvent> update(double t_s, const staging::FlightCondition& condition) override;
   std::optional<double> nextTimedStart() const override { return next_timed_start_; }
@@ -33,12 +39,15 @@ class RemoteStageSource : public dynamics::StageSource {
 
  private:
   const pds::StagingStatus& exchange(bool reset, double t_s, double q_pa);
+  void onStatus(const ros::MessageEvent<const pds::StagingStatus>& e);
 
   ros::NodeHandle nh_;
   ros::CallbackQueue queue_;  // only the staging answers: waiting on it cannot deadlock the node
   ros::Publisher request_pub_;
   ros::Subscriber status_sub_;
-  double timeout_s_;
+  double start_timeout_s_, answer_timeout_s_;
+  std::string answerer_;  // the node that answered the reset, watched during the drop
+  PeerWatch watch_;
   std::uint64_t seq_;
   std::uint32_t answers_ = 0;
   std::optional<pds::StagingStatus> answer_;

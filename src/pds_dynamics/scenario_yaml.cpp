@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pds_common/input_file.hpp"
 #include "pds_common/yaml_fields.hpp"
 #include "pds_dynamics/effect_registry.hpp"
 #include "pds_dynamics/scenario.hpp"
@@ -14,11 +15,11 @@ constexpr const char* kFormat = "pds-scenario/1";
 constexpr int kMaxBaseDepth = 8;
 
 // Maps merge key by key; anything else in `over` replaces what `base` had.
-YAML::Node deepMerge(const YAML::Node& base, const YAML::Node& over) {
+YAML::Node deepMerge(const YamlFields& f, const YAML::Node& base, const YAML::Node& over, const std::string& path) {
   if (!base || !base.IsMap() || !over.IsMap()) return YAML::Clone(over);
   YAML::Node out = YAML::Clone(base);
   for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = f.key(kv.first, path);
     if (key == "effects" && out[key] && out[key].IsSequence() && kv.second.IsSequence()) {
       // Effects accumulate (an overlay adds an effect); parseEffects merges repeats by id.
       YAML::Node both = YAML::Clone(out[key]);
@@ -26,7 +27,7 @@ YAML::Node deepMerge(const YAML::Node& base, const YAML::Node& over) {
       out[key] = both;
       continue;
     }
-    out[key] = deepMerge(out[key], kv.second);
+    out[key] = deepMerge(f, out[key], kv.second, YamlFields::join(path, key));
   }
   return out;
 }
@@ -45,10 +46,11 @@ YAML::Node loadMerged(const fs::path& path, int depth) {
   if (!node["base"]) return node;
   const fs::path base_rel = f.text(node, "base", "");
   const fs::path base_path = base_rel.is_absolute() ? base_rel : path.parent_path() / base_rel;
-  if (!fs::exists(base_path)) f.fail("base", "base scenario '" + base_path.string() + "' does not exist");
+  if (const std::string why = whyNotAnInputFile(base_path); !why.empty())
+    f.fail("base", "base scenario '" + base_path.string() + "' " + why);
   YAML::Node base = loadMerged(base_path, depth + 1);
   node.remove("base");
-  return deepMerge(base, node);
+  return deepMerge(f, base, node, "");
 }
 
 double deg(const YamlFields& f, const YAML::Node& n, const std::string& key, const std::string& path, double fallback_rad) {
@@ -182,7 +184,7 @@ void parseStaging(const YamlFields& f, const YAML::Node& n, staging::StageSchedu
     }
     if (!any_condition) s.triggers.clear();
   }
-  staging::validateSchedule(s, f.file());
+  staging::validateSchedule(s, f.file(), "staging.");
   if (n["combine"]) {
     const std::vector<double> firsts = f.numbers(n, "combine", "staging");
     // Applied from the last so the 1-based stage numbers of the file keep their meaning.
@@ -238,20 +240,23 @@ void parseEffects(const YamlFields& f, const YAML::Node& n, std::vector<EffectSp
     e.id = f.text(n[i], "id", p);
     if (n[i]["params"]) {
       const YAML::Node params = f.requireMap(n[i], "params", p);
-      for (const auto& kv : params)
-        e.params.emplace_back(kv.first.as<std::string>(), f.number(kv.second, p + ".params." + kv.first.as<std::string>()));
+      for (const auto& kv : params) {
+        const std::string name = f.key(kv.first, p + ".params");
+        e.params.emplace_back(name, f.number(kv.second, p + ".params." + name));
+      }
     }
     auto same = std::find_if(effects.begin(), effects.end(), [&](const EffectSpec& x) { return x.id == e.id; });
     if (same == effects.end()) {
       effects.push_back(std::move(e));
       continue;
     }
-    for (const auto& [name, value] : e.params) {
-      auto p = std::find_if(same->params.begin(), same->params.end(), [&](const auto& kv) { return kv.first == name; });
+    for (const auto& param : e.params) {
+      auto p = std::find_if(same->params.begin(), same->params.end(),
+                            [&](const auto& kv) { return kv.first == param.first; });
       if (p == same->params.end())
-        same->params.emplace_back(name, value);
+        same->params.push_back(param);
       else
-        p->second = value;
+        p->second = param.second;
     }
   }
 }
@@ -280,7 +285,8 @@ void parseInto(const YamlFields& f, const YAML::Node& root, Scenario& s) {
     const YAML::Node a = f.requireMap(root, "aero", "");
     f.onlyKeys(a, {"table"}, "aero");
     const fs::path table = f.text(a, "table", "aero");
-    if (!fs::exists(table)) f.fail("aero.table", "aero table file '" + table.string() + "' does not exist");
+    if (const std::string why = whyNotAnInputFile(table); !why.empty())
+      f.fail("aero.table", "aero table file '" + table.string() + "' " + why);
     s.aero = aero::loadAeroTable(table);
   }
   if (root["staging"]) parseStaging(f, f.requireMap(root, "staging", ""), s.schedule);
@@ -294,7 +300,7 @@ void validateScenario(const Scenario& s) {
   const YamlFields f(s.source);
   if (s.aero.table(aero::Coefficient::kCL).values().empty()) f.fail("aero.table", "no aero table was given");
   if (s.schedule.stages.empty()) f.fail("staging.stages", "no stage schedule was given");
-  staging::validateSchedule(s.schedule, s.source);
+  staging::validateSchedule(s.schedule, s.source, "staging.");
   createEffects(s.effects, s.source);  // unknown effects or parameters are refused at load
   if (s.schedule.stages.back().area_m2 > s.parafoil.final_area_m2 * (1.0 + 1e-9))
     f.fail("staging.stages", "the last stage's area exceeds parafoil.final_area_m2");
@@ -303,7 +309,8 @@ void validateScenario(const Scenario& s) {
 }
 
 Scenario loadScenario(const fs::path& path) {
-  if (!fs::exists(path)) throw InputError(path.string(), "", "scenario file does not exist");
+  if (const std::string why = whyNotAnInputFile(path); !why.empty())
+    throw InputError(path.string(), "", "scenario file " + why);
   const YAML::Node merged = loadMerged(path, 0);
   Scenario s;
   s.source = path.string();
@@ -313,10 +320,22 @@ Scenario loadScenario(const fs::path& path) {
 }
 
 void applyScenarioOverlay(Scenario& base, const fs::path& overlay_path) {
-  if (!fs::exists(overlay_path)) throw InputError(overlay_path.string(), "", "overlay file does not exist");
+  if (const std::string why = whyNotAnInputFile(overlay_path); !why.empty())
+    throw InputError(overlay_path.string(), "", "overlay file " + why);
   const YAML::Node over = loadMerged(overlay_path, 0);
-  parseInto(YamlFields(overlay_path.string()), over, base);
-  validateScenario(base);
+  const YamlFields f(overlay_path.string());
+  if (over.IsMap() && over["effects"]) {
+    // Checked alone first, so an unknown effect or parameter is named by its index in the overlay.
+    std::vector<EffectSpec> own;
+    parseEffects(f, over["effects"], own);
+    createEffects(own, overlay_path.string());
+  }
+  Scenario merged = base;
+  parseInto(f, over, merged);
+  merged.source = overlay_path.string();  // what fails now, the overlay made fail
+  validateScenario(merged);
+  merged.source = base.source;
+  base = std::move(merged);
 }
 
 }  // namespace pds::dynamics

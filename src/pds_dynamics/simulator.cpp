@@ -78,6 +78,67 @@ ModelSnapshot Simulator::makeSnapshot() {
   return s;
 }
 
+void Simulator::enableTableSensitivities(std::vector<aero::TableEntry> entries, const std::vector<double>& value_scales) {
+  if (entries.empty()) return;
+  sens_entries_ = std::move(entries);
+  sens_scales_ = value_scales;
+  integrator_.enableSensitivities(
+      static_cast<int>(sens_entries_.size()),
+      [this](double t, const double* x, const double* xdot, int j, const double* s_j, double* sdot_j) {
+        sensitivityRhs(t, x, xdot, j, s_j, sdot_j);
+      },
+      sens_scales_);
+}
+
+// d/dt (dx/dp_j) = (df/dx) s_j + df/dp_j, as one directional difference of the right-hand side
+// along (s_j, e_j), the difference quotient CVODES itself would use (CVODES guide, "Forward
+// sensitivity analysis", DQ approximation). The step moves no state by more than kSensDelta of its
+// size and the entry by kSensDelta of its scale; the forces are linear in the table values.
+void Simulator::sensitivityRhs(double t, const double* x, const double* xdot, int j, const double* s_j, double* sdot_j) {
+  constexpr double kSensDelta = 1e-7;
+  const std::size_t jj = static_cast<std::size_t>(j);
+  double worst = 1.0 / sens_scales_[jj];
+  for (int i = 0; i < State::kSize; ++i) worst = std::max(worst, std::abs(s_j[i]) / (std::abs(x[i]) + 1.0));
+  const double sigma = kSensDelta / worst;
+  StateVector xp, fp;
+  for (int i = 0; i < State::kSize; ++i) xp[i] = x[i] + sigma * s_j[i];
+  const aero::TableEntry& e = sens_entries_[jj];
+  const double v0 = model_.scenario().aero.value(e);
+  model_.setTableValue(e, v0 + sigma);
+  try {
+    model_.derivatives(t, xp.data(), {&stages_->realised()}, fp.data());
+  } catch (...) {
+    model_.setTableValue(e, v0);
+    throw;
+  }
+  model_.setTableValue(e, v0);
+  ++sens_rhs_evaluations_;
+  for (int i = 0; i < State::kSize; ++i) sdot_j[i] = (fp[i] - xdot[i]) / sigma;
+}
+
+void Simulator::keepSensitivitySample() {
+  if (sens_entries_.empty()) return;
+  sample_t_s_.push_back(t_s_);
+  sample_states_.push_back(x_);
+  sample_sens_.push_back(integrator_.sensitivities());
+}
+
+std::vector<ModelSnapshot> Simulator::linearisedSamples(std::size_t j, double h) const {
+  if (j >= sens_entries_.size()) throw std::out_of_range("Simulator::linearisedSamples: no sensitivity " + std::to_string(j));
+  PdsModel moved = model_;
+  const aero::TableEntry& e = sens_entries_[j];
+  moved.setTableValue(e, model_.scenario().aero.value(e) + h);
+  std::vector<ModelSnapshot> out;
+  out.reserve(sample_states_.size());
+  for (std::size_t k = 0; k < sample_states_.size(); ++k) {
+    StateVector x = sample_states_[k];
+    const double* s = sample_sens_[k].data() + j * State::kSize;
+    for (int i = 0; i < State::kSize; ++i) x[i] += h * s[i];
+    out.push_back(moved.snapshot(sample_t_s_[k], x.data(), {&stages_->realised()}));
+  }
+  return out;
+}
+
 void Simulator::fireDueStages(double t_s, double q_pa) {
   const auto fired = stages_->update(t_s, {q_pa});
   events_.insert(events_.end(), fired.begin(), fired.end());
@@ -96,6 +157,10 @@ const ModelSnapshot& Simulator::start() {
   fireDueStages(t_s_, last_.q_pa);
   last_ = makeSnapshot();
   checkHealth(last_);
+  sample_t_s_.clear();
+  sample_states_.clear();
+  sample_sens_.clear();
+  keepSensitivitySample();
   return last_;
 }
 
@@ -141,6 +206,7 @@ const ModelSnapshot& Simulator::step() {
   fireDueStages(t_s_, last_.q_pa);
   if (events_.size() != fired_before) last_ = makeSnapshot();
   checkHealth(last_);
+  keepSensitivitySample();
   if (k_ >= n_outputs_) {
     done_ = true;
     ended_by_ = "duration";
@@ -219,6 +285,7 @@ SimulationResult Simulator::run(const std::function<void(const ModelSnapshot&)>&
   result.summary.rhs_evaluations = integrator_.rhsEvaluations();
   result.summary.steps = integrator_.steps();
   result.summary.aero_out_of_range_samples = out_of_range_samples_;
+  result.summary.sensitivity_rhs_evaluations = sens_rhs_evaluations_;
   result.summary.ended_by = ended_by_;
   return result;
 }

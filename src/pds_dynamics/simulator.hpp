@@ -43,6 +43,7 @@ struct SimulationSummary {
   long rhs_evaluations = 0;
   long steps = 0;
   long aero_out_of_range_samples = 0;  // output samples whose alpha left the aero table
+  long sensitivity_rhs_evaluations = 0;  // model evaluations spent on forward sensitivities (0: off)
   std::string ended_by;                // "duration" or "ground"
 };
 
@@ -61,6 +62,14 @@ class Simulator {
   explicit Simulator(const Scenario& scenario, EffectList extra_effects = {},
                      std::unique_ptr<StageSource> stages = nullptr,
                      std::shared_ptr<const FlightInputs> flight = nullptr);
+
+  // Before start(): also integrate the sensitivities of the state to the value of each entry
+  // (CVODES forward sensitivities; value_scales[j] is entry j's typical magnitude). The run then
+  // keeps every output sample's state and sensitivities for linearisedSamples().
+  void enableTableSensitivities(std::vector<aero::TableEntry> entries, const std::vector<double>& value_scales);
+  // The run's output samples as a run with entry j's value moved by h would give them to first
+  // order in h: each state moved by h dx/dp_j, the outputs computed with the moved table.
+  std::vector<ModelSnapshot> linearisedSamples(std::size_t j, double h) const;
 
   const ModelSnapshot& start();
   bool done() const { return done_; }
@@ -84,6 +93,8 @@ class Simulator {
   void fireDueStages(double t_s, double q_pa);
   void checkHealth(const ModelSnapshot& s) const;
   [[noreturn]] void failIntegration(const IntegrationError& e) const;
+  void sensitivityRhs(double t, const double* x, const double* xdot, int j, const double* s_j, double* sdot_j);
+  void keepSensitivitySample();
 
   PdsModel model_;
   std::unique_ptr<StageSource> stages_;
@@ -97,6 +108,13 @@ class Simulator {
   long out_of_range_samples_ = 0;
   ModelSnapshot last_;
   std::vector<staging::StageEvent> events_;
+  // Forward sensitivities (empty: off).
+  std::vector<aero::TableEntry> sens_entries_;
+  std::vector<double> sens_scales_;
+  long sens_rhs_evaluations_ = 0;
+  std::vector<double> sample_t_s_;
+  std::vector<StateVector> sample_states_;
+  std::vector<std::vector<double>> sample_sens_;  // per sample: [j * kSize + i]
 };
 
 }  // namespace pds::dynamics

@@ -4,6 +4,8 @@
 #include <ros/ros.h>
 
 #include <algorithm>
+#include <iostream>
+#include <optional>
 
 #include "pds_ros/params_ros.hpp"
 
@@ -12,6 +14,11 @@ namespace pds::rosio {
 namespace {
 constexpr const char* kDefaultRegex = "/pds/.*|/flight/.*|/tf|/tf_static";
 constexpr const char* kDefaultExclude = "/pds/staging/request";
+// rosbag's default is 768 KiB. A chunk gets its index only when it is closed, so a recorder killed
+// with SIGKILL loses the open chunk even after `rosbag reindex`: smaller chunks bound that loss
+// (64 KiB is about 0.4 s of a drop) at a small cost in index size.
+constexpr double kDefaultChunkThreshold_bytes = 64 * 1024;
+constexpr double kDefaultWatchPeriod_s = 0.25;
 
 bool isFinal(const std::string& state) { return state == "ended" || state == "stopped" || state == "failed"; }
 
@@ -32,16 +39,48 @@ BagRecorder::BagRecorder(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) 
   include_ = regexParam(pnh, "regex", kDefaultRegex);
   exclude_ = regexParam(pnh, "exclude", kDefaultExclude);
   for (const std::string& t : stringListParam(pnh, "complete_when")) complete_when_.push_back(nh_.resolveName(t));
+  const double chunk_bytes = positiveParam(pnh, "chunk_threshold_bytes", kDefaultChunkThreshold_bytes);
   try {
     bag_.open(partial_path_.string(), rosbag::bagmode::Write);
   } catch (const rosbag::BagException& e) {
     throw ParameterError(pnh.resolveName("bag"), "cannot write '" + partial_path_.string() + "': " + e.what());
   }
+  bag_.setChunkThreshold(static_cast<std::uint32_t>(chunk_bytes));
   status_pub_ = ros::NodeHandle(pnh).advertise<pds::RunStatus>("status", 1, true);
   publishStatus("recording");
   discovery_ = nh_.createWallTimer(ros::WallDuration(positiveParam(pnh, "discovery_period_s", 0.1)),
                                    &BagRecorder::discover, this);
   discover({});
+  if (!complete_when_.empty())
+    watch_timer_ = nh_.createWallTimer(ros::WallDuration(positiveParam(pnh, "watch_period_s", kDefaultWatchPeriod_s)),
+                                       &BagRecorder::watchRuns, this);
+}
+
+void BagRecorder::watchRuns(const ros::WallTimerEvent&) {
+  if (finished_ || !lost_.empty()) return;
+  std::optional<std::string> lost_now;
+  for (const std::string& topic : complete_when_) {
+    if (finals_.count(topic)) continue;
+    PeerWatch& w = watches_[topic];
+    if (w.empty()) {
+      try {
+        w = PeerWatch(publishersOf(topic));  // empty until the run's node has advertised
+      } catch (const std::exception& e) {
+        lost_now = e.what();
+        break;
+      }
+    }
+    if (const auto loss = w.lost()) {
+      lost_now = loss->who + " stopped answering before " + topic + " reported the end of its run (" + loss->why + ")";
+      break;
+    }
+  }
+  // Seen twice in a row: a run's last messages can still be on their way when its node exits.
+  if (lost_now && suspect_ == *lost_now) {
+    lost_ = *lost_now;
+    ros::requestShutdown();
+  }
+  suspect_ = lost_now.value_or("");
 }
 
 void BagRecorder::discover(const ros::WallTimerEvent&) {
@@ -112,8 +151,16 @@ int BagRecorder::run() {
     finish();
     return 0;
   }
+  // Shut down (SIGINT, SIGTERM, a lost run) before the end: what was recorded is closed, indexed
+  // and readable, under the name that says it is not a whole drop.
   bag_.close();
-  ROS_ERROR_STREAM("shut down before the watched runs were complete: the partial bag is " << partial_path_.string());
+  std::uint32_t total = 0;
+  for (const auto& [topic, n] : counts_) total += n;
+  const std::string what = "the bag so far (" + std::to_string(total) + " messages) is closed as " +
+                           partial_path_.string();
+  if (!lost_.empty()) throw PeerLost(lost_ + ": " + what);
+  // After the shutdown rosconsole prints nothing: straight to stderr.
+  std::cerr << "pds_bag_recorder: shut down before the watched runs were complete: " << what << std::endl;
   return 1;
 }
 

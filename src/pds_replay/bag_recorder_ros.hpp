@@ -5,8 +5,15 @@
 //   parameters ~bag (path; written as BAG.partial and renamed when complete), ~regex (topics to
 //              record, default "/pds/.*|/flight/.*|/tf|/tf_static"), ~exclude (default
 //              "/pds/staging/request"), ~complete_when (RunStatus topics, e.g. /pds/run_status;
-//              empty: record until shut down), ~discovery_period_s (0.1)
+//              empty: record until shut down), ~discovery_period_s (0.1), ~chunk_threshold_bytes
+//              (65536), ~watch_period_s (0.25)
 //   publishes  status (pds/RunStatus, latched: "recording", then "complete" once the bag is closed)
+// Faults: on shutdown (SIGINT, or SIGTERM, which the node turns into a shutdown) before the end,
+// the bag is closed, so it is indexed and readable, and kept as BAG.partial. So it is when the
+// node publishing a watched RunStatus topic is found gone before its final status (checked every
+// ~watch_period_s): then the node logs ROS_FATAL naming that node and exits 1. A recorder killed
+// with SIGKILL cannot close its bag: BAG.partial then has no index, and `rosbag reindex
+// BAG.partial` recovers every chunk but the one that was open (at most ~chunk_threshold_bytes).
 #pragma once
 
 #include <ros/node_handle.h>
@@ -21,6 +28,7 @@
 #include <vector>
 
 #include "pds/RunStatus.h"
+#include "pds_ros/peer_watch_ros.hpp"
 
 namespace pds::rosio {
 
@@ -29,7 +37,8 @@ class BagRecorder {
   // Opens BAG.partial. Throws ParameterError naming the parameter for a bad path or expression.
   BagRecorder(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
   // Records until complete (then closes the bag, reports and stays up until shut down) or until
-  // shut down (then keeps BAG.partial and returns 1 when runs were watched).
+  // shut down (then keeps BAG.partial and returns 1 when runs were watched; throws PeerLost when a
+  // watched run's node was lost).
   int run();
 
  private:
@@ -38,6 +47,8 @@ class BagRecorder {
   bool complete() const;
   void finish();
   void publishStatus(const std::string& state);
+  // Ends the recording when a watched run's node is gone before its final status.
+  void watchRuns(const ros::WallTimerEvent&);
 
   ros::NodeHandle nh_;
   std::filesystem::path bag_path_, partial_path_;
@@ -49,7 +60,9 @@ class BagRecorder {
   std::map<std::string, std::uint32_t> counts_;
   std::map<std::string, pds::RunStatus> finals_;
   ros::Publisher status_pub_;
-  ros::WallTimer discovery_;
+  ros::WallTimer discovery_, watch_timer_;
+  std::map<std::string, PeerWatch> watches_;  // per complete_when topic, its publishers
+  std::string suspect_, lost_;
 };
 
 }  // namespace pds::rosio

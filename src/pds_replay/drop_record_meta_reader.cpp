@@ -39,7 +39,9 @@ std::string describe(const YAML::Node& node) {
 }
 
 std::string lineOf(const YAML::Node& node) {
-  return node.IsDefined() ? " (line " + std::to_string(node.Mark().line + 1) + ")" : std::string();
+  // An empty document has no position (its mark is null).
+  return node.IsDefined() && !node.Mark().is_null() ? " (line " + std::to_string(node.Mark().line + 1) + ")"
+                                                    : std::string();
 }
 
 std::string join(const std::string& parent, const std::string& key) {

@@ -3,10 +3,13 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <stdexcept>
 #include <system_error>
 
 #include "pds/DropRecordMeta.h"
 #include "pds_common/input_error.hpp"
+#include "pds_common/input_file.hpp"
+#include "pds_replay/bag_file_check.hpp"
 #include "pds_replay/replay_samples_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
 
@@ -17,15 +20,10 @@ bool holdsTopic(rosbag::Bag& bag, const std::string& topic) {
   rosbag::View view(bag, rosbag::TopicQuery(topic));
   return view.size() > 0;
 }
-}  // namespace
 
-BagDrop readBagDrop(const std::filesystem::path& path, const std::string& ns) {
+BagDrop readCheckedBag(const std::filesystem::path& path, const std::string& ns) {
   rosbag::Bag bag;
-  try {
-    bag.open(path.string(), rosbag::bagmode::Read);
-  } catch (const rosbag::BagException& e) {
-    throw InputError(path.string(), "", std::string("cannot read the bag: ") + e.what());
-  }
+  bag.open(path.string(), rosbag::bagmode::Read);
   std::string chosen = ns;
   if (chosen.empty()) {
     for (const char* candidate : {"/flight", "/pds"})
@@ -57,6 +55,22 @@ BagDrop readBagDrop(const std::filesystem::path& path, const std::string& ns) {
   if (drop.states.empty()) throw InputError(path.string(), "topic " + drop.state_topic, "no messages");
   if (!have_meta) throw InputError(path.string(), "topic " + meta_topic, "no pds/DropRecordMeta message");
   return drop;
+}
+}  // namespace
+
+BagDrop readBagDrop(const std::filesystem::path& path, const std::string& ns) {
+  if (const std::string why = whyNotAnInputFile(path); !why.empty()) throw InputError(path.string(), "", "bag file " + why);
+  // rosbag trusts the lengths in the file (a damaged one makes it allocate gigabytes): check first.
+  replay::checkBagStructure(path);
+  try {
+    return readCheckedBag(path, ns);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    // rosbag's format and I/O errors, a message that does not deserialize (ros::Exception), and
+    // ros::Time's range error for a damaged time stamp (a plain std::runtime_error).
+    throw InputError(path.string(), "", std::string("cannot read the bag: ") + e.what());
+  }
 }
 
 replay::DropRecord recordFromBag(const std::filesystem::path& bag, const std::string& ns) {

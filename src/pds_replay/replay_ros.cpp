@@ -4,12 +4,15 @@
 #include <ros/ros.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <sstream>
+
 #include "pds/DropRecordMeta.h"
 #include "pds_common/input_error.hpp"
 #include "pds_replay/record_bag_ros.hpp"
 #include "pds_ros/clock_hold_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
 #include "pds_ros/params_ros.hpp"
+#include "pds_ros/peer_watch_ros.hpp"
 #include "pds_ros/wait_ros.hpp"
 
 namespace pds::rosio {
@@ -32,6 +35,9 @@ replay::DropRecord loadDrop(const ros::NodeHandle& pnh, std::string& source) {
 }
 
 bool isFinal(const std::string& state) { return state == "ended" || state == "stopped" || state == "failed"; }
+
+// How often, following /clock, the replay checks that the clock's node is still there.
+constexpr double kWatchPeriod_s = 0.25;
 }  // namespace
 
 ReplayNode::ReplayNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
@@ -94,7 +100,31 @@ void ReplayNode::publishUpTo(double t_s) {
   for (; next_ < samples_->size() && samples_->time(next_) <= t_s; ++next_) publishSample(next_);
 }
 
-void ReplayNode::onClock(const rosgraph_msgs::Clock::ConstPtr& c) { publishUpTo(c->clock.toSec()); }
+void ReplayNode::onClock(const rosgraph_msgs::Clock::ConstPtr& c) {
+  if (clock_watch_.empty()) {
+    try {
+      clock_watch_ = PeerWatch(publishersOf("/clock"));  // the clock's node is up now
+    } catch (const std::exception& e) {
+      ROS_WARN_STREAM_ONCE("cannot watch the node driving /clock: " << e.what());
+    }
+  }
+  last_clock_s_ = c->clock.toSec();
+  publishUpTo(last_clock_s_);
+}
+
+void ReplayNode::checkClockSource() {
+  const auto loss = clock_watch_.lost();
+  // Seen twice in a row: the simulation's last messages can still be on their way when it exits.
+  const std::string now = loss ? loss->who + " (" + loss->why + ")" : "";
+  if (loss && now == clock_suspect_) {
+    std::ostringstream msg;
+    msg << loss->who << ", which drives /clock, stopped answering at t = " << last_clock_s_ << " s (" << loss->why
+        << "): ending the replay";
+    publishStatus("failed", msg.str());
+    throw PeerLost(msg.str());
+  }
+  clock_suspect_ = now;
+}
 
 void ReplayNode::onSimulationStatus(const pds::RunStatus::ConstPtr& s) {
   if (isFinal(s->state)) simulation_end_s_ = s->t_s;
@@ -115,8 +145,14 @@ int ReplayNode::run() {
     // end releases everything up to its last time (the last tick may not have arrived yet).
     clock_sub_ = nh_.subscribe("/clock", 0, &ReplayNode::onClock, this, ros::TransportHints().tcpNoDelay());
     if (!end_with_.empty()) end_sub_ = nh_.subscribe(end_with_, 1, &ReplayNode::onSimulationStatus, this);
-    while (next_ < samples_->size() && ros::ok() && !simulation_end_s_)
+    ros::WallTime next_check = ros::WallTime::now();
+    while (next_ < samples_->size() && ros::ok() && !simulation_end_s_) {
       ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.1));
+      if (!simulation_end_s_ && ros::WallTime::now() > next_check) {
+        next_check = ros::WallTime::now() + ros::WallDuration(kWatchPeriod_s);
+        checkClockSource();
+      }
+    }
     if (simulation_end_s_) publishUpTo(*simulation_end_s_);
   }
   const bool complete = next_ == samples_->size();

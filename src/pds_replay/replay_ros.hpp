@@ -12,6 +12,9 @@
 //              state ends the replay at that run's last time); ~realtime_factor (0: as fast as
 //              possible; with drive_clock); ~world_frame ("world"); ~frame_prefix ("flight/");
 //              start gate and end as pds_dynamics (wait_ros.hpp)
+// Faults: following /clock, a clock node (the simulation) found gone before its run ended (checked
+// 4 times a second of wall time) ends the replay with a "failed" run_status, ROS_FATAL naming the
+// node and a non-zero exit.
 #pragma once
 
 #include <ros/node_handle.h>
@@ -22,6 +25,7 @@
 
 #include "pds/RunStatus.h"
 #include "pds_replay/replay_samples_ros.hpp"
+#include "pds_ros/peer_watch_ros.hpp"
 #include "pds_ros/topic_counts_ros.hpp"
 
 namespace pds::rosio {
@@ -39,6 +43,8 @@ class ReplayNode {
   void publishStatus(const std::string& state, const std::string& ended_by);
   void onClock(const rosgraph_msgs::Clock::ConstPtr& c);
   void onSimulationStatus(const pds::RunStatus::ConstPtr& s);
+  // Throws PeerLost when the node driving /clock is gone.
+  void checkClockSource();
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<ReplaySamples> samples_;
@@ -47,6 +53,9 @@ class ReplayNode {
   double realtime_factor_ = 0.0;
   std::string end_with_;
   std::optional<double> simulation_end_s_;
+  PeerWatch clock_watch_;
+  double last_clock_s_ = 0.0;
+  std::string clock_suspect_;
   std::size_t next_ = 0;
   TopicCounts counts_;
   ros::Publisher state_pub_, derived_pub_, odom_pub_, tf_pub_, meta_pub_, status_pub_, clock_pub_;

@@ -7,6 +7,7 @@
 
 #include "pds/RunStatus.h"
 #include "pds_ros/params_ros.hpp"
+#include "pds_ros/peer_watch_ros.hpp"
 
 namespace pds::rosio {
 
@@ -17,6 +18,7 @@ constexpr double kPollPeriod_s = 0.005;
 // Not a synchronisation: listeners wait for run_status and count samples, and a recorder is waited
 // for explicitly (~end_after_topics). This only lets queues to slow listeners drain before exit.
 constexpr double kDefaultLinger_s = 0.5;
+constexpr double kPeerCheckPeriod_s = 0.25;
 
 struct Need {
   ros::Publisher publisher;
@@ -94,12 +96,20 @@ void waitForTopics(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
   }
 }
 
-void awaitEnd(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
+void awaitEnd(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, bool may_stay_up) {
   const double timeout_s = positiveParam(pnh, "wait_timeout_s", kDefaultWaitTimeout_s);
   const double linger_s = nonNegativeParam(pnh, "linger_s", kDefaultLinger_s);
   for (const std::string& topic : stringListParam(pnh, "end_after_topics")) {
     ROS_INFO_STREAM("waiting for " << nh.resolveName(topic) << " to report complete");
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+    // A recorder that is gone will not report: stop waiting for it.
+    PeerWatch watch;
+    try {
+      watch = PeerWatch(publishersOf(nh.resolveName(topic)));
+    } catch (const std::exception& e) {
+      ROS_WARN_STREAM("cannot watch the publisher of " << nh.resolveName(topic) << ": " << e.what());
+    }
+    ros::WallTime next_check = ros::WallTime::now();
     while (ros::ok()) {
       const double left_s = (deadline - ros::WallTime::now()).toSec();
       const auto s = left_s > 0.0 ? waitForMessageWall<pds::RunStatus>(nh, topic, left_s) : nullptr;
@@ -108,9 +118,17 @@ void awaitEnd(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
         ROS_ERROR_STREAM(nh.resolveName(topic) << " did not report complete within " << timeout_s << " s");
         break;
       }
+      if (ros::WallTime::now() > next_check) {
+        next_check = ros::WallTime::now() + ros::WallDuration(kPeerCheckPeriod_s);
+        if (const auto loss = watch.lost()) {
+          ROS_ERROR_STREAM(loss->who << " stopped answering before " << nh.resolveName(topic) << " reported complete ("
+                                     << loss->why << ")");
+          break;
+        }
+      }
     }
   }
-  if (!boolParam(pnh, "exit_at_end", true)) {
+  if (may_stay_up && !boolParam(pnh, "exit_at_end", true)) {
     ros::waitForShutdown();
     return;
   }

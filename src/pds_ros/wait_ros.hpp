@@ -58,7 +58,8 @@ M waitForLatched(const ros::NodeHandle& nh, const std::string& topic, double tim
 // The end of a node that has finished its run: waits until each RunStatus topic of
 // `~end_after_topics` (e.g. a recorder's) reports "complete" (timeout `~wait_timeout_s`), then stays
 // up until shutdown when `~exit_at_end` is false, else lingers `~linger_s` (default 0.5 s, so the
-// TCP queues to slow listeners drain) and returns.
-void awaitEnd(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+// TCP queues to slow listeners drain) and returns. With may_stay_up false (a run that failed for
+// want of another node) it never stays up.
+void awaitEnd(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, bool may_stay_up = true);
 
 }  // namespace pds::rosio

@@ -9,8 +9,9 @@
 namespace pds::staging {
 
 namespace {
-[[noreturn]] void fail(const std::string& source, std::size_t i, const std::string& field, const std::string& what) {
-  throw InputError(source, "key stages[" + std::to_string(i) + "]." + field, what);
+[[noreturn]] void fail(const std::string& source, const std::string& prefix, std::size_t i, const std::string& field,
+                       const std::string& what) {
+  throw InputError(source, "key " + prefix + "stages[" + std::to_string(i) + "]." + field, what);
 }
 std::string num(double v) {
   std::ostringstream s;
@@ -19,28 +20,30 @@ std::string num(double v) {
 }
 }  // namespace
 
-void validateSchedule(const StageSchedule& schedule, const std::string& source) {
-  if (schedule.stages.empty()) throw InputError(source, "key stages", "expected at least one stage");
+void validateSchedule(const StageSchedule& schedule, const std::string& source, const std::string& key_prefix) {
+  const std::string& pre = key_prefix;
+  if (schedule.stages.empty()) throw InputError(source, "key " + pre + "stages", "expected at least one stage");
   if (!std::isfinite(schedule.initial_area_m2) || schedule.initial_area_m2 < 0.0)
-    throw InputError(source, "key initial_area_m2", "expected a finite area >= 0, got " + num(schedule.initial_area_m2));
+    throw InputError(source, "key " + pre + "initial_area_m2",
+                     "expected a finite area >= 0, got " + num(schedule.initial_area_m2));
   if (!schedule.triggers.empty() && schedule.triggers.size() != schedule.stages.size())
-    throw InputError(source, "key stages", "expected one trigger per stage");
+    throw InputError(source, "key " + pre + "stages", "expected one trigger per stage");
   double prev_area = schedule.initial_area_m2;
   for (std::size_t i = 0; i < schedule.stages.size(); ++i) {
     const Stage& s = schedule.stages[i];
-    if (!std::isfinite(s.start_s)) fail(source, i, "start_s", "expected a finite time");
+    if (!std::isfinite(s.start_s)) fail(source, pre, i, "start_s", "expected a finite time");
     if (!std::isfinite(s.inflate_s) || s.inflate_s < 0.0)
-      fail(source, i, "inflate_s", "expected a duration >= 0, got " + num(s.inflate_s));
+      fail(source, pre, i, "inflate_s", "expected a duration >= 0, got " + num(s.inflate_s));
     if (!std::isfinite(s.area_m2) || !(s.area_m2 > prev_area))
-      fail(source, i, "area_m2",
+      fail(source, pre, i, "area_m2",
            "expected an area larger than the previous stage's " + num(prev_area) + " m^2, got " + num(s.area_m2));
     if (i > 0) {
       const Stage& p = schedule.stages[i - 1];
       if (!(s.start_s > p.start_s))
-        fail(source, i, "start_s",
+        fail(source, pre, i, "start_s",
              "stage starts must strictly increase, got " + num(s.start_s) + " after " + num(p.start_s));
       if (s.start_s < p.start_s + p.inflate_s)
-        fail(source, i, "start_s",
+        fail(source, pre, i, "start_s",
              "expected a start at or after the previous stage finished inflating (" + num(p.start_s + p.inflate_s) +
                  " s), got " + num(s.start_s));
     }

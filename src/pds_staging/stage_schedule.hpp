@@ -28,10 +28,11 @@ struct StageSchedule {
   std::vector<Trigger> triggers;  // one per stage (empty means all time triggers)
 };
 
-// Throws pds::InputError naming `source` and the key stages[i].<field> when the schedule is not
-// usable: no stage, negative or non-finite values, starts not increasing, areas not increasing,
-// or a stage starting before the previous one finished inflating.
-void validateSchedule(const StageSchedule& schedule, const std::string& source);
+// Throws pds::InputError naming `source` and the key <key_prefix>stages[i].<field> when the
+// schedule is not usable: no stage, negative or non-finite values, starts not increasing, areas not
+// increasing, or a stage starting before the previous one finished inflating. A scenario passes
+// key_prefix "staging." so the key is the one written in its file.
+void validateSchedule(const StageSchedule& schedule, const std::string& source, const std::string& key_prefix = "");
 
 // Merges stage `first` (0-based) with the stage after it: one stage that starts when `first`
 // starts, reaches the later stage's area, and inflates over the sum of both inflation times.

@@ -33,7 +33,7 @@ class Cluster {
 
  private:
   int rank_ = 0, size_ = 1, local_size_ = 1;
-  bool active_ = false;
+  [[maybe_unused]] bool active_ = false;  // only the MPI implementation (mpi_gather.cpp) uses it
   std::string why_off_;
 };
 

@@ -17,17 +17,14 @@
 
 namespace fs = std::filesystem;
 
+#include "tool_process_support.hpp"
+
 namespace {
+using pds::test::slurp;
 const std::string kSource = PDS_SOURCE_DIR;
 const std::string kExe = PDS_SWEEP_EXE;
 const std::string kMpiexec = PDS_MPIEXEC;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct Outcome {
   int status;

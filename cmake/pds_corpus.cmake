@@ -1,0 +1,7 @@
+# The bad-input corpus (test/bad_inputs/): test_bad_input_corpus runs the batch tools as processes,
+# so it is built after them and finds them in the devel bin directory.
+if(TARGET test_bad_input_corpus)
+  add_dependencies(test_bad_input_corpus pds_sim pds_compare pds_fit pds_diagnose pds_sweep_tool pds_record_to_bag_node)
+  target_compile_definitions(test_bad_input_corpus PRIVATE
+    PDS_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
+endif()

@@ -1,0 +1,9 @@
+// libFuzzer target: the scenario loader with its aero table, base scenario and effects (see
+// fuzz_inputs.hpp for how the bytes become files).
+// An InputError is a clean refusal; any other exception aborts the run and is a finding.
+#include "fuzz/fuzz_inputs.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  pds::fuzz::runScenario(data, size);
+  return 0;
+}

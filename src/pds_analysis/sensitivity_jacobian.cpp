@@ -1,0 +1,47 @@
+#include "pds_analysis/sensitivity_jacobian.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "pds_dynamics/simulator.hpp"
+
+namespace pds::analysis {
+
+namespace {
+// Scale of a table value for CVODES's sensitivity tolerances: coefficients are O(0.1-1).
+constexpr double kMinValueScale = 0.05;
+}  // namespace
+
+SensitivityResiduals sensitivityResiduals(const dynamics::Scenario& scenario, const FlightTarget& target,
+                                          const CompareOptions& o, const std::vector<aero::TableEntry>& entries,
+                                          const std::vector<double>& steps) {
+  if (steps.size() != entries.size() || entries.empty())
+    throw std::invalid_argument("sensitivityResiduals: one step per entry, at least one entry");
+  std::vector<double> scales;
+  for (const aero::TableEntry& e : entries) scales.push_back(std::max(kMinValueScale, std::abs(scenario.aero.value(e))));
+  dynamics::Simulator sim(scenario, {}, nullptr, target.inputs);
+  sim.enableTableSensitivities(entries, scales);
+  const dynamics::SimulationResult nominal = sim.run();
+
+  SensitivityResiduals out;
+  out.r = weightedResiduals(target, modelTrackFromSimulation(scenario, nominal, target, o), o).r;
+  out.rhs_evaluations = nominal.summary.rhs_evaluations;
+  out.sensitivity_rhs_evaluations = nominal.summary.sensitivity_rhs_evaluations;
+  const Eigen::Index m = static_cast<Eigen::Index>(out.r.size());
+  out.J.resize(m, static_cast<Eigen::Index>(entries.size()));
+  // One-sided: the output map is smooth and nearly linear over a step of `steps[j]` (the
+  // central difference moved the columns by < 0.1 % in test_table_sensitivities, at twice the cost).
+  dynamics::SimulationResult moved = nominal;
+  for (std::size_t j = 0; j < entries.size(); ++j) {
+    const double h = steps[j];
+    moved.samples = sim.linearisedSamples(j, h);
+    const std::vector<double> r_up = weightedResiduals(target, modelTrackFromSimulation(scenario, moved, target, o), o).r;
+    if (static_cast<Eigen::Index>(r_up.size()) != m)
+      throw std::logic_error("sensitivityResiduals: the residual layout changed with the table");
+    for (Eigen::Index i = 0; i < m; ++i) out.J(i, static_cast<Eigen::Index>(j)) = (r_up[i] - out.r[i]) / h;
+  }
+  return out;
+}
+
+}  // namespace pds::analysis

@@ -1,0 +1,2 @@
+# Neither a default nor any coefficient.
+format: pds-fit-bounds/1

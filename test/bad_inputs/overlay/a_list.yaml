@@ -1,0 +1,1 @@
+- {id: inflation_lag}

@@ -1,0 +1,5 @@
+# effects given as one mapping instead of a list.
+format: pds-scenario/1
+effects:
+  id: inflation_lag
+  params: {tau_s: 0.8}

@@ -1,0 +1,3 @@
+# A negative weight.
+weights:
+  Vz: -1.0

@@ -1,0 +1,3 @@
+# A word where a weight belongs.
+weights:
+  Vz: heavy

@@ -1,0 +1,3 @@
+# A channel name with a typo.
+weights:
+  pitchh: 2.0
