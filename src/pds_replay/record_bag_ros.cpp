@@ -3,6 +3,7 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <system_error>
 
@@ -82,19 +83,29 @@ replay::DropRecord recordFromBag(const std::filesystem::path& bag, const std::st
 
 void writeRecordBag(const replay::DropRecord& record, const std::filesystem::path& path, const std::string& ns,
                     const std::string& world_frame) {
+  if (!record.time_s.empty() && !(record.time_s.front() >= 0.0))
+    throw InputError(record.csv_path.string(), "time_s",
+                     "a bag holds times >= 0 s since vehicle release, the record starts at " +
+                         std::to_string(record.time_s.front()) + " s");
   const ReplaySamples samples(record, world_frame, ns.substr(ns.rfind('/') + 1) + "/");
   const std::filesystem::path tmp = path.string() + ".partial";
-  {
+  // rosbag refuses a record time of 0 (below ros::TIME_MIN); the messages keep their own stamps
+  // and t_s, which are what a reader takes, so only the bag's index time is held at TIME_MIN.
+  auto bagTime = [](double t_s) { return std::max(stampOf(t_s), ros::TIME_MIN); };
+  try {
     rosbag::Bag bag(tmp.string(), rosbag::bagmode::Write);
-    const ros::Time t0 = stampOf(record.time_s.front());
-    bag.write(ns + "/record_meta", t0, toMsg(record.meta));
+    bag.write(ns + "/record_meta", bagTime(record.time_s.front()), toMsg(record.meta));
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      const ros::Time t = stampOf(record.time_s[i]);
+      const ros::Time t = bagTime(record.time_s[i]);
       bag.write(ns + "/state", t, samples.state(i));
       bag.write(ns + "/derived", t, samples.derived(i));
       bag.write(ns + "/vehicle/odom", t, samples.odometry(i));
     }
     bag.close();
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);  // never leave half a bag
+    throw;
   }
   std::filesystem::rename(tmp, path);
 }

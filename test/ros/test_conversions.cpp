@@ -168,5 +168,26 @@ TEST(Conversions, RecordSurvivesABagAndBack) {
   fs::remove_all(dir);
 }
 
+TEST(Conversions, RecordStartingAtVehicleReleaseSurvivesABag) {
+  // t = 0 is a legal first sample (time since vehicle release) though rosbag refuses a zero record
+  // time; a negative one is refused before anything is written.
+  replay::DropRecord r = sharedRecord();
+  const double shift = r.time_s.front();
+  for (double& t : r.time_s) t -= shift;
+  r.meta.release_time_s -= shift;
+  for (auto& st : r.meta.stages) st.start_s -= shift;
+  ASSERT_EQ(r.time_s.front(), 0.0);
+  const fs::path dir = fs::temp_directory_path() / ("pds_test_bag0_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path bag = dir / "drop.bag";
+  writeRecordBag(r, bag, "/flight", "world");
+  expectSameRecord(r, recordFromBag(bag), 1e-12);
+  for (double& t : r.time_s) t -= 1.0;
+  EXPECT_THROW(writeRecordBag(r, dir / "early.bag", "/flight", "world"), InputError);
+  EXPECT_FALSE(fs::exists(dir / "early.bag"));
+  EXPECT_FALSE(fs::exists(dir / "early.bag.partial"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace pds::rosio
