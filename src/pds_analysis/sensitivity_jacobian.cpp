@@ -30,8 +30,8 @@ SensitivityResiduals sensitivityResiduals(const dynamics::Scenario& scenario, co
   out.sensitivity_rhs_evaluations = nominal.summary.sensitivity_rhs_evaluations;
   const Eigen::Index m = static_cast<Eigen::Index>(out.r.size());
   out.J.resize(m, static_cast<Eigen::Index>(entries.size()));
-  // One-sided: the output map is smooth and nearly linear over a step of `steps[j]` (the
-  // central difference moved the columns by < 0.1 % in test_table_sensitivities, at twice the cost).
+  // One-sided: the output map is smooth and nearly linear over a step of `steps[j]` (these columns
+  // agree with differences of re-run fits to 0.07-0.44 % in test_table_sensitivities).
   dynamics::SimulationResult moved = nominal;
   for (std::size_t j = 0; j < entries.size(); ++j) {
     const double h = steps[j];

@@ -21,9 +21,9 @@ struct SensitivityResiduals {
   long sensitivity_rhs_evaluations = 0;  // sensitivities (one model evaluation per entry per call)
 };
 
-// `steps[j]` sets the size of the output-map difference of entry j (the map is smooth: any small
-// step gives the same column to its second order); throws dynamics::SimulationError when the model
-// diverges.
+// `steps[j]` is the size of the one-sided output-map difference of entry j (the map is smooth: any
+// small step gives the same column to first order); throws dynamics::SimulationError when the
+// model diverges.
 SensitivityResiduals sensitivityResiduals(const dynamics::Scenario& scenario, const FlightTarget& target,
                                           const CompareOptions& o, const std::vector<aero::TableEntry>& entries,
                                           const std::vector<double>& steps);
