@@ -46,11 +46,7 @@ int main(int argc, char** argv) {
   opt.progress = [](const std::string& s) { std::cerr << "pds_diagnose: " << s << std::endl; };
   installInterruptHandler("pds_diagnose");
   // The report is staged and renamed: whatever stops the run, OUT is either what it was or complete.
-  auto interrupted = [&] {
-    std::cerr << "pds_diagnose: interrupted: "
-              << (fs::exists(out_dir) ? "kept previous output in " + out_dir : std::string("no output written")) << "\n";
-    return 128 + interruptSignal();
-  };
+  auto interrupted = [&] { return reportInterrupted("pds_diagnose", out_dir); };
   try {
     if (!weights.empty()) analysis::loadWeights(opt.compare, weights);
     dynamics::Scenario base = dynamics::loadScenario(model);

@@ -46,12 +46,7 @@ int main(int argc, char** argv) {
   opt.progress = [](const std::string& s) { std::cerr << "pds_fit: " << s << std::endl; };
   installInterruptHandler("pds_fit");
   // Outputs are staged and renamed: whatever stops the fit, OUT is either what it was or complete.
-  auto interrupted = [&] {
-    std::cerr << "pds_fit: interrupted: "
-              << (std::filesystem::exists(out_dir) ? "kept previous output in " + out_dir : std::string("no output written"))
-              << "\n";
-    return 128 + interruptSignal();
-  };
+  auto interrupted = [&] { return reportInterrupted("pds_fit", out_dir); };
   try {
     opt.method = analysis::fitMethodFromName(method);
     opt.jacobian = analysis::jacobianMethodFromName(jacobian);

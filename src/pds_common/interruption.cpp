@@ -5,6 +5,8 @@
 
 #include <csignal>
 #include <cstring>
+#include <filesystem>
+#include <iostream>
 
 namespace pds {
 
@@ -42,6 +44,13 @@ int interruptSignal() { return g_signal; }
 
 void throwIfInterrupted() {
   if (g_signal != 0) throw Interrupted{static_cast<int>(g_signal)};
+}
+
+int reportInterrupted(const char* tool, const std::string& out_dir) {
+  std::cerr << tool << ": interrupted: "
+            << (std::filesystem::exists(out_dir) ? "kept previous output in " + out_dir : std::string("no output written"))
+            << "\n";
+  return 128 + interruptSignal();
 }
 
 }  // namespace pds

@@ -3,6 +3,8 @@
 // without publishing anything (its outputs are staged and renamed, so a previous output stays whole).
 #pragma once
 
+#include <string>
+
 namespace pds {
 
 // Thrown by throwIfInterrupted(). Deliberately not a std::exception: the `catch (const
@@ -17,5 +19,8 @@ void installInterruptHandler(const char* tool);
 bool interruptRequested();
 int interruptSignal();  // the signal that requested it (0: none)
 void throwIfInterrupted();
+// Says on stderr whether `out_dir` still holds a previous output, and returns the exit status of
+// a tool stopped by the requested signal (128 + signal).
+int reportInterrupted(const char* tool, const std::string& out_dir);
 
 }  // namespace pds
