@@ -64,21 +64,23 @@ double median(std::vector<double> v) {
 constexpr double kDensityBin_m = 25.0;
 
 dynamics::AtmosphereSpec densityTable(const replay::DropRecord& rec) {
-  std::map<long long, std::pair<double, int>> by_bin;  // altitude bin -> (sum rho, count)
-  std::map<long long, double> alt_sum;
+  struct Bin {
+    double alt_sum_m = 0.0, rho_sum = 0.0;
+    int n = 0;
+  };
+  std::map<long long, Bin> bins;
   for (std::size_t i = 0; i < rec.size(); ++i) {
     if (!std::isfinite(rec.alt_m[i]) || !(rec.rho_kgpm3[i] > 0.0)) continue;
-    const long long key = static_cast<long long>(std::floor(rec.alt_m[i] / kDensityBin_m));
-    auto& e = by_bin[key];
-    e.first += rec.rho_kgpm3[i];
-    ++e.second;
-    alt_sum[key] += rec.alt_m[i];
+    Bin& b = bins[static_cast<long long>(std::floor(rec.alt_m[i] / kDensityBin_m))];
+    b.alt_sum_m += rec.alt_m[i];
+    b.rho_sum += rec.rho_kgpm3[i];
+    ++b.n;
   }
   dynamics::AtmosphereSpec a;
   a.model = dynamics::AtmosphereSpec::Model::kTable;
-  for (const auto& [key, e] : by_bin) {
-    a.alt_m.push_back(alt_sum[key] / e.second);
-    a.rho_kgpm3.push_back(e.first / e.second);
+  for (const auto& [key, b] : bins) {
+    a.alt_m.push_back(b.alt_sum_m / b.n);
+    a.rho_kgpm3.push_back(b.rho_sum / b.n);
   }
   return a;
 }

@@ -32,7 +32,8 @@ SensitivityResiduals sensitivityResiduals(const dynamics::Scenario& scenario, co
   out.J.resize(m, static_cast<Eigen::Index>(entries.size()));
   // One-sided: the output map is smooth and nearly linear over a step of `steps[j]` (these columns
   // agree with differences of re-run fits to 0.07-0.44 % in test_table_sensitivities).
-  dynamics::SimulationResult moved = nominal;
+  dynamics::SimulationResult moved;  // the nominal run's summary, each column's samples
+  moved.summary = nominal.summary;
   for (std::size_t j = 0; j < entries.size(); ++j) {
     const double h = steps[j];
     moved.samples = sim.linearisedSamples(j, h);
