@@ -87,6 +87,10 @@ struct CvodeIntegrator::Impl {
     for (int j = 0; j < ns; ++j)
       std::memcpy(N_VGetArrayPointer(yS[j]), s_now.data() + static_cast<std::size_t>(j) * n, sizeof(double) * n);
   }
+  void storeSensitivities() {
+    for (int j = 0; j < ns; ++j)
+      std::memcpy(s_now.data() + static_cast<std::size_t>(j) * n, N_VGetArrayPointer(yS[j]), sizeof(double) * n);
+  }
 
   void check(int flag, const char* what) const {
     if (flag < 0) {
@@ -191,8 +195,7 @@ void CvodeIntegrator::advanceTo(double t_out, double t_stop, double* x_out) {
   if (m.ns > 0) {
     double t_sens = t_ret;
     m.check(CVodeGetSens(m.mem, &t_sens, m.yS), "CVodeGetSens");
-    for (int j = 0; j < m.ns; ++j)
-      std::memcpy(m.s_now.data() + static_cast<std::size_t>(j) * m.n, N_VGetArrayPointer(m.yS[j]), sizeof(double) * m.n);
+    m.storeSensitivities();
   }
 }
 
@@ -208,8 +211,6 @@ void CvodeIntegrator::enableSensitivities(int ns, SensitivityRhs sensitivity_rhs
   m.p_scale = p_scale;
   m.s_now.assign(static_cast<std::size_t>(ns) * m.n, 0.0);
 }
-
-int CvodeIntegrator::sensitivityCount() const { return impl_->ns; }
 
 const std::vector<double>& CvodeIntegrator::sensitivities() const { return impl_->s_now; }
 

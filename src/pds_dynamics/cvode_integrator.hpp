@@ -47,7 +47,6 @@ class CvodeIntegrator {
   // Before the first restart(): integrate ns sensitivities from zero; p_scale[j] is the typical
   // magnitude of parameter j (it scales the sensitivities' error tolerances, CVodeSensEEtolerances).
   void enableSensitivities(int ns, SensitivityRhs sensitivity_rhs, const std::vector<double>& p_scale);
-  int sensitivityCount() const;
   // dx/dp at the last output of advanceTo() (zeros before it), row-major: [j * n + i] = dx_i/dp_j.
   const std::vector<double>& sensitivities() const;
 
