@@ -59,6 +59,11 @@ pds_core_library(pds_aero)
 target_link_libraries(pds_aero PUBLIC pds_common yaml-cpp)
 
 pds_core_library(pds_dynamics)
+# Drops spend their time in the dynamics, the table lookups and the atmosphere (sweeps run hundreds
+# per second): full optimisation there; without errno, sqrt and friends inline (same results).
+foreach(lib pds_dynamics pds_aero pds_common)
+  target_compile_options(${lib} PRIVATE -O3 -fno-math-errno)
+endforeach()
 target_link_libraries(pds_dynamics PUBLIC pds_aero pds_staging pds_common Eigen3::Eigen
   SUNDIALS::cvodes SUNDIALS::nvecserial)
 

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   }
   std::vector<analysis::FitFlight> flights;
   std::uint64_t seed = 900;
-  for (const char* v : {"p3d5_like.yaml", "p3d3_like.yaml"}) {
+  for (const char* v : {"p3d5_like.yaml", "p3d3_like_pitch.yaml"}) {
     dynamics::Scenario s = dynamics::loadScenario(std::string(PDS_SOURCE_DIR) + "/config/" + v);
     s.duration_s = duration_s;
     s.aero = truth;

@@ -2,6 +2,8 @@
 // real time). Reports the right-hand-side evaluations per drop as a counter.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "pds_dynamics/simulator.hpp"
 
 namespace {
@@ -24,6 +26,20 @@ void BM_DefaultDrop120s(benchmark::State& state) {
   state.counters["x_realtime"] = benchmark::Counter(120.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DefaultDrop120s)->Unit(benchmark::kMillisecond);
+
+// The same drop as a sweep runs it: every sample seen, none kept (Simulator::runSummary).
+void BM_DefaultDrop120sSummaryOnly(benchmark::State& state) {
+  for (auto _ : state) {
+    pds::dynamics::Simulator sim(defaultScenario());
+    double peak_load_n = 0.0;
+    const pds::dynamics::SimulationSummary s =
+        sim.runSummary([&](const pds::dynamics::ModelSnapshot& x) { peak_load_n = std::max(peak_load_n, x.line_force_ned.norm()); });
+    benchmark::DoNotOptimize(s.trim.settled_alpha_rad);
+    benchmark::DoNotOptimize(peak_load_n);
+  }
+  state.counters["x_realtime"] = benchmark::Counter(120.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_DefaultDrop120sSummaryOnly)->Unit(benchmark::kMillisecond);
 
 void BM_RightHandSide(benchmark::State& state) {
   const pds::dynamics::PdsModel model(defaultScenario());

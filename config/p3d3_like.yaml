@@ -1,26 +1,15 @@
-# A P3D3-like deployment: the shared sample record's metadata and initial state at release,
-# except the vehicle's initial pitch: -12 deg instead of the record's -0.9 deg. It settles at the
-# high trim (about 48 deg). How it gets there: its stage-1 pitch-down starts from alpha 61 deg
-# instead of 71, and with the smaller, faster stage 1 of P3D3 the canopy does not carry enough
-# nose-down momentum over the Cm_conf hump between the high trim and the unstable trim (31 deg);
-# the dive stalls near 39 deg and returns to the high trim. A canopy that has crossed below the
-# unstable trim does not swing back up in this model: its low-alpha pendulum mode is heavily
-# damped (lift and drag change with the 28 m lines' rotation), see README "Model".
+# A P3D3-like deployment by the path the study describes: the shared sample record's metadata and
+# initial state at release (initial vehicle pitch -0.9 deg), plus the second-stage drag spike the
+# study hard-coded to match P3D3 ("during second stage, a drag increase was hard coded into the
+# program"; the shared README's +0.20 for the first 4 s of stage 2). Stage 1 swings the parafoil
+# alpha from 72 deg to below 15 deg in 3.2 s (down to 1.4 deg), like p3d5_like; then the drag
+# spike pitches the canopy back up past the low and the unstable trim (60 deg at 1.4 s into
+# stage 2) and it settles at the high trim (47.96 deg). Any spike of 0.08 or more (1 to 4 s long)
+# takes this path; without it the drop settles at the low trim. config/p3d3_like_pitch.yaml
+# reaches the high trim without an effect.
 format: pds-scenario/1
-base: v132.yaml
-name: p3d3_like
-release_time_s: 104.0
-wind: {steady_n_mps: -4.60, steady_e_mps: 1.57}
-staging:
-  stages:
-    - {start_s: 104.00, area_m2: 76.2,  inflate_s: 1.63}
-    - {start_s: 108.15, area_m2: 152.4, inflate_s: 1.31}
-    - {start_s: 112.78, area_m2: 254.0, inflate_s: 2.18}
-    - {start_s: 119.14, area_m2: 381.0, inflate_s: 2.03}
-    - {start_s: 124.85, area_m2: 508.0, inflate_s: 2.57}
+base: p3d3_like_pitch.yaml
 initial:
-  alt_m: 5386.8
-  vel_ned_mps: [-6.53, 1.20, 52.21]
-  roll_deg: -0.2
-  pitch_deg: -12.0
-  yaw_deg: -179.8
+  pitch_deg: -0.9
+effects:
+  - {id: stage_drag_spike, params: {stage: 2, delta_CD: 0.20, duration_s: 4.0}}

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 
+#include "pds_analysis/before_after.hpp"
 #include "pds_analysis/comparison_output.hpp"
 #include "pds_analysis/record_scenario.hpp"
 #include "pds_analysis/run_summary.hpp"
@@ -26,12 +27,6 @@ std::string commandLine(int argc, char** argv) {
   std::string s;
   for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
   return s;
-}
-
-std::string fileSafe(const std::string& s) {
-  std::string o;
-  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-  return o;
 }
 
 struct Args {
@@ -65,7 +60,7 @@ analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const
     std::cerr << "reading and reducing flight" << of << " (" << a.flights[i] << ")...\n";
     analysis::FlightComparison fc;
     fc.target = analysis::prepareFlight(replay::readDropRecord(a.flights[i]), o);
-    fc.id = "f" + std::to_string(i + 1) + "_" + fileSafe(fc.target.name);
+    fc.id = "f" + std::to_string(i + 1) + "_" + analysis::fileSafeName(fc.target.name);
     fc.geometry = aero::CanopyGeometry{fc.target.record.meta.line_length_m, fc.target.record.meta.chord_m,
                                        fc.target.record.meta.rigging_angle_deg * M_PI / 180.0};
     const dynamics::Scenario* table_source = nullptr;

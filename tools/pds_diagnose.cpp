@@ -4,8 +4,10 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <unistd.h>
 
+#include "pds_analysis/before_after.hpp"
 #include "pds_analysis/diagnosis_output.hpp"
 #include "pds_analysis/diagnosis_report.hpp"
 #include "pds_common/atomic_file.hpp"
@@ -18,10 +20,12 @@ using namespace pds;
 int main(int argc, char** argv) {
   CLI::App app{"Find the physical effect the model is missing: fit each candidate effect (every registered effect,\n"
                "per stage where it has a stage) to all flights together, judge it on held-out data, and write\n"
-               "OUT/diagnosis.json, OUT/report.html and OUT/overlay.yaml (the leader, fitted), atomically: an interrupted\n"
-               "or failed run leaves OUT as it was. Same inputs, same bytes, whatever --threads. Ctrl-C stops after\n"
-               "the current simulations (exit status 130)."};
-  std::string model, out_dir, weights;
+               "OUT/diagnosis.json, OUT/report.html, OUT/overlay.yaml (the leader, fitted) and OUT/comparison/ (the\n"
+               "flights without and with it, plotted), atomically: an interrupted or failed run leaves OUT as it\n"
+               "was. Same inputs, same bytes, whatever --threads. Ctrl-C stops after the current simulations\n"
+               "(exit status 130)."};
+  std::string model, out_dir, weights, python = "/usr/bin/python3";
+  bool no_plots = false;
   std::vector<std::string> flights, overlays, only;
   analysis::DiagnosisOptions opt;
   app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml)")->required()->check(CLI::ExistingFile);
@@ -30,17 +34,21 @@ int main(int argc, char** argv) {
   app.add_option("--overlay", overlays, "scenario overlay applied to the model first (e.g. an earlier round's overlay.yaml)");
   app.add_option("--effects", only, "only these effect ids (default: every registered effect)");
   app.add_flag("--refit-aero", opt.refit_aero,
-               "refit the visited aero table jointly with the candidates (NOT IMPLEMENTED yet: refused)");
+               "refit the aero table first (the base the candidates are judged against), then each candidate jointly "
+               "with the table (slower: one joint fit per candidate)");
+  app.add_option("--refit-coefficients", opt.refit_coefficients,
+                 "with --refit-aero: only these table entries (e.g. CL@10deg CD@10deg; default: every visited one)");
   app.add_option("--threads", opt.threads, "worker threads, one candidate each (0: all cores)");
   app.add_option("--max-iterations", opt.lm.max_iterations,
                  "iteration limit of each candidate's fit (its held-out fits: at most 8)")
       ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
+  app.add_option("--python", python, "python with matplotlib for the leader's before/after plots")->capture_default_str();
+  app.add_flag("--no-plots", no_plots, "skip the before/after comparison and its plots");
   CLI11_PARSE(app, argc, argv);
   opt.only_effects = only;
-  if (opt.refit_aero) {
-    std::cerr << "pds_diagnose: error: --refit-aero is not implemented yet (the joint table refit); run without it, or "
-                 "fit the table first with pds_fit and diagnose with --overlay on the fitted table\n";
+  if (!opt.refit_coefficients.empty() && !opt.refit_aero) {
+    std::cerr << "pds_diagnose: error: --refit-coefficients needs --refit-aero\n";
     return 2;
   }
   opt.progress = [](const std::string& s) { std::cerr << "pds_diagnose: " << s << std::endl; };
@@ -59,7 +67,25 @@ int main(int argc, char** argv) {
     }
     const analysis::DiagnosisResult result = analysis::diagnose(prepared, opt);
     throwIfInterrupted();  // a Ctrl-C once the report is being written lets it finish
-    analysis::writeDiagnosisReport(result, prepared, opt, base, model, overlays, flights, out_dir);
+    std::optional<analysis::ComparisonRun> before_after;
+    if (!no_plots && result.verdict == "effect_found") {
+      const analysis::CandidateVerdict& leader = result.ranking.front();
+      std::vector<double> x;
+      for (const auto& p : leader.params) x.push_back(p.value);
+      std::vector<analysis::BeforeAfterFlight> ba;
+      for (const analysis::DiagnosisFlight& f : prepared) {
+        dynamics::Scenario after = f.scenario;
+        after.effects.push_back(leader.candidate.spec(x));
+        if (leader.aero_refitted) after.aero = leader.table;
+        ba.push_back({&f.target, f.scenario, std::move(after)});
+      }
+      std::cerr << "pds_diagnose: comparing the flights before and after adding " << leader.candidate.label << "\n";
+      before_after = analysis::beforeAfterComparison(ba, "model " + base.name, "model " + base.name + " + " + leader.candidate.label +
+                                                         (leader.aero_refitted ? " (table refitted with it)" : ""),
+                                                     opt.compare, model, "the leader (overlay.yaml)");
+    }
+    analysis::writeDiagnosisReport(result, prepared, opt, base, model, overlays, flights, out_dir,
+                                   before_after ? &*before_after : nullptr, python);
     std::cout << "verdict: " << result.verdict << "\n" << result.explanation << "\n";
     for (std::size_t i = 0; i < result.ranking.size() && i < 5; ++i) {
       const auto& v = result.ranking[i];
@@ -70,6 +96,9 @@ int main(int argc, char** argv) {
                 << (v.failed ? " FAILED: " + v.failure : "") << "\n";
     }
     std::cout << result.simulations << " simulations in " << result.wall_s << " s\n";
+    if (result.aero_refit.done)
+      std::cout << "aero refit (the base): cost " << result.aero_refit.cost_prior_table << " with the prior table -> "
+                << result.aero_refit.cost_refitted << " (" << result.aero_refit.coefficients.size() << " entries)\n";
     std::cout << "wrote " << out_dir << "/diagnosis.json, report.html" << (result.verdict == "effect_found" ? ", overlay.yaml" : "")
               << "\n";
     return 0;

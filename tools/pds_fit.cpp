@@ -12,12 +12,13 @@
 using namespace pds;
 
 int main(int argc, char** argv) {
-  CLI::App app{"Fit the aero table (C_L, C_D, C_M breakpoints) to flights: one table for all flights (lm, default),\n"
-               "the study's random search (random), or per-flight fits averaged (trendline). Entries at alpha no\n"
-               "flight visits are flagged and left at their prior. Writes OUT/fitted_table.yaml, OUT/overlay.yaml,\n"
-               "OUT/fit.json, OUT/curves.csv, OUT/plots/ and OUT/report.html (atomically: an interrupted or failed fit\n"
-               "leaves OUT as it was). Same inputs, same bytes, whatever --threads. Ctrl-C stops after the current\n"
-               "simulation (exit status 130)."};
+  CLI::App app{"Fit the aero table (C_L, C_D, C_M breakpoints), and effect parameters with it (bounds file\n"
+               "`effects:`), to flights: one table for all flights (lm, default), the study's random search\n"
+               "(random), or per-flight fits averaged (trendline). Entries at alpha no flight visits are flagged\n"
+               "and left at their prior. Writes OUT/fitted_table.yaml, OUT/overlay.yaml, OUT/fit.json,\n"
+               "OUT/curves.csv, OUT/plots/, OUT/comparison/ (the flights before and after) and OUT/report.html\n"
+               "(atomically: an interrupted or failed fit leaves OUT as it was). Same inputs, same bytes, whatever\n"
+               "--threads. Ctrl-C stops after the current simulation (exit status 130)."};
   std::string model, out_dir, bounds_file, method = "lm", jacobian = "sensitivities", weights, python = "/usr/bin/python3";
   std::vector<std::string> flights, coefficients;
   double relative = 0.3, absolute_min = 0.05;
@@ -72,6 +73,19 @@ int main(int argc, char** argv) {
     run.geometry = analysis::canopyGeometry(base);
     run.trim_lo_rad = base.trim_search_lo_rad;
     run.trim_hi_rad = base.trim_search_hi_rad;
+    if (!no_plots) {
+      std::vector<analysis::BeforeAfterFlight> ba;
+      for (const analysis::FitFlight& f : prepared) {
+        dynamics::Scenario after = f.scenario;
+        after.aero = run.result.table;
+        after.effects.insert(after.effects.end(), run.result.effects.begin(), run.result.effects.end());
+        ba.push_back({&f.target, f.scenario, std::move(after)});
+      }
+      run.before_after = analysis::beforeAfterComparison(ba, "model " + base.name + " (prior table)",
+                                                         "model " + base.name + " + fitted table" +
+                                                             (run.result.effects.empty() ? "" : " and effects"),
+                                                         opt.compare, model, "the fit (overlay.yaml)");
+    }
     throwIfInterrupted();  // a Ctrl-C once the outputs are being written lets them finish
     analysis::writeAeroFitOutputs(run, out_dir, std::string(PDS_SCRIPTS_DIR) + "/plot_fit.py", no_plots ? "" : python,
                                   opt.progress);

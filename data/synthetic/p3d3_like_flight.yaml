@@ -1,9 +1,9 @@
-# simulated by pds_sim from /work/main/config/p3d3_like.yaml
+# simulated by pds_sim from /work/main/config/p3d3_like_pitch.yaml
 # synthetic flight with sensor noise; the truth is in p3d3_like_flight_truth.yaml
 
 format: pds-drop-record/1
 name: "p3d3_like"
-description: "simulated by pds_sim from scenario /work/main/config/p3d3_like.yaml"
+description: "simulated by pds_sim from scenario /work/main/config/p3d3_like_pitch.yaml"
 release_time_s: 104
 gravity_mps2: 9.80665
 vehicle:

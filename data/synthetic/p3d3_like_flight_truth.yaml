@@ -1,5 +1,5 @@
 format: pds-synthetic-truth/1
-scenario: "/work/main/config/p3d3_like.yaml"
+scenario: "/work/main/config/p3d3_like_pitch.yaml"
 overlays: ["/work/main/data/synthetic/truth_overlay.yaml"]
 effects:
   - id: inflation_lag

@@ -19,6 +19,7 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kInf = INFINITY;
 constexpr double kMaxFdFraction = 0.05;  // finite-difference step at most this fraction of the bounds span
 constexpr double kMinRandomStepFraction = 1e-3;  // random search stops when its step falls below this
+constexpr double kEffectFdFraction = 1e-3;  // an effect parameter's difference step, of its bounds span
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -36,29 +37,65 @@ std::string fmt(double v) {
   return s.str();
 }
 
-// The fitted entries of the table as a parameter vector, shared by every method.
+// The fitted entries of the table, then the fitted effect parameters, as one parameter vector
+// shared by every method.
 struct TableProblem {
   const std::vector<FitFlight>* flights;
   std::vector<std::size_t> use;  // flights in the fit
   aero::AeroTable start;
   std::vector<aero::TableEntry> entries;
   std::vector<std::size_t> fit;  // entry indices
+  const std::vector<FittedEffect>* effects;
   const CompareOptions* compare;
+  // Per parameter (layout()): name, bounds, start.
+  std::vector<std::string> names;
+  std::vector<double> lo, hi, x0;
+
+  void layout(const FitBounds& b) {
+    names.clear(), lo.clear(), hi.clear(), x0.clear();
+    for (std::size_t i : fit) {
+      names.push_back(entries[i].name);
+      lo.push_back(b.lower[i]);
+      hi.push_back(b.upper[i]);
+      x0.push_back(start.value(entries[i]));
+    }
+    for (const FittedEffect& e : *effects)
+      for (const FittedEffectParameter& p : e.fitted) {
+        names.push_back(e.id + "." + p.name);
+        lo.push_back(p.lower);
+        hi.push_back(p.upper);
+        x0.push_back(p.start);
+      }
+  }
+  std::size_t size() const { return names.size(); }
+  std::size_t tableCount() const { return fit.size(); }
 
   aero::AeroTable tableAt(const std::vector<double>& x) const {
     aero::AeroTable t = start;
     for (std::size_t k = 0; k < fit.size(); ++k) t.setValue(entries[fit[k]], x[k]);
     return t;
   }
+  std::vector<dynamics::EffectSpec> effectsAt(const std::vector<double>& x) const {
+    std::vector<dynamics::EffectSpec> out;
+    std::size_t at = fit.size();
+    for (const FittedEffect& e : *effects) {
+      out.push_back(e.spec(x.data() + at));
+      at += e.fitted.size();
+    }
+    return out;
+  }
+  dynamics::Scenario scenarioAt(std::size_t f, const std::vector<double>& x) const {
+    dynamics::Scenario s = (*flights)[f].scenario;
+    s.aero = tableAt(x);
+    for (dynamics::EffectSpec& e : effectsAt(x)) s.effects.push_back(std::move(e));
+    return s;
+  }
   bool residuals(const std::vector<double>& x, std::vector<double>& r) const {
     throwIfInterrupted();
     r.clear();
-    const aero::AeroTable t = tableAt(x);
     for (std::size_t f : use) {
-      dynamics::Scenario s = (*flights)[f].scenario;
-      s.aero = t;
       try {
-        const WeightedResiduals w = evaluateModel(s, {}, (*flights)[f].target, *compare);
+        const WeightedResiduals w = evaluateModel(scenarioAt(f, x), {}, (*flights)[f].target, *compare);
         r.insert(r.end(), w.r.begin(), w.r.end());
       } catch (const dynamics::SimulationError&) {
         return false;
@@ -70,36 +107,67 @@ struct TableProblem {
     std::vector<double> r;
     return residuals(x, r) ? sumSquares(r) : kInf;
   }
-  // One forward-sensitivity run per flight (flights in parallel), rows stacked in flight order.
+  // The table columns from one forward-sensitivity run per flight; each effect parameter's column
+  // from one more run per flight (a one-sided difference, stepped away from its nearer bound).
+  // Flights and runs in parallel; rows stacked in flight order.
   bool residualsAndJacobian(const std::vector<double>& x, const std::vector<double>& steps, int threads,
                             std::vector<double>& r, Eigen::MatrixXd& J) const {
     throwIfInterrupted();
-    const aero::AeroTable t = tableAt(x);
+    const std::size_t nt = tableCount(), n = size();
     std::vector<aero::TableEntry> fitted;
     for (std::size_t k : fit) fitted.push_back(entries[k]);
+    const std::vector<double> table_steps(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(nt));
     std::vector<SensitivityResiduals> per(use.size());
     std::vector<char> ok(use.size(), 1);
     parallelFor(use.size(), threads, [&](std::size_t k) {
-      dynamics::Scenario s = (*flights)[use[k]].scenario;
-      s.aero = t;
+      const dynamics::Scenario s = scenarioAt(use[k], x);
       try {
-        per[k] = sensitivityResiduals(s, (*flights)[use[k]].target, *compare, fitted, steps);
+        if (nt > 0) {
+          per[k] = sensitivityResiduals(s, (*flights)[use[k]].target, *compare, fitted, table_steps);
+        } else {
+          per[k].r = evaluateModel(s, {}, (*flights)[use[k]].target, *compare).r;
+          per[k].J.resize(static_cast<Eigen::Index>(per[k].r.size()), 0);
+        }
       } catch (const dynamics::SimulationError&) {
         ok[k] = 0;
       }
     });
+    for (char o : ok)
+      if (!o) return false;
+    const std::size_t ne = n - nt;
+    std::vector<std::vector<double>> moved(use.size() * ne);
+    std::vector<double> h(ne);
+    for (std::size_t j = 0; j < ne; ++j) h[j] = x[nt + j] + steps[nt + j] <= hi[nt + j] ? steps[nt + j] : -steps[nt + j];
+    std::vector<char> moved_ok(moved.size(), 1);
+    parallelFor(moved.size(), threads, [&](std::size_t t) {
+      const std::size_t k = t / ne, j = t % ne;
+      std::vector<double> xj = x;
+      xj[nt + j] += h[j];
+      try {
+        moved[t] = evaluateModel(scenarioAt(use[k], xj), {}, (*flights)[use[k]].target, *compare).r;
+      } catch (const dynamics::SimulationError&) {
+        moved_ok[t] = 0;
+      }
+    });
+    for (char o : moved_ok)
+      if (!o) return false;
     Eigen::Index rows = 0;
-    for (std::size_t k = 0; k < use.size(); ++k) {
-      if (!ok[k]) return false;
-      rows += per[k].J.rows();
-    }
+    for (const SensitivityResiduals& f : per) rows += static_cast<Eigen::Index>(f.r.size());
     r.clear();
-    J.resize(rows, static_cast<Eigen::Index>(fit.size()));
+    J.resize(rows, static_cast<Eigen::Index>(n));
     Eigen::Index at = 0;
-    for (const SensitivityResiduals& f : per) {
+    for (std::size_t k = 0; k < use.size(); ++k) {
+      const SensitivityResiduals& f = per[k];
+      const Eigen::Index m = static_cast<Eigen::Index>(f.r.size());
       r.insert(r.end(), f.r.begin(), f.r.end());
-      J.middleRows(at, f.J.rows()) = f.J;
-      at += f.J.rows();
+      if (nt > 0) J.block(at, 0, m, static_cast<Eigen::Index>(nt)) = f.J;
+      for (std::size_t j = 0; j < ne; ++j) {
+        const std::vector<double>& rm = moved[k * ne + j];
+        if (rm.size() != f.r.size()) throw std::logic_error("residualsAndJacobian: an effect's run has other residuals");
+        for (Eigen::Index i = 0; i < m; ++i)
+          J(at + i, static_cast<Eigen::Index>(nt + j)) = (rm[static_cast<std::size_t>(i)] - f.r[static_cast<std::size_t>(i)]) / h[j];
+      }
+      at += m;
     }
     return true;
   }
@@ -118,14 +186,14 @@ struct MethodOutcome {
   std::string stop_reason;
 };
 
-LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const FitBounds& b, const AeroFitOptions& o) {
+LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const AeroFitOptions& o) {
   LmProblem p;
-  for (std::size_t i : tp.fit) {
-    p.names.push_back(tp.entries[i].name);
-    p.lower.push_back(b.lower[i]);
-    p.upper.push_back(b.upper[i]);
-    p.fd_step.push_back(std::min(o.fd_step, kMaxFdFraction * (b.upper[i] - b.lower[i])));
-  }
+  p.names = tp.names;
+  p.lower = tp.lo;
+  p.upper = tp.hi;
+  for (std::size_t k = 0; k < tp.size(); ++k)
+    p.fd_step.push_back(k < tp.tableCount() ? std::min(o.fd_step, kMaxFdFraction * (tp.hi[k] - tp.lo[k]))
+                                            : kEffectFdFraction * (tp.hi[k] - tp.lo[k]));
   p.x0 = x0;
   p.residuals = [&tp](const std::vector<double>& x, std::vector<double>& r) { return tp.residuals(x, r); };
   if (o.jacobian == JacobianMethod::kSensitivities) {
@@ -139,11 +207,13 @@ LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const
   return p;
 }
 
-MethodOutcome runLm(const TableProblem& tp, const FitBounds& b, const AeroFitOptions& o, Clock::time_point t0,
-                    long sims_before, std::vector<CostPoint>* history, const std::string& label) {
+MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time_point t0, long sims_before,
+                    std::vector<CostPoint>* history, const std::string& label) {
   const long per_eval = static_cast<long>(tp.use.size());
-  std::vector<double> x0;
-  for (std::size_t i : tp.fit) x0.push_back(tp.start.value(tp.entries[i]));
+  // A sensitivity Jacobian also runs each flight once per effect parameter.
+  const long per_jacobian =
+      o.jacobian == JacobianMethod::kSensitivities ? per_eval * static_cast<long>(1 + tp.size() - tp.tableCount()) : per_eval;
+  const std::vector<double>& x0 = tp.x0;
   std::mt19937_64 rng(o.seed);
   MethodOutcome best;
   best.cost = kInf;
@@ -151,8 +221,7 @@ MethodOutcome runLm(const TableProblem& tp, const FitBounds& b, const AeroFitOpt
   for (int s = 0; s < std::max(1, o.starts); ++s) {
     std::vector<double> start = x0;
     if (s > 0)
-      for (std::size_t k = 0; k < tp.fit.size(); ++k)
-        start[k] = std::uniform_real_distribution<double>(b.lower[tp.fit[k]], b.upper[tp.fit[k]])(rng);
+      for (std::size_t k = 0; k < tp.size(); ++k) start[k] = std::uniform_real_distribution<double>(tp.lo[k], tp.hi[k])(rng);
     LmOptions lm = o.lm;
     const long sims_at_start = sims_before + sims;
     lm.on_iteration = [&](const LmIteration& it) {
@@ -166,7 +235,7 @@ MethodOutcome runLm(const TableProblem& tp, const FitBounds& b, const AeroFitOpt
     };
     LmResult r;
     try {
-      r = levenbergMarquardt(lmProblem(tp, start, b, o), lm);
+      r = levenbergMarquardt(lmProblem(tp, start, o), lm);
     } catch (const std::runtime_error& e) {
       if (s == 0) throw std::runtime_error(std::string("the model diverges with the starting table: ") + e.what());
       sims += per_eval;
@@ -174,7 +243,7 @@ MethodOutcome runLm(const TableProblem& tp, const FitBounds& b, const AeroFitOpt
       if (o.progress) o.progress(label + "start " + std::to_string(s + 1) + ": the model diverges there, start skipped");
       continue;  // a random start where the model cannot fly
     }
-    sims += (r.evaluations + r.jacobian_evaluations) * per_eval;
+    sims += r.evaluations * per_eval + r.jacobian_evaluations * per_jacobian;
     best.sensitivity_simulations += r.jacobian_evaluations * per_eval;
     best.diverged_trials += r.failed_evaluations;
     best.rejected_steps += r.rejected_steps;
@@ -197,12 +266,12 @@ MethodOutcome runLm(const TableProblem& tp, const FitBounds& b, const AeroFitOpt
 // of the best so far (clipped to its bounds) and keeps the trial if the cost falls; the step shrinks
 // after `random_patience` trials without improvement, and the search ends at the budget or when the
 // step has shrunk to nothing ("kept going until the cost stopped changing").
-MethodOutcome runRandom(const TableProblem& tp, const FitBounds& b, const AeroFitOptions& o, Clock::time_point t0,
+MethodOutcome runRandom(const TableProblem& tp, const AeroFitOptions& o, Clock::time_point t0,
                         std::vector<CostPoint>& history) {
   const long per_eval = static_cast<long>(tp.use.size());
-  const std::size_t n = tp.fit.size();
+  const std::size_t n = tp.size();
   MethodOutcome out;
-  for (std::size_t i : tp.fit) out.x.push_back(tp.start.value(tp.entries[i]));
+  out.x = tp.x0;
   out.cost = tp.cost(out.x);
   out.simulations = per_eval;
   if (!std::isfinite(out.cost)) throw std::runtime_error("the model diverges with the starting table");
@@ -213,10 +282,7 @@ MethodOutcome runRandom(const TableProblem& tp, const FitBounds& b, const AeroFi
   out.stop_reason = "simulation budget spent";
   while (out.simulations + per_eval <= o.budget) {
     std::vector<double> x = out.x;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t i = tp.fit[k];
-      x[k] = std::clamp(x[k] + step * (b.upper[i] - b.lower[i]) * u(rng), b.lower[i], b.upper[i]);
-    }
+    for (std::size_t k = 0; k < n; ++k) x[k] = std::clamp(x[k] + step * (tp.hi[k] - tp.lo[k]) * u(rng), tp.lo[k], tp.hi[k]);
     const double c = tp.cost(x);
     out.simulations += per_eval;
     out.diverged_trials += std::isfinite(c) ? 0 : 1;
@@ -241,8 +307,7 @@ MethodOutcome runRandom(const TableProblem& tp, const FitBounds& b, const AeroFi
   out.iterations = trials;
   out.std_error.assign(n, NAN);
   out.at_bound.assign(n, false);
-  for (std::size_t k = 0; k < n; ++k)
-    out.at_bound[k] = out.x[k] <= b.lower[tp.fit[k]] || out.x[k] >= b.upper[tp.fit[k]];
+  for (std::size_t k = 0; k < n; ++k) out.at_bound[k] = out.x[k] <= tp.lo[k] || out.x[k] >= tp.hi[k];
   return out;
 }
 
@@ -300,7 +365,14 @@ FitFlight prepareFitFlight(const dynamics::Scenario& base, replay::DropRecord re
     throw InputError(f.target.name.empty() ? name : f.target.name, "release_time_s",
                      "the record has no usable sample after release (t = " + fmt(f.target.release_time_s) +
                          " s): model and flight do not overlap in time, nothing to fit");
-  f.scenario = scenarioForRecord(base, f.target.record, f.target.reduction);
+  dynamics::Scenario scenario = scenarioForRecord(base, f.target.record, f.target.reduction);
+  return fitFlightFor(std::move(f.target), std::move(scenario));
+}
+
+FitFlight fitFlightFor(FlightTarget target, dynamics::Scenario scenario) {
+  FitFlight f;
+  f.target = std::move(target);
+  f.scenario = std::move(scenario);
   try {
     const dynamics::SimulationResult r = dynamics::Simulator(f.scenario).run();
     for (const dynamics::ModelSnapshot& m : r.samples) {
@@ -314,10 +386,12 @@ FitFlight prepareFitFlight(const dynamics::Scenario& base, replay::DropRecord re
   return f;
 }
 
-double flightCost(const FitFlight& f, const aero::AeroTable& table, const CompareOptions& o) {
+double flightCost(const FitFlight& f, const aero::AeroTable& table, const CompareOptions& o,
+                  const std::vector<dynamics::EffectSpec>& effects) {
   throwIfInterrupted();
   dynamics::Scenario s = f.scenario;
   s.aero = table;
+  s.effects.insert(s.effects.end(), effects.begin(), effects.end());
   try {
     return evaluateModel(s, {}, f.target, o).cost;
   } catch (const dynamics::SimulationError&) {
@@ -393,29 +467,32 @@ AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::Ae
   res.prior = prior;
   for (const FitFlight& f : flights) res.visited_ranges.push_back(visitedAlphaRanges(f, o));
 
-  TableProblem all{&flights, {}, prior, entries, {}, &o.compare};
+  TableProblem all{&flights, {}, prior, entries, {}, &bounds.effects, &o.compare, {}, {}, {}, {}};
   for (std::size_t k = 0; k < flights.size(); ++k) all.use.push_back(k);
   std::vector<bool> visited(entries.size(), false);
   for (std::size_t e = 0; e < entries.size(); ++e) {
     for (const auto& v : visits) visited[e] = visited[e] || v[e];
     if (bounds.selected[e] && visited[e]) all.fit.push_back(e);
   }
-  if (all.fit.empty())
+  all.layout(bounds);
+  if (all.size() == 0)
     throw InputError("--bounds", "", "no selected coefficient lies at an alpha the flights visit (at S' >= " +
-                                         fmt(o.visit_min_area_m2) + " m^2): nothing can be identified");
+                                         fmt(o.visit_min_area_m2) + " m^2) and no effect parameter is fitted: nothing can be identified");
 
-  for (const FitFlight& f : flights) res.flight_cost_before.push_back(flightCost(f, prior, o.compare));
+  const std::vector<dynamics::EffectSpec> start_effects = all.effectsAt(all.x0);
+  for (const FitFlight& f : flights) res.flight_cost_before.push_back(flightCost(f, prior, o.compare, start_effects));
   res.initial_cost = 0.0;
   for (double c : res.flight_cost_before) res.initial_cost += c;
   if (!std::isfinite(res.initial_cost)) throw std::runtime_error("the model diverges with the prior table on some flight");
   long sims = static_cast<long>(flights.size());
   res.cost_history.push_back({sims, res.initial_cost, secondsSince(t0)});
   if (o.progress)
-    o.progress(std::string(fitMethodName(o.method)) + ": " + std::to_string(all.fit.size()) + " coefficients, " +
-               std::to_string(flights.size()) + " flight(s), prior cost " + fmt(res.initial_cost));
+    o.progress(std::string(fitMethodName(o.method)) + ": " + std::to_string(all.fit.size()) + " coefficients" +
+               (all.size() > all.fit.size() ? " and " + std::to_string(all.size() - all.fit.size()) + " effect parameters" : "") +
+               ", " + std::to_string(flights.size()) + " flight(s), prior cost " + fmt(res.initial_cost));
 
-  std::vector<double> x(all.fit.size()), se(all.fit.size(), NAN);
-  std::vector<bool> at_bound(all.fit.size(), false);
+  std::vector<double> x(all.size()), se(all.size(), NAN);
+  std::vector<bool> at_bound(all.size(), false);
   Eigen::MatrixXd cov;
   auto addFaults = [&res](const MethodOutcome& m) {
     res.sensitivity_simulations += m.sensitivity_simulations;
@@ -424,14 +501,14 @@ AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::Ae
     res.diverged_starts += m.diverged_starts;
   };
   if (o.method == FitMethod::kLm) {
-    MethodOutcome m = runLm(all, bounds, o, t0, sims, &res.cost_history, "");
+    MethodOutcome m = runLm(all, o, t0, sims, &res.cost_history, "");
     sims += m.simulations;
     addFaults(m);
     x = m.x, se = m.std_error, at_bound = m.at_bound, cov = m.covariance;
     res.iterations = m.iterations;
     res.stop_reason = m.stop_reason;
   } else if (o.method == FitMethod::kRandom) {
-    MethodOutcome m = runRandom(all, bounds, o, t0, res.cost_history);
+    MethodOutcome m = runRandom(all, o, t0, res.cost_history);
     sims += m.simulations;
     addFaults(m);
     x = m.x, se = m.std_error, at_bound = m.at_bound;
@@ -439,40 +516,46 @@ AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::Ae
     res.stop_reason = m.stop_reason;
   } else {
     // The study's per-flight fits, then one table: the mean of the flights' fitted values per entry
-    // (an entry only from the flights that visit it), its error the error of that mean.
-    std::vector<double> sum(all.fit.size(), 0.0), var(all.fit.size(), 0.0);
-    std::vector<int> n(all.fit.size(), 0);
+    // (an entry only from the flights that visit it; effect parameters from every flight), its
+    // error the error of that mean.
+    std::vector<double> sum(all.size(), 0.0), var(all.size(), 0.0);
+    std::vector<int> n(all.size(), 0);
     for (std::size_t f = 0; f < flights.size(); ++f) {
       TableProblem one = all;
       one.use = {f};
       one.fit.clear();
       for (std::size_t e : all.fit)
         if (visits[f][e]) one.fit.push_back(e);
-      if (one.fit.empty()) continue;
-      MethodOutcome m = runLm(one, bounds, o, t0, sims, nullptr, "flight " + flights[f].target.name + ": ");
+      one.layout(bounds);
+      if (one.size() == 0) continue;
+      MethodOutcome m = runLm(one, o, t0, sims, nullptr, "flight " + flights[f].target.name + ": ");
       sims += m.simulations;
       addFaults(m);
-      for (std::size_t k = 0; k < one.fit.size(); ++k) {
-        const std::size_t j = static_cast<std::size_t>(std::find(all.fit.begin(), all.fit.end(), one.fit[k]) - all.fit.begin());
+      for (std::size_t k = 0; k < one.size(); ++k) {
+        const std::size_t j =
+            k < one.fit.size()
+                ? static_cast<std::size_t>(std::find(all.fit.begin(), all.fit.end(), one.fit[k]) - all.fit.begin())
+                : all.fit.size() + (k - one.fit.size());
         sum[j] += m.x[k];
         var[j] += m.std_error[k] * m.std_error[k];
         ++n[j];
         at_bound[j] = at_bound[j] || m.at_bound[k];
       }
     }
-    for (std::size_t j = 0; j < all.fit.size(); ++j) {
-      x[j] = sum[j] / n[j];
-      se[j] = std::sqrt(var[j]) / n[j];
+    for (std::size_t j = 0; j < all.size(); ++j) {
+      x[j] = n[j] > 0 ? sum[j] / n[j] : all.x0[j];
+      se[j] = n[j] > 0 ? std::sqrt(var[j]) / n[j] : NAN;
     }
     res.iterations = 0;
     res.stop_reason = "mean of the per-flight fits";
   }
 
   res.table = all.tableAt(x);
+  res.effects = all.effectsAt(x);
   res.flight_cost_after.clear();
   res.final_cost = 0.0;
   for (const FitFlight& f : flights) {
-    res.flight_cost_after.push_back(flightCost(f, res.table, o.compare));
+    res.flight_cost_after.push_back(flightCost(f, res.table, o.compare, res.effects));
     res.final_cost += res.flight_cost_after.back();
   }
   sims += static_cast<long>(flights.size());
@@ -497,12 +580,19 @@ AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::Ae
     }
     res.coefficients.push_back(c);
   }
-  for (std::size_t e : all.fit) res.fitted_names.push_back(entries[e].name);
-  if (cov.rows() != static_cast<Eigen::Index>(all.fit.size()) && o.method == FitMethod::kTrendline) {
+  std::size_t k = all.fit.size();
+  for (const FittedEffect& e : bounds.effects)
+    for (const FittedEffectParameter& p : e.fitted) {
+      res.effect_parameters.push_back({e.id, p.name, p.start, x[k], k < se.size() ? se[k] : NAN, p.lower, p.upper,
+                                       k < at_bound.size() && at_bound[k]});
+      ++k;
+    }
+  res.fitted_names = all.names;
+  if (cov.rows() != static_cast<Eigen::Index>(all.size()) && o.method == FitMethod::kTrendline) {
     cov = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(se.size()), static_cast<Eigen::Index>(se.size()));
     for (std::size_t k = 0; k < se.size(); ++k) cov(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k)) = se[k] * se[k];
   }
-  if (cov.rows() == static_cast<Eigen::Index>(all.fit.size())) {
+  if (cov.rows() == static_cast<Eigen::Index>(all.size())) {
     res.covariance = cov;
     res.correlation = correlationOf(cov);
   }

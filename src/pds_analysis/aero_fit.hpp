@@ -16,16 +16,19 @@
 #include <vector>
 
 #include "pds_analysis/comparison.hpp"
+#include "pds_analysis/fit_effects.hpp"
 #include "pds_analysis/levenberg_marquardt.hpp"
 #include "pds_aero/aero_table.hpp"
 #include "pds_dynamics/scenario.hpp"
 
 namespace pds::analysis {
 
-// Per table entry (in AeroTable::entries() order): whether it is fitted and its bounds.
+// Per table entry (in AeroTable::entries() order): whether it is fitted and its bounds; and the
+// effects whose parameters are fitted with the table (bounds file `effects:`).
 struct FitBounds {
   std::vector<bool> selected;
   std::vector<double> lower, upper;
+  std::vector<FittedEffect> effects;
 };
 
 // Every entry selected, bounds prior -+ max(relative |prior|, absolute_min).
@@ -34,7 +37,8 @@ FitBounds relativeFitBounds(const aero::AeroTable& prior, double relative, doubl
 //   format: pds-fit-bounds/1
 //   default: {relative: 0.3, absolute_min: 0.05}     # optional: every entry, relative to its prior
 //   coefficients: {CL@10deg: {lower: 0.5, upper: 1.0}, ...}   # optional: these entries, absolute
-// Without `default`, only the listed entries are fitted. Throws pds::InputError naming the file and
+//   effects: [{id: stage_lift_loss, params: {stage: 1}, fit: {factor: {lower: 0.3, upper: 1}}}]  # optional
+// Without `default`, only the listed entries are fitted (none with `effects:` alone). Throws pds::InputError naming the file and
 // key for an unknown coefficient name, lower >= upper, or a prior outside its bounds.
 FitBounds loadFitBounds(const std::string& path, const aero::AeroTable& prior);
 FitBounds parseFitBounds(const std::string& yaml_text, const std::string& source, const aero::AeroTable& prior);
@@ -51,6 +55,9 @@ struct FitFlight {
 
 // Throws pds::InputError when the record has no usable sample after release (nothing to compare).
 FitFlight prepareFitFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o);
+// A flight already reduced, with the scenario made for it: runs the model once for the alpha and
+// S' it flies (std::runtime_error when it diverges).
+FitFlight fitFlightFor(FlightTarget target, dynamics::Scenario scenario);
 
 enum class FitMethod { kLm, kRandom, kTrendline };
 FitMethod fitMethodFromName(const std::string& name);  // pds::InputError for an unknown name
@@ -98,6 +105,12 @@ struct CoefficientFit {
   bool at_bound = false;
 };
 
+struct EffectParameterFit {
+  std::string effect, name;  // name: the effect's parameter
+  double start = 0.0, fitted = 0.0, std_error = NAN, lower = 0.0, upper = 0.0;
+  bool at_bound = false;
+};
+
 struct CostPoint {
   long simulations;
   double cost;
@@ -113,7 +126,11 @@ struct AeroFitResult {
   std::string jacobian;
   aero::AeroTable prior, table;
   std::vector<CoefficientFit> coefficients;  // all 35, entries() order
-  std::vector<std::string> fitted_names;     // the fitted ones, in the correlation's order
+  std::vector<EffectParameterFit> effect_parameters;  // bounds' effects, in order
+  std::vector<dynamics::EffectSpec> effects;          // those effects with their fitted values
+  // The fitted ones, in the correlation's order: the table entries, then the effect parameters
+  // (as EFFECT.PARAMETER).
+  std::vector<std::string> fitted_names;
   Eigen::MatrixXd covariance;   // of the fitted ones (empty for random)
   Eigen::MatrixXd correlation;
   std::vector<CostPoint> cost_history;       // starts with the prior's cost
@@ -139,11 +156,14 @@ std::vector<std::vector<bool>> visitedEntries(const std::vector<FitFlight>& flig
 // The alpha ranges a flight visited (1 deg bins holding samples at S' >= visit_min_area_m2, merged).
 std::vector<AlphaRange> visitedAlphaRanges(const FitFlight& f, const AeroFitOptions& o);
 
-// Throws pds::InputError when nothing can be fitted (no flight, no selected entry visited).
+// Throws pds::InputError when nothing can be fitted (no flight; no selected entry visited and no
+// effect parameter).
 AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::AeroTable& prior, const FitBounds& bounds,
                            const AeroFitOptions& options);
 
-// Sum of squares of the flight's weighted residuals with `table`; +inf when the simulation diverges.
-double flightCost(const FitFlight& f, const aero::AeroTable& table, const CompareOptions& o);
+// Sum of squares of the flight's weighted residuals with `table` (and `effects` added); +inf when the
+// simulation diverges.
+double flightCost(const FitFlight& f, const aero::AeroTable& table, const CompareOptions& o,
+                  const std::vector<dynamics::EffectSpec>& effects = {});
 
 }  // namespace pds::analysis

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "pds_analysis/aero_fit.hpp"
+#include "pds_analysis/fit_effects.hpp"
 #include "pds_common/yaml_fields.hpp"
 
 namespace pds::analysis {
@@ -40,11 +41,12 @@ FitBounds relativeFitBounds(const aero::AeroTable& prior, double relative, doubl
 FitBounds parseFitBounds(const std::string& yaml_text, const std::string& source, const aero::AeroTable& prior) {
   const YamlFields f(source);
   const YAML::Node root = f.loadText(yaml_text);
-  if (!root.IsMap()) f.fail("", "expected a mapping with keys format, default and/or coefficients");
-  f.onlyKeys(root, {"format", "default", "coefficients"}, "");
+  if (!root.IsMap()) f.fail("", "expected a mapping with keys format, default, coefficients and/or effects");
+  f.onlyKeys(root, {"format", "default", "coefficients", "effects"}, "");
   const std::string format = f.text(root, "format", "");
   if (format != kBoundsFormat) f.fail("format", std::string("expected '") + kBoundsFormat + "', got '" + format + "'");
-  if (!root["default"] && !root["coefficients"]) f.fail("", "expected a 'default' or a 'coefficients' key: nothing to fit");
+  if (!root["default"] && !root["coefficients"] && !root["effects"])
+    f.fail("", "expected a 'default', 'coefficients' or 'effects' key: nothing to fit");
   const std::vector<aero::TableEntry> entries = prior.entries();
   FitBounds b;
   b.selected.assign(entries.size(), false);
@@ -85,6 +87,7 @@ FitBounds parseFitBounds(const std::string& yaml_text, const std::string& source
       b.upper[i] = hi;
     }
   }
+  if (root["effects"]) b.effects = parseFittedEffects(f, root["effects"], "effects");
   return b;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <iomanip>
 #include <sstream>
 
 #include "pds_common/atomic_file.hpp"
@@ -72,7 +73,9 @@ void writeAeroFitCurves(const AeroFitRun& run, const fs::path& path) {
   for (const std::string& n : r.fitted_names)
     for (const aero::TableEntry& e : r.table.entries())
       if (e.name == n) fitted.push_back(e);
-  const bool have_cov = r.covariance.rows() == static_cast<Eigen::Index>(fitted.size()) && !fitted.empty();
+  // The table entries lead the covariance (effect parameters, if any, follow them).
+  const bool have_cov = r.covariance.rows() >= static_cast<Eigen::Index>(fitted.size()) && !fitted.empty();
+  const Eigen::Index nt = static_cast<Eigen::Index>(fitted.size());
   writeFileAtomically(path, [&](std::ostream& o) {
     o << "alpha_deg";
     for (const char* p : kPlots) o << ',' << p << "_prior," << p << "_fitted," << p << "_sigma";
@@ -85,7 +88,7 @@ void writeAeroFitCurves(const AeroFitRun& run, const fs::path& path) {
         if (have_cov) {
           Eigen::VectorXd g(static_cast<Eigen::Index>(fitted.size()));
           for (std::size_t k = 0; k < fitted.size(); ++k) g(static_cast<Eigen::Index>(k)) = sensitivity(run, fitted[k], c, a);
-          sigma = std::sqrt(std::max(0.0, g.dot(r.covariance * g)));
+          sigma = std::sqrt(std::max(0.0, g.dot(r.covariance.topLeftCorner(nt, nt) * g)));
         }
         o << ',' << curveValue(run, r.prior, c, a) << ',' << curveValue(run, r.table, c, a) << ',';
         if (std::isfinite(sigma)) o << sigma;
@@ -128,6 +131,11 @@ json aeroFitJson(const AeroFitRun& run) {
                       {"upper", c.selected ? number(c.upper) : json(nullptr)}, {"selected", c.selected},
                       {"visited", c.visited}, {"fitted_flag", c.fitted_flag}, {"at_bound", c.at_bound}});
   j["coefficients"] = coeffs;
+  json eff = json::array();
+  for (const EffectParameterFit& p : r.effect_parameters)
+    eff.push_back({{"effect", p.effect}, {"name", p.name}, {"start", p.start}, {"fitted", p.fitted},
+                   {"std_error", number(p.std_error)}, {"lower", p.lower}, {"upper", p.upper}, {"at_bound", p.at_bound}});
+  j["effect_parameters"] = eff;
   j["correlation"] = {{"names", r.fitted_names}, {"matrix", json::array()}};
   for (Eigen::Index i = 0; i < r.correlation.rows(); ++i) {
     json row = json::array();
@@ -189,8 +197,26 @@ std::string aeroFitHtml(const AeroFitRun& run, bool with_plots) {
       << "</td><td>" << num(c.prior) << "</td><td>" << num(c.fitted) << "</td><td>" << num(c.std_error, 2) << "</td><td>"
       << (c.selected ? "[" + num(c.lower) + ", " + num(c.upper) + "]" : std::string("-")) << "</td><td>" << status << "</td></tr>\n";
   }
-  h << "</table>\n<h2>Model against flight, before and after</h2><p>Run <code>rosrun pds pds_compare --model " << run.model_source
-    << " --overlay DIR/overlay.yaml --flight ...</code>: overlay.yaml loads the fitted table.</p>\n";
+  h << "</table>\n";
+  if (!r.effect_parameters.empty()) {
+    h << "<h2>Effect parameters (fitted with the table)</h2><table><tr><th>effect</th><th>parameter</th><th>start</th>"
+         "<th>fitted</th><th>std error</th><th>bounds</th></tr>\n";
+    for (const EffectParameterFit& p : r.effect_parameters)
+      h << "<tr><td>" << p.effect << "</td><td>" << p.name << "</td><td>" << num(p.start) << "</td><td>" << num(p.fitted)
+        << "</td><td>" << num(p.std_error, 2) << "</td><td>[" << num(p.lower) << ", " << num(p.upper) << "]"
+        << (p.at_bound ? " at bound" : "") << "</td></tr>\n";
+    h << "</table>\n";
+  }
+  h << "<h2>Model against flight, before and after</h2>\n";
+  if (with_plots && run.before_after) {
+    h << "<p>Each flight against the model with the prior table and with the fitted one (the full comparison, per "
+         "channel, stage and alpha bin: <a href=\"comparison/report.html\">comparison/report.html</a>).</p>\n";
+    for (const FlightComparison& f : run.before_after->flights) h << "<p>" << htmlEscape(f.summary) << "</p>\n";
+    h << beforeAfterPlotsHtml(*run.before_after, "comparison");
+  } else {
+    h << "<p>Not drawn here (no plots); run <code>rosrun pds pds_compare --model " << run.model_source
+      << " --overlay DIR/overlay.yaml --flight ...</code>: overlay.yaml loads the fitted table.</p>\n";
+  }
   h << "<p>Correlations of the fitted coefficients and the cost history are in fit.json.</p></body></html>\n";
   return h.str();
 }
@@ -208,9 +234,17 @@ void writeAeroFitOutputs(const AeroFitRun& run, const fs::path& out_dir, const f
     comment << "fitted by pds_fit (" << run.result.method << ") to";
     for (const auto& f : run.flight_names) comment << " " << f;
     aero::saveAeroTable(run.result.table, staging / "fitted_table.yaml", comment.str());
-    writeFileAtomically(staging / "overlay.yaml", [](std::ostream& o) {
-      o << "# Scenario overlay: the model with the fitted table (pds_compare --overlay THIS, or a scenario's base)\n"
+    writeFileAtomically(staging / "overlay.yaml", [&](std::ostream& o) {
+      o << "# Scenario overlay: the model with the fitted table" << (run.result.effects.empty() ? "" : " and effects")
+        << " (pds_compare --overlay THIS, or a scenario's base)\n"
            "format: pds-scenario/1\naero: {table: fitted_table.yaml}\n";
+      if (run.result.effects.empty()) return;
+      o << std::setprecision(10) << "effects:\n";
+      for (const dynamics::EffectSpec& e : run.result.effects) {
+        o << "  - id: " << e.id << "\n    params: {";
+        for (std::size_t k = 0; k < e.params.size(); ++k) o << (k ? ", " : "") << e.params[k].first << ": " << e.params[k].second;
+        o << "}\n";
+      }
     });
     const std::string j = aeroFitJson(run).dump(1);
     writeFileAtomically(staging / "fit.json", [&](std::ostream& o) { o << j << '\n'; });
@@ -225,6 +259,11 @@ void writeAeroFitOutputs(const AeroFitRun& run, const fs::path& out_dir, const f
       for (const char* p : kPlots)
         if (!fs::exists(staging / "plots" / (std::string(p) + ".png")))
           throw std::runtime_error(std::string("the plot script did not write plots/") + p + ".png");
+    }
+    if (plots && run.before_after) {
+      if (progress) progress("comparing the flights before and after the fit...");
+      writeComparisonReport(*run.before_after, staging / "comparison", plot_script.parent_path() / "plot_comparison.py",
+                            python);
     }
     const std::string html = aeroFitHtml(run, plots);
     writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });

@@ -9,10 +9,12 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "pds_analysis/aero_fit.hpp"
+#include "pds_analysis/before_after.hpp"
 #include "pds_aero/confluence_moment.hpp"
 
 namespace pds::analysis {
@@ -23,6 +25,8 @@ struct AeroFitRun {
   std::string model_source, bounds_source, command_line;
   aero::CanopyGeometry geometry;
   double trim_lo_rad = -20.0 * M_PI / 180.0, trim_hi_rad = 100.0 * M_PI / 180.0;
+  // The flights against the prior and the fitted table (written to comparison/ with the plots).
+  std::optional<ComparisonRun> before_after;
 };
 
 nlohmann::json aeroFitJson(const AeroFitRun& run);

@@ -7,10 +7,7 @@
 
 namespace pds::analysis {
 
-namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
-
-std::string esc(const std::string& s) {
+std::string htmlEscape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
@@ -23,6 +20,11 @@ std::string esc(const std::string& s) {
   }
   return o;
 }
+
+namespace {
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+std::string esc(const std::string& s) { return htmlEscape(s); }
 
 std::string num(double v, int prec) {
   if (!std::isfinite(v)) return "&ndash;";

@@ -47,6 +47,7 @@ struct PlotSpec {
 std::vector<PlotSpec> plotSpecs(const FlightComparison& f);
 
 nlohmann::json comparisonJson(const ComparisonRun& run);
+std::string htmlEscape(const std::string& s);  // < > & " as entities
 std::string comparisonHtml(const ComparisonRun& run);
 void writeAlignedCsv(const FlightComparison& f, const std::filesystem::path& path);
 void writeTableCsv(const FlightComparison& f, const std::filesystem::path& path);

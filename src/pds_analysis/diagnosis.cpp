@@ -7,6 +7,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "pds_analysis/aero_fit.hpp"
 #include "pds_analysis/noise_floor.hpp"
 #include "pds_analysis/record_scenario.hpp"
 #include "pds_common/interruption.hpp"
@@ -125,9 +126,10 @@ std::vector<double> bestStart(const FlightSet& set, const EffectCandidate& cand,
 
 // The error the fitted effect removes on data it was not fitted to.
 // `estimates` receives the parameters fitted on each training subset.
-double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const EffectCandidate& cand,
-                           const std::vector<double>& x_joint, const DiagnosisOptions& opt, long& sims,
-                           std::vector<std::vector<double>>& estimates, long& diverged) {
+// `before`: the same flights as the base model has them (the costs the reductions are taken from).
+double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const std::vector<DiagnosisFlight>& before,
+                           const EffectCandidate& cand, const std::vector<double>& x_joint, const DiagnosisOptions& opt,
+                           long& sims, std::vector<std::vector<double>>& estimates, long& diverged) {
   LmOptions lm = opt.lm;
   lm.max_iterations = std::min(kHeldOutIterations, opt.lm.max_iterations);
   lm.threads = 1;
@@ -146,8 +148,8 @@ double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const Ef
       FlightSet test{&flights, {k}, {}};
       ++sims;
       const double after = setResiduals(test, cand, fit.x, {}, opt.compare, r, nullptr) ? sumSquares(r) : INFINITY;
-      const double before = flights[k].cost_before;
-      reductions.push_back(before > 0.0 ? 100.0 * (before - after) / before : 0.0);
+      const double base = before[k].cost_before;
+      reductions.push_back(base > 0.0 ? 100.0 * (base - after) / base : 0.0);
     }
   } else {
     // One flight: fit on alternate windows, score on the others, both ways.
@@ -165,18 +167,104 @@ double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const Ef
       estimates.push_back(fit.x);
       std::vector<double> r0, r1;
       FlightSet none{&flights, {0}, {}};
-      if (!flightResiduals(f, {}, opt.compare, r0) || !setResiduals(none, cand, fit.x, {}, opt.compare, r1, nullptr)) {
+      if (!flightResiduals(before[0], {}, opt.compare, r0) || !setResiduals(none, cand, fit.x, {}, opt.compare, r1, nullptr)) {
         reductions.push_back(-100.0);
         continue;
       }
       sims += 2;
-      const double before = sumSquares(r0, test_mask), after = sumSquares(r1, test_mask);
-      reductions.push_back(before > 0.0 ? 100.0 * (before - after) / before : 0.0);
+      const double base = sumSquares(r0, test_mask), after = sumSquares(r1, test_mask);
+      reductions.push_back(base > 0.0 ? 100.0 * (base - after) / base : 0.0);
     }
   }
   double mean = 0.0;
   for (double v : reductions) mean += v;
   return reductions.empty() ? 0.0 : mean / static_cast<double>(reductions.size());
+}
+
+std::vector<FitFlight> fitFlightsOf(const std::vector<DiagnosisFlight>& flights) {
+  std::vector<FitFlight> out;
+  for (const DiagnosisFlight& f : flights) out.push_back(fitFlightFor(f.target, f.scenario));
+  return out;
+}
+
+FitBounds refitBounds(const aero::AeroTable& table, const DiagnosisOptions& opt) {
+  FitBounds b = relativeFitBounds(table, opt.refit_relative, opt.refit_absolute_min);
+  if (!opt.refit_coefficients.empty()) restrictFitBounds(b, table, opt.refit_coefficients);
+  return b;
+}
+
+AeroFitOptions refitOptions(const DiagnosisOptions& opt, int threads) {
+  AeroFitOptions a;
+  a.compare = opt.compare;
+  a.lm = opt.lm;
+  a.lm.threads = threads;
+  a.lm.on_iteration = nullptr;
+  return a;
+}
+
+// The candidate's parameters and the table together, from `start` and the flights' (refitted)
+// table; its result in LmResult's terms (evaluations: simulations), the table and the
+// confounding (|correlation| of each table entry with the effect's parameters) into `v`.
+LmResult jointFit(const std::vector<DiagnosisFlight>& flights, const EffectCandidate& cand, const std::vector<double>& start,
+                  const DiagnosisOptions& opt, CandidateVerdict& v) {
+  const aero::AeroTable& table = flights[0].scenario.aero;
+  FitBounds b = refitBounds(table, opt);
+  FittedEffect fe{cand.effect, cand.settings, {}};
+  for (std::size_t i = 0; i < cand.fitted.size(); ++i)
+    fe.fitted.push_back({cand.fitted[i].name, cand.fitted[i].lower, cand.fitted[i].upper, start[i]});
+  b.effects = {fe};
+  const AeroFitResult r = fitAeroTable(fitFlightsOf(flights), table, b, refitOptions(opt, 1));
+  LmResult out;
+  out.cost = r.final_cost;
+  out.evaluations = r.simulations + static_cast<long>(flights.size());
+  out.failed_evaluations = r.diverged_trials;
+  for (const CostPoint& p : r.cost_history) out.cost_history.push_back(p.cost);
+  for (const EffectParameterFit& p : r.effect_parameters) {
+    out.x.push_back(p.fitted);
+    out.std_error.push_back(p.std_error);
+    out.at_bound.push_back(p.at_bound);
+  }
+  v.aero_refitted = true;
+  v.table = r.table;
+  const std::size_t ne = r.effect_parameters.size(), n = r.fitted_names.size();
+  if (static_cast<std::size_t>(r.correlation.rows()) == n)
+    for (std::size_t e = 0; e + ne < n; ++e) {
+      double best = 0.0;
+      for (std::size_t j = n - ne; j < n; ++j) {
+        const double c = std::abs(r.correlation(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(j)));
+        if (std::isfinite(c)) best = std::max(best, c);
+      }
+      v.confounded.emplace_back(r.fitted_names[e], best);
+    }
+  std::sort(v.confounded.begin(), v.confounded.end(), [](const auto& a, const auto& c) { return a.second > c.second; });
+  v.confounded.resize(std::min<std::size_t>(v.confounded.size(), 5));
+  return out;
+}
+
+// --refit-aero's first step: the table alone, jointly over the flights; the flights then carry the
+// refitted table and their cost with it.
+std::vector<DiagnosisFlight> refitTable(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& opt,
+                                        AeroRefit& out) {
+  const aero::AeroTable& prior = flights[0].scenario.aero;
+  AeroFitOptions a = refitOptions(opt, opt.threads);
+  if (opt.progress) a.progress = [&opt](const std::string& s) { opt.progress("aero refit: " + s); };
+  const AeroFitResult r = fitAeroTable(fitFlightsOf(flights), prior, refitBounds(prior, opt), a);
+  out.done = true;
+  out.cost_prior_table = r.initial_cost;
+  out.cost_refitted = r.final_cost;
+  out.table = r.table;
+  out.simulations = r.simulations + static_cast<long>(flights.size());
+  for (const CoefficientFit& c : r.coefficients)
+    if (c.fitted_flag) out.coefficients.push_back(c.name);
+  std::vector<DiagnosisFlight> refitted = flights;
+  for (DiagnosisFlight& f : refitted) {
+    f.scenario.aero = r.table;
+    std::vector<double> res;
+    if (!flightResiduals(f, {}, opt.compare, res))
+      throw std::runtime_error("the model with the refitted table diverges on flight " + f.target.name);
+    f.cost_before = sumSquares(res);
+  }
+  return refitted;
 }
 
 CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const EffectCandidate& cand, double cost_before,
@@ -193,14 +281,18 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
   long start_sims = 0;
   try {
     const std::vector<double> start = bestStart(all, cand, opt.compare, start_sims);
-    fit = levenbergMarquardt(candidateProblem(all, cand, start, opt.compare), lm);
+    if (opt.refit_aero) {
+      fit = jointFit(flights, cand, start, opt, v);
+    } else {
+      fit = levenbergMarquardt(candidateProblem(all, cand, start, opt.compare), lm);
+    }
   } catch (const std::exception& e) {
     v.failed = true;
     v.failure = e.what();
     v.cost_after = cost_before;
     return v;
   }
-  v.simulations = fit.evaluations * static_cast<long>(flights.size()) + start_sims;
+  v.simulations = (opt.refit_aero ? fit.evaluations : fit.evaluations * static_cast<long>(flights.size())) + start_sims;
   v.diverged_evaluations = fit.failed_evaluations;
   v.cost_after = fit.cost;
   v.lm_cost_history = fit.cost_history;
@@ -212,9 +304,17 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
     v.params.push_back(pe);
   }
   std::vector<std::vector<double>> subset_estimates;
+  // With the table refitted, the held-out fits keep the candidate's joint table (fitted, like the
+  // base's, to all flights) and refit only the effect without the held-out flight; a table that
+  // absorbed part of the effect would otherwise count the effect twice. "Before" stays the base's.
+  std::vector<DiagnosisFlight> with_joint_table;
+  if (v.aero_refitted) {
+    with_joint_table = flights;
+    for (DiagnosisFlight& f : with_joint_table) f.scenario.aero = v.table;
+  }
   try {
-    v.held_out_reduction_pct = heldOutReductionPct(flights, cand, fit.x, opt, v.simulations, subset_estimates,
-                                                   v.diverged_evaluations);
+    v.held_out_reduction_pct = heldOutReductionPct(v.aero_refitted ? with_joint_table : flights, flights, cand, fit.x,
+                                                   opt, v.simulations, subset_estimates, v.diverged_evaluations);
   } catch (const std::exception& e) {  // a held-out fit the model cannot start: this candidate only
     v.failed = true;
     v.failure = std::string("held-out fit: ") + e.what();
@@ -410,11 +510,13 @@ DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::D
   return f;
 }
 
-DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& opt) {
+DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const DiagnosisOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (flights.empty()) throw std::invalid_argument("diagnose: no flight given");
-  if (opt.refit_aero) throw std::invalid_argument("diagnose: the joint aero-table refit is not implemented");
+  if (given.empty()) throw std::invalid_argument("diagnose: no flight given");
   DiagnosisResult res;
+  std::vector<DiagnosisFlight> refitted;
+  if (opt.refit_aero) refitted = refitTable(given, opt, res.aero_refit);
+  const std::vector<DiagnosisFlight>& flights = opt.refit_aero ? refitted : given;
   std::size_t stages = 0;
   for (const DiagnosisFlight& f : flights) {
     res.cost_before += f.cost_before;
@@ -449,6 +551,7 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const Diag
     if (a.failed != b.failed) return !a.failed;
     return a.score > b.score;
   });
+  res.simulations = res.aero_refit.simulations;
   for (const CandidateVerdict& v : res.ranking) res.simulations += v.simulations;
 
   const bool at_noise = res.cost_before <= opt.noise_factor * res.noise_cost;
@@ -463,7 +566,7 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const Diag
     CandidateVerdict& lead = res.ranking.front();
     if (opt.progress) opt.progress("leader " + lead.candidate.label + ": locating it and its confounding with the table");
     lead.acts = whereItActs(flights, lead, opt.compare);
-    lead.confounded = confounding(flights, lead, opt, res.simulations);
+    if (!lead.aero_refitted) lead.confounded = confounding(flights, lead, opt, res.simulations);
     why << lead.candidate.label << " removes " << lead.cost_reduction_pct << "% of the cost (" << lead.held_out_reduction_pct
         << "% on held-out data)";
   } else {
@@ -473,6 +576,9 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const Diag
         << (res.channel_cost.empty() ? std::string("?") : res.channel_cost.front().first) << " in "
         << (res.stage_cost.empty() ? std::string("?") : res.stage_cost.front().first);
   }
+  if (res.aero_refit.done)
+    why << " (judged against the table refitted alone: cost " << res.aero_refit.cost_prior_table << " with the prior table, "
+        << res.aero_refit.cost_refitted << " refitted, " << res.aero_refit.coefficients.size() << " entries)";
   res.explanation = why.str();
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

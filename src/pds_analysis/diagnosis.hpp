@@ -21,7 +21,13 @@ CompareOptions diagnosisCompareOptions();
 
 struct DiagnosisOptions {
   CompareOptions compare = diagnosisCompareOptions();
-  bool refit_aero = false;               // not implemented: diagnose() refuses it
+  // Refit the aero table jointly: first the table alone (the base every candidate is judged
+  // against), then each candidate's parameters with the table (pds_fit's lm, sensitivities for
+  // the table's columns). Entries: every visited one (or `refit_coefficients`), prior -+
+  // max(refit_relative |prior|, refit_absolute_min).
+  bool refit_aero = false;
+  std::vector<std::string> refit_coefficients;
+  double refit_relative = 0.3, refit_absolute_min = 0.05;
   int threads = 0;                       // 0: all cores
   double parameter_penalty_pct = 2.0;    // subtracted from the held-out reduction per fitted parameter
   double significance_z = 3.0;           // a presence parameter at least this many std errors from its null
@@ -77,14 +83,25 @@ struct CandidateVerdict {
   long simulations = 0;
   long diverged_evaluations = 0;  // parameter sets where the model diverged: counted as infinite cost
   std::vector<double> lm_cost_history;
-  bool aero_refitted = false;
+  bool aero_refitted = false;  // fitted jointly with the table (--refit-aero): `table` is that table
+  aero::AeroTable table;
   WhereItActs acts;                                         // leader only
   std::vector<std::pair<std::string, double>> confounded;   // leader only: table entry, |correlation|
+};
+
+// --refit-aero's first step: the table refitted alone, the base the candidates are judged against.
+struct AeroRefit {
+  bool done = false;
+  double cost_prior_table = 0.0, cost_refitted = 0.0;
+  std::vector<std::string> coefficients;  // the refitted entries
+  aero::AeroTable table;
+  long simulations = 0;
 };
 
 struct DiagnosisResult {
   std::string verdict;  // effect_found | no_missing_effect | unexplained
   std::string explanation;
+  AeroRefit aero_refit;
   double cost_before = 0.0;
   double noise_cost = 0.0;
   std::vector<double> flight_cost_before;

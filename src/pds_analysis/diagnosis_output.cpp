@@ -74,6 +74,13 @@ nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<Diagnos
   nlohmann::json ranking = nlohmann::json::array();
   for (const CandidateVerdict& v : r.ranking) ranking.push_back(candidateJson(v));
   j["ranking"] = ranking;
+  if (r.aero_refit.done)
+    j["aero_refit"] = {{"cost_prior_table", r.aero_refit.cost_prior_table},
+                       {"cost_refitted", r.aero_refit.cost_refitted},
+                       {"coefficients", r.aero_refit.coefficients},
+                       {"simulations", r.aero_refit.simulations},
+                       {"note", "the table refitted alone is the base every candidate is judged against; each candidate "
+                                "is then fitted jointly with the table (its table: the leader's fitted_table.yaml)"}};
   j["signature"] = {{"channels", pairs(r.channel_cost)}, {"stages", pairs(r.stage_cost)}, {"alpha_bins", pairs(r.alpha_bin_cost)}};
   j["options"] = {{"refit_aero", o.refit_aero},
                   {"parameter_penalty_pct", o.parameter_penalty_pct},
@@ -94,7 +101,9 @@ std::string leaderOverlayYaml(const DiagnosisResult& r, const std::string& prove
   o << "# " << v.candidate.label << ": cost " << v.cost_before << " -> " << v.cost_after << " (" << v.cost_reduction_pct
     << "% fitted, " << v.held_out_reduction_pct << "% held out)\n";
   o << "# Use it: pds_compare --model SCENARIO --overlay THIS ..., or roslaunch pds deployment.launch overlay:=THIS\n";
-  o << "format: pds-scenario/1\neffects:\n  - id: " << v.candidate.effect << "\n    params: {";
+  o << "format: pds-scenario/1\n";
+  if (v.aero_refitted) o << "aero: {table: fitted_table.yaml}  # refitted jointly with the effect (--refit-aero)\n";
+  o << "effects:\n  - id: " << v.candidate.effect << "\n    params: {";
   bool first = true;
   for (const auto& [name, value] : v.candidate.settings) {
     o << (first ? "" : ", ") << name << ": " << value;
@@ -108,7 +117,8 @@ std::string leaderOverlayYaml(const DiagnosisResult& r, const std::string& prove
   return o.str();
 }
 
-std::string diagnosisHtml(const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights, const std::string& compare_link) {
+std::string diagnosisHtml(const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights, const std::string& compare_link,
+                          const std::string& leader_plots_html) {
   std::ostringstream h;
   h << std::setprecision(4);
   h << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>pds diagnosis</title><style>"
@@ -146,6 +156,8 @@ std::string diagnosisHtml(const DiagnosisResult& r, const std::vector<DiagnosisF
     h << "</li><li>confounded with table coefficients:";
     for (const auto& [entry, corr] : v.confounded) h << " " << entry << " (|corr| " << corr << ")";
     h << "</li></ul><p>The overlay <code>overlay.yaml</code> adds it with these parameters.</p>";
+    if (!leader_plots_html.empty())
+      h << "<h3>Before and after adding it, in the channels it changes most</h3>\n" << leader_plots_html;
   }
   h << "<h2>Residual signature of the base model</h2><table><tr><th>where</th><th>cost</th></tr>";
   for (const auto* group : {&r.channel_cost, &r.stage_cost, &r.alpha_bin_cost})

@@ -1,6 +1,5 @@
 #include "pds_dynamics/pds_model.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "pds_aero/confluence_moment.hpp"
@@ -10,7 +9,6 @@ namespace pds::dynamics {
 namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-using Mat88 = Eigen::Matrix<double, Speed::kSize, Speed::kSize>;
 using Vec8 = Eigen::Matrix<double, Speed::kSize, 1>;
 
 // Gain of the term that pulls the integrated quaternion back to unit norm.
@@ -24,6 +22,35 @@ Matrix3d skew(const Vector3d& v) {
   Matrix3d S;
   S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
   return S;
+}
+
+// Solves S x = b for a symmetric positive definite 5x5 S by Cholesky (Golub & Van Loan, Alg.
+// 4.2.1), written out: Eigen's LLT costs several times more at this size.
+Eigen::Matrix<double, 5, 1> solveSpd5(const Eigen::Matrix<double, 5, 5>& S, const Eigen::Matrix<double, 5, 1>& b) {
+  double L[5][5] = {};
+  for (int j = 0; j < 5; ++j) {
+    double d = S(j, j);
+    for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
+    L[j][j] = std::sqrt(d);
+    for (int i = j + 1; i < 5; ++i) {
+      double v = S(i, j);
+      for (int k = 0; k < j; ++k) v -= L[i][k] * L[j][k];
+      L[i][j] = v / L[j][j];
+    }
+  }
+  double y[5];
+  for (int i = 0; i < 5; ++i) {
+    double v = b(i);
+    for (int k = 0; k < i; ++k) v -= L[i][k] * y[k];
+    y[i] = v / L[i][i];
+  }
+  Eigen::Matrix<double, 5, 1> x;
+  for (int i = 4; i >= 0; --i) {
+    double v = y[i];
+    for (int k = i + 1; k < 5; ++k) v -= L[k][i] * x(k);
+    x(i) = v / L[i][i];
+  }
+  return x;
 }
 
 struct AreaNow {
@@ -51,6 +78,8 @@ PdsModel::PdsModel(const Scenario& scenario, EffectList effects)
   vehicle_inertia_h_ = R_hv_ * v.inertia_kgm2.asDiagonal() * R_hv_.transpose();
   s_p_ = R_pl_ * Vector3d(0.0, 0.0, -p.line_length_m);
   d_h_ = Vector3d(0.0, 0.0, v.confluence_to_cg_m);
+  lever_arm_sq_p_ = skew(s_p_).transpose() * skew(s_p_);
+  vehicle_inertia_hinge_h_ = vehicle_inertia_h_ + v.mass_kg * skew(d_h_).transpose() * skew(d_h_);  // parallel axes
 }
 
 void PdsModel::derivatives(double t_s, const double* x, const StagingInputs& st, double* xdot) const {
@@ -119,14 +148,17 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const Vector3d v_v = v_c + R_nh * w_h.cross(d_h_);
   const Vector3d va = v_v - wind;
   const Matrix3d R_nv = R_nh * R_hv_;
-  const Vector3d u_v = R_nv.transpose() * va;
 
   EffectContext ctx;
   ctx.t_s = t_s;
   ctx.stage = an.stage;
   ctx.stage_start_s = an.stage_start_s;
   ctx.alpha_rad = alpha;
-  ctx.vehicle_alpha_rad = std::atan2(u_v.z(), u_v.x());
+  // Only effects and snapshots read the vehicle alpha: a plain right-hand side skips its atan2.
+  if (!effects_.empty() || snap) {
+    const Vector3d u_v = R_nv.transpose() * va;
+    ctx.vehicle_alpha_rad = std::atan2(u_v.z(), u_v.x());
+  }
   ctx.relative_yaw_rad = psi;
   ctx.airspeed_mps = V;
   ctx.pitch_rate_radps = w_p.y();
@@ -178,14 +210,14 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const Vector3d F_v_eff = F_v - m_v * a_v0;
   const Vector3d T_v_eff = -I_v * alpha_h0 - w_h.cross(I_v * w_h);
 
-  Mat88 M = Mat88::Zero();
-  M.block<3, 3>(0, 0).diagonal().setConstant(m_pt + m_v);
-  M.block<3, 3>(0, 3) = m_pt * X;
-  M.block<3, 3>(3, 3) = m_pt * X.transpose() * X;
-  M.block<3, 3>(3, 3) += I_p_diag.asDiagonal();
-  M.block<3, 5>(0, 3) += m_v * DG;
-  M.block<5, 5>(3, 3) += G.transpose() * (m_v * D.transpose() * D + I_v) * G;
-  M.block<5, 3>(3, 0) = M.block<3, 5>(0, 3).transpose();
+  // Mass matrix M = [m I3, B; B^T, C] over u, m = m_pt + m_v. X^T X and D^T D are constant (R_np
+  // and R_nh are rotations), so C's vehicle part is the vehicle's inertia about the hinge.
+  const double m_tot = m_pt + m_v;
+  Eigen::Matrix<double, 3, 5> B = m_v * DG;
+  B.leftCols<3>() += m_pt * X;
+  Eigen::Matrix<double, 5, 5> C = G.transpose() * vehicle_inertia_hinge_h_ * G;
+  C.topLeftCorner<3, 3>() += m_pt * lever_arm_sq_p_;
+  C.topLeftCorner<3, 3>().diagonal() += I_p_diag;
 
   Vec8 f;
   f.head<3>() = F_p + F_v_eff;
@@ -196,7 +228,12 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   f(Speed::kRelYawRate) += -j.yaw_stiffness_nm_per_rad * psi - j.yaw_damping_nms_per_rad * psi_d;
   f(Speed::kRelPitchRate) += -j.pitch_stiffness_nm_per_rad * th - j.pitch_damping_nms_per_rad * th_d;
 
-  const Vec8 u_dot = M.llt().solve(f);
+  // M u_dot = f through the Schur complement of the m I3 block: S = C - B^T B / m is 5x5 and SPD
+  // (as M is), a quarter of the work of the 8x8 Cholesky.
+  const Eigen::Matrix<double, 5, 5> S = C - B.transpose() * B / m_tot;
+  Vec8 u_dot;
+  u_dot.tail<5>() = solveSpd5(S, f.tail<5>() - B.transpose() * f.head<3>() / m_tot);
+  u_dot.head<3>() = (f.head<3>() - B * u_dot.tail<5>()) / m_tot;
 
   for (int i = 0; i < 3; ++i) {
     xdot[State::kPosN + i] = v_c[i];

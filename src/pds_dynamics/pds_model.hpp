@@ -80,6 +80,8 @@ class PdsModel {
   Eigen::Matrix3d vehicle_inertia_h_;  // vehicle inertia about its CG, hang-frame axes
   Eigen::Vector3d s_p_;           // confluence point -> parafoil CG (quarter chord), parafoil axes
   Eigen::Vector3d d_h_;           // confluence point -> vehicle CG, hang-frame axes
+  Eigen::Matrix3d lever_arm_sq_p_;           // [s_p]x^T [s_p]x: the parafoil CG's lever, per kg
+  Eigen::Matrix3d vehicle_inertia_hinge_h_;  // vehicle inertia about the confluence point, hang axes
 };
 
 // Rotation about a body axis by angle (right-handed), as the matrix whose columns are the

@@ -1,5 +1,6 @@
 #include "pds_dynamics/simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -28,13 +29,16 @@ std::string formatNumber(double v) {
 }
 }  // namespace
 
-TrimOutcome settledTrim(const std::vector<ModelSnapshot>& samples, double window_s, double split_alpha_rad) {
+namespace {
+// The settled trim over the samples in the last `window_s` of `samples` (each with .t_s, .alpha_rad).
+template <class Samples>
+TrimOutcome trimOver(const Samples& samples, double window_s, double split_alpha_rad) {
   TrimOutcome out;
   if (samples.empty()) return out;
   const double t_end = samples.back().t_s;
   double sum = 0.0, lo = 1e300, hi = -1e300;
   int n = 0;
-  for (const ModelSnapshot& s : samples) {
+  for (const auto& s : samples) {
     if (s.t_s < t_end - window_s) continue;
     sum += s.alpha_rad;
     lo = std::min(lo, s.alpha_rad);
@@ -47,6 +51,15 @@ TrimOutcome settledTrim(const std::vector<ModelSnapshot>& samples, double window
   out.window_start_s = t_end - window_s;
   out.window_end_s = t_end;
   return out;
+}
+
+struct AlphaSample {
+  double t_s, alpha_rad;
+};
+}  // namespace
+
+TrimOutcome settledTrim(const std::vector<ModelSnapshot>& samples, double window_s, double split_alpha_rad) {
+  return trimOver(samples, window_s, split_alpha_rad);
 }
 
 namespace {
@@ -280,14 +293,32 @@ SimulationResult Simulator::run(const std::function<void(const ModelSnapshot&)>&
     result.samples.push_back(step());
     if (on_sample) on_sample(result.samples.back());
   }
-  result.summary.stage_events = events_;
-  result.summary.trim = settledTrim(result.samples, kTrimWindow_s, sc.trim_split_alpha_rad);
-  result.summary.rhs_evaluations = integrator_.rhsEvaluations();
-  result.summary.steps = integrator_.steps();
-  result.summary.aero_out_of_range_samples = out_of_range_samples_;
-  result.summary.sensitivity_rhs_evaluations = sens_rhs_evaluations_;
-  result.summary.ended_by = ended_by_;
+  result.summary = summary(settledTrim(result.samples, kTrimWindow_s, sc.trim_split_alpha_rad));
   return result;
+}
+
+SimulationSummary Simulator::runSummary(const std::function<void(const ModelSnapshot&)>& on_sample) {
+  const Scenario& sc = model_.scenario();
+  std::vector<AlphaSample> alpha;
+  alpha.reserve(static_cast<std::size_t>(sc.duration_s * sc.output_rate_hz) + 2);
+  for (const ModelSnapshot* s = &start();; s = &step()) {
+    alpha.push_back({s->t_s, s->alpha_rad});
+    if (on_sample) on_sample(*s);
+    if (done_) break;
+  }
+  return summary(trimOver(alpha, kTrimWindow_s, sc.trim_split_alpha_rad));
+}
+
+SimulationSummary Simulator::summary(const TrimOutcome& trim) const {
+  SimulationSummary out;
+  out.stage_events = events_;
+  out.trim = trim;
+  out.rhs_evaluations = integrator_.rhsEvaluations();
+  out.steps = integrator_.steps();
+  out.aero_out_of_range_samples = out_of_range_samples_;
+  out.sensitivity_rhs_evaluations = sens_rhs_evaluations_;
+  out.ended_by = ended_by_;
+  return out;
 }
 
 }  // namespace pds::dynamics

@@ -77,6 +77,9 @@ class Simulator {
   const ModelSnapshot& step();
   // start() then step() to the end; on_sample sees every sample as it is made.
   SimulationResult run(const std::function<void(const ModelSnapshot&)>& on_sample = {});
+  // run() without keeping the samples (on_sample still sees each one): for sweeps, which need the
+  // summary and their own per-sample statistics only.
+  SimulationSummary runSummary(const std::function<void(const ModelSnapshot&)>& on_sample = {});
 
   const PdsModel& model() const { return model_; }
   const StageSource& stages() const { return *stages_; }
@@ -90,6 +93,7 @@ class Simulator {
 
  private:
   ModelSnapshot makeSnapshot();
+  SimulationSummary summary(const TrimOutcome& trim) const;
   void fireDueStages(double t_s, double q_pa);
   void checkHealth(const ModelSnapshot& s) const;
   [[noreturn]] void failIntegration(const IntegrationError& e) const;

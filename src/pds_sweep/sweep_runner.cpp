@@ -100,12 +100,12 @@ RunResult executeRun(const dynamics::Scenario& base, const Study& study, const R
   PeakTracker peaks{sc.release_time_s, sc.gravity_mps2, &r};
   try {
     dynamics::Simulator sim(sc);
-    const dynamics::SimulationResult result = sim.run(std::ref(peaks));
+    const dynamics::SimulationSummary summary = sim.runSummary(std::ref(peaks));
     r.status = RunStatus::kOk;
-    r.settled_alpha_deg = result.summary.trim.settled_alpha_rad * kRadToDeg;
-    r.alpha_spread_deg = result.summary.trim.alpha_spread_rad * kRadToDeg;
-    r.high_trim = result.summary.trim.high_trim;
-    r.ended_by = result.summary.ended_by;
+    r.settled_alpha_deg = summary.trim.settled_alpha_rad * kRadToDeg;
+    r.alpha_spread_deg = summary.trim.alpha_spread_rad * kRadToDeg;
+    r.high_trim = summary.trim.high_trim;
+    r.ended_by = summary.ended_by;
   } catch (const dynamics::SimulationError& e) {
     r.status = RunStatus::kDiverged;
     r.reason = e.what();

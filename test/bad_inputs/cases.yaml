@@ -424,9 +424,9 @@ cases:
   - case: fit_bounds_nothing_to_fit
     kind: fit_bounds
     input: fit_bounds/nothing_to_fit.yaml
-    wrong: "neither default nor coefficients"
+    wrong: "neither default, coefficients nor effects"
     where: whole file
-    message: ["expected a 'default' or a 'coefficients' key"]
+    message: ["expected a 'default', 'coefficients' or 'effects' key"]
   - case: fit_bounds_negative_relative
     kind: fit_bounds
     input: fit_bounds/negative_relative.yaml
@@ -437,7 +437,22 @@ cases:
     input: fit_bounds/empty.yaml
     wrong: "an empty file"
     where: whole file
-    message: ["expected a mapping with keys format, default and/or coefficients"]
+    message: ["expected a mapping with keys format, default, coefficients and/or effects"]
+  - case: fit_bounds_effect_unknown
+    kind: fit_bounds
+    input: fit_bounds/effect_unknown.yaml
+    wrong: "effect inflation_lagg"
+    message: ["key effects[0].id", "unknown effect 'inflation_lagg'", "inflation_lag"]
+  - case: fit_bounds_effect_discrete_fitted
+    kind: fit_bounds
+    input: fit_bounds/effect_discrete_fitted.yaml
+    wrong: "the stage of stage_lift_loss under fit"
+    message: ["key effects[0].fit.stage", "discrete choice", "hold it under params"]
+  - case: fit_bounds_effect_bounds_beyond_its_own
+    kind: fit_bounds
+    input: fit_bounds/effect_bounds_beyond_its_own.yaml
+    wrong: "tau_s lower 0 below the effect's 0.02"
+    message: ["key effects[0].fit.tau_s", "beyond the effect's own [0.02, 6]"]
   - case: weights_unknown_channel
     kind: weights
     input: weights/unknown_channel.yaml

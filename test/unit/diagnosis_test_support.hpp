@@ -35,7 +35,7 @@ inline std::vector<analysis::DiagnosisFlight> hiddenEffectFlights(const std::vec
                                                                   const analysis::CompareOptions& o) {
   std::vector<analysis::DiagnosisFlight> out;
   std::uint64_t seed = 100;
-  for (const char* v : {"p3d5_like.yaml", "p3d3_like.yaml"})
+  for (const char* v : {"p3d5_like.yaml", "p3d3_like_pitch.yaml"})
     out.push_back(analysis::prepareDiagnosisFlight(base, syntheticFlight(configScenario(v), hidden, seed++), o));
   return out;
 }

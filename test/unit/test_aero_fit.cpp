@@ -11,10 +11,12 @@
 #include "pds_analysis/run_summary.hpp"
 #include "pds_aero/confluence_moment.hpp"
 #include "pds_common/input_error.hpp"
+#include "table_test_support.hpp"
 
 using namespace pds;
 
 namespace {
+using pds::test::entryNamed;
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kSigmas = 3.0;
 // Floor of the recovery tolerance: the initial state is taken from a noisy record, which biases
@@ -26,12 +28,6 @@ constexpr double kSettleWindow_s = 10.0;
 // trims, where C_D cos(alpha + mu) = C_L sin(alpha + mu) roughly, stay put).
 const std::vector<std::pair<std::string, double>> kChanges = {
     {"CL@10deg", 1.08}, {"CD@10deg", 1.08}, {"CL@50deg", 1.08}, {"CD@50deg", 1.08}};
-
-aero::TableEntry entryNamed(const aero::AeroTable& t, const std::string& name) {
-  for (const auto& e : t.entries())
-    if (e.name == name) return e;
-  throw std::logic_error("no entry " + name);
-}
 
 const analysis::CoefficientFit& coeff(const analysis::AeroFitResult& r, const std::string& name) {
   for (const auto& c : r.coefficients)
@@ -68,7 +64,7 @@ const Flights& flights() {
       out.truth.setValue(e, factor * out.truth.value(e));
     }
     std::uint64_t seed = 500;
-    for (const char* v : {"p3d5_like.yaml", "p3d3_like.yaml"}) {
+    for (const char* v : {"p3d5_like.yaml", "p3d3_like_pitch.yaml"}) {
       dynamics::Scenario s = test::configScenario(v);
       s.aero = out.truth;
       out.flights.push_back(analysis::prepareFitFlight(out.base, test::syntheticFlight(s, {}, seed++), analysis::CompareOptions{}));
@@ -96,6 +92,35 @@ const analysis::AeroFitResult& jointFit() {
   return r;
 }
 
+// parseFitBounds refuses `text`, naming the file and `key`.
+void expectBoundsRefused(const std::string& text, const std::string& key, const aero::AeroTable& prior) {
+  try {
+    analysis::parseFitBounds(text, "bounds.yaml", prior);
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bounds.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    return;
+  }
+  ADD_FAILURE() << "accepted: " << text;
+}
+
+// The same two flights with an inflation lag hidden in them as well (tau 0.8 s, the effect's
+// default is 1.0 s), for fitting the lag's time constant with the table.
+const std::vector<analysis::FitFlight>& lagFlights() {
+  static const std::vector<analysis::FitFlight> out = [] {
+    const Flights& f = flights();
+    std::vector<analysis::FitFlight> v;
+    std::uint64_t seed = 700;
+    for (const char* name : {"p3d5_like.yaml", "p3d3_like_pitch.yaml"}) {
+      dynamics::Scenario s = test::configScenario(name);
+      s.aero = f.truth;
+      v.push_back(analysis::prepareFitFlight(f.base, test::syntheticFlight(s, {{"inflation_lag", {{"tau_s", 0.8}}}}, seed++),
+                                             analysis::CompareOptions{}));
+    }
+    return v;
+  }();
+  return out;
+}
 }  // namespace
 
 TEST(AeroFit, FlightsSettleAtTheirOwnTrims) {
@@ -174,16 +199,7 @@ TEST(AeroFit, RandomSearchAndTrendlineImproveTheCost) {
 
 TEST(AeroFit, BadBoundsAreRefusedNamingTheKey) {
   const aero::AeroTable& prior = flights().prior;
-  auto refusedWith = [&](const std::string& text, const std::string& key) {
-    try {
-      analysis::parseFitBounds(text, "bounds.yaml", prior);
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("bounds.yaml"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-      return;
-    }
-    ADD_FAILURE() << "accepted: " << text;
-  };
+  auto refusedWith = [&](const std::string& text, const std::string& key) { expectBoundsRefused(text, key, prior); };
   refusedWith("format: pds-fit-bounds/1\ncoefficients: {CL@12deg: {lower: 0, upper: 1}}\n", "coefficients.CL@12deg");
   refusedWith("format: pds-fit-bounds/1\ncoefficients: {CL@10deg: {lower: 0.9, upper: 0.8}}\n", "coefficients.CL@10deg");
   refusedWith("format: pds-fit-bounds/1\ncoefficients: {CD@10deg: {lower: 0.5, upper: 0.9}}\n", "coefficients.CD@10deg");
@@ -193,6 +209,58 @@ TEST(AeroFit, BadBoundsAreRefusedNamingTheKey) {
   int selected = 0;
   for (bool s : ok.selected) selected += s;
   EXPECT_EQ(selected, 1);
+}
+
+TEST(AeroFit, JointLmRecoversAnEffectParameterWithTheTable) {
+  const Flights& f = flights();
+  std::vector<std::string> names;
+  for (const auto& c : kChanges) names.push_back(c.first);
+  analysis::FitBounds b = boundsFor(f.prior, names);
+  b.effects = analysis::parseFitBounds("format: pds-fit-bounds/1\neffects: [{id: inflation_lag, fit: {tau_s: {lower: 0.1, upper: 3}}}]\n",
+                                       "bounds.yaml", f.prior)
+                  .effects;
+  ASSERT_EQ(b.effects.size(), 1u);
+  EXPECT_EQ(b.effects[0].fitted[0].start, 1.0);  // the effect's default
+  const analysis::AeroFitResult r = analysis::fitAeroTable(lagFlights(), f.prior, b, analysis::AeroFitOptions{});
+  ASSERT_EQ(r.effect_parameters.size(), 1u);
+  const analysis::EffectParameterFit& tau = r.effect_parameters[0];
+  EXPECT_EQ(tau.effect, "inflation_lag");
+  ASSERT_TRUE(std::isfinite(tau.std_error) && tau.std_error > 0.0);
+  EXPECT_NEAR(tau.fitted, 0.8, std::max(kSigmas * tau.std_error, 0.05)) << "std error " << tau.std_error;
+  EXPECT_LT(std::abs(tau.fitted - 0.8), std::abs(tau.start - 0.8));
+  for (const auto& [name, factor] : kChanges) {
+    const double truth = f.truth.value(entryNamed(f.truth, name));
+    EXPECT_LT(std::abs(coeff(r, name).fitted - truth), std::abs(coeff(r, name).prior - truth)) << name;
+  }
+  // One covariance over the entries and the lag; the fitted effect is what overlay.yaml adds.
+  EXPECT_EQ(r.fitted_names.back(), "inflation_lag.tau_s");
+  EXPECT_EQ(r.covariance.rows(), static_cast<Eigen::Index>(kChanges.size() + 1));
+  ASSERT_EQ(r.effects.size(), 1u);
+  EXPECT_EQ(r.effects[0].params.back().second, tau.fitted);
+  EXPECT_LT(r.final_cost, r.initial_cost);
+}
+
+TEST(AeroFit, BadEffectBoundsAreRefusedNamingTheKey) {
+  const aero::AeroTable& prior = flights().prior;
+  auto refusedWith = [&](const std::string& effects, const std::string& key) {
+    expectBoundsRefused("format: pds-fit-bounds/1\neffects: " + effects + "\n", key, prior);
+  };
+  refusedWith("[{id: inflation_lagg, fit: {tau_s: {}}}]", "effects[0].id");
+  refusedWith("[{id: inflation_lag, fit: {tau: {}}}]", "effects[0].fit.tau");
+  refusedWith("[{id: stage_lift_loss, fit: {stage: {}}}]", "effects[0].fit.stage");
+  refusedWith("[{id: stage_lift_loss, params: {factor: 0.5}, fit: {factor: {}}}]", "effects[0].fit.factor");
+  refusedWith("[{id: inflation_lag, fit: {tau_s: {lower: 0.0, upper: 2}}}]", "effects[0].fit.tau_s");
+  refusedWith("[{id: inflation_lag, fit: {tau_s: {lower: 2, upper: 3}}}]", "effects[0].fit.tau_s");  // start 1 outside
+  refusedWith("[{id: inflation_lag, fit: {}}]", "effects[0].fit");
+  const analysis::FitBounds ok = analysis::parseFitBounds(
+      "format: pds-fit-bounds/1\neffects: [{id: stage_lift_loss, params: {stage: 2}, fit: {factor: {lower: 0.3, upper: 1.0, start: 0.5}}}]\n",
+      "bounds.yaml", prior);
+  int selected = 0;
+  for (bool s : ok.selected) selected += s;
+  EXPECT_EQ(selected, 0);  // effects alone: the table is held
+  ASSERT_EQ(ok.effects.size(), 1u);
+  EXPECT_EQ(ok.effects[0].fixed, (std::vector<std::pair<std::string, double>>{{"stage", 2.0}}));
+  EXPECT_EQ(ok.effects[0].fitted[0].start, 0.5);
 }
 
 TEST(AeroFit, FlightWithoutSamplesAfterReleaseIsRefused) {

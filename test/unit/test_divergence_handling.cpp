@@ -15,12 +15,14 @@
 #include "pds_analysis/aero_fit.hpp"
 #include "pds_analysis/aero_fit_output.hpp"
 #include "pds_analysis/levenberg_marquardt.hpp"
+#include "table_test_support.hpp"
 #include "tool_process_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace pds;
 
 namespace {
+using pds::test::entryNamed;
 const fs::path kSource = PDS_SOURCE_DIR;
 const fs::path kFaults = kSource / "test" / "divergence";
 
@@ -38,11 +40,6 @@ class TempDir {
   fs::path path_;
 };
 
-aero::TableEntry entryNamed(const aero::AeroTable& t, const std::string& name) {
-  for (const auto& e : t.entries())
-    if (e.name == name) return e;
-  throw std::logic_error("no entry " + name);
-}
 }  // namespace
 
 TEST(DivergenceHandling, TheTumblingTableDivergesInProcessWithTimeStageAndState) {

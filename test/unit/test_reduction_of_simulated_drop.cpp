@@ -73,10 +73,10 @@ void expectRecovered(const char* config, double cl_tol, double cd_tol, double al
 // the hinge deflects by well under a degree.
 TEST(ReductionOfSimulatedDrop, RecoversTheModelsCoefficientsNoiseFree) {
   expectRecovered("p3d5_like.yaml", 0.02, 0.02, 1.0, false);
-  expectRecovered("p3d3_like.yaml", 0.02, 0.02, 1.0, false);
+  expectRecovered("p3d3_like_pitch.yaml", 0.02, 0.02, 1.0, false);
 }
 
 TEST(ReductionOfSimulatedDrop, RecoversTheModelsCoefficientsWithSensorNoise) {
   expectRecovered("p3d5_like.yaml", 0.03, 0.03, 1.5, true);
-  expectRecovered("p3d3_like.yaml", 0.03, 0.03, 1.5, true);
+  expectRecovered("p3d3_like_pitch.yaml", 0.03, 0.03, 1.5, true);
 }

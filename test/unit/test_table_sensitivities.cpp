@@ -8,10 +8,12 @@
 #include "diagnosis_test_support.hpp"
 #include "pds_analysis/aero_fit.hpp"
 #include "pds_analysis/sensitivity_jacobian.hpp"
+#include "table_test_support.hpp"
 
 using namespace pds;
 
 namespace {
+using pds::test::entryNamed;
 
 constexpr double kDuration_s = 25.0;
 
@@ -19,12 +21,6 @@ dynamics::Scenario shortDrop() {
   dynamics::Scenario s = test::configScenario("p3d5_like.yaml");
   s.duration_s = kDuration_s;
   return s;
-}
-
-aero::TableEntry entryNamed(const aero::AeroTable& t, const std::string& name) {
-  for (const aero::TableEntry& e : t.entries())
-    if (e.name == name) return e;
-  throw std::runtime_error("no table entry " + name);
 }
 
 std::vector<double> alphaOf(const std::vector<dynamics::ModelSnapshot>& samples) {
