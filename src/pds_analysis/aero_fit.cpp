@@ -108,7 +108,8 @@ struct TableProblem {
     return residuals(x, r) ? sumSquares(r) : kInf;
   }
   // The table columns from one forward-sensitivity run per flight; each effect parameter's column
-  // from one more run per flight (a one-sided difference, stepped away from its nearer bound).
+  // from one more run per flight (a one-sided difference, stepped away from its nearer bound); the
+  // residuals from one plain run per flight.
   // Flights and runs in parallel; rows stacked in flight order.
   bool residualsAndJacobian(const std::vector<double>& x, const std::vector<double>& steps, int threads,
                             std::vector<double>& r, Eigen::MatrixXd& J) const {
@@ -122,12 +123,19 @@ struct TableProblem {
     parallelFor(use.size(), threads, [&](std::size_t k) {
       const dynamics::Scenario s = scenarioAt(use[k], x);
       try {
+        // The residuals themselves always from a plain run, as every trial step's are: the
+        // sensitivity run's error control steps differently, and near a trim bifurcation its
+        // trajectory can settle at the other trim (LM would then compare trials with a cost
+        // that a plain run of the same table does not give).
+        std::vector<double> plain = evaluateModel(s, {}, (*flights)[use[k]].target, *compare).r;
         if (nt > 0) {
           per[k] = sensitivityResiduals(s, (*flights)[use[k]].target, *compare, fitted, table_steps);
+          if (per[k].r.size() != plain.size())
+            throw std::logic_error("residualsAndJacobian: the sensitivity run has other residuals than a plain run");
         } else {
-          per[k].r = evaluateModel(s, {}, (*flights)[use[k]].target, *compare).r;
-          per[k].J.resize(static_cast<Eigen::Index>(per[k].r.size()), 0);
+          per[k].J.resize(static_cast<Eigen::Index>(plain.size()), 0);
         }
+        per[k].r = std::move(plain);
       } catch (const dynamics::SimulationError&) {
         ok[k] = 0;
       }
@@ -210,9 +218,9 @@ LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const
 MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time_point t0, long sims_before,
                     std::vector<CostPoint>* history, const std::string& label) {
   const long per_eval = static_cast<long>(tp.use.size());
-  // A sensitivity Jacobian also runs each flight once per effect parameter.
+  // A sensitivity Jacobian runs each flight with the sensitivities, plainly, and once per effect parameter.
   const long per_jacobian =
-      o.jacobian == JacobianMethod::kSensitivities ? per_eval * static_cast<long>(1 + tp.size() - tp.tableCount()) : per_eval;
+      o.jacobian == JacobianMethod::kSensitivities ? per_eval * static_cast<long>(2 + tp.size() - tp.tableCount()) : per_eval;
   const std::vector<double>& x0 = tp.x0;
   std::mt19937_64 rng(o.seed);
   MethodOutcome best;
