@@ -89,6 +89,12 @@ include(cmake/pds_nodes.cmake OPTIONAL)
 # ---- Tests: every test/unit/test_*.cpp is one gtest linking the core. ----
 if(CATKIN_ENABLE_TESTING)
   file(GLOB unit_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/test_*.cpp)
+  if(PDS_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12's false -Wmaybe-uninitialized inside libstdc++'s std::regex when instrumented (as in
+    # cmake/pds_sweep.cmake): the tests that use std::regex; the plain build keeps the warning.
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/test/unit/test_divergence_handling.cpp
+      ${PROJECT_SOURCE_DIR}/test/unit/test_report_before_after.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  endif()
   foreach(src ${unit_tests})
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
