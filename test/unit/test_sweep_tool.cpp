@@ -20,6 +20,14 @@ namespace fs = std::filesystem;
 #include "tool_process_support.hpp"
 
 namespace {
+#if defined(__SANITIZE_ADDRESS__)
+// Sanitized runs: OpenMPI keeps what MPI_Init and its plugins allocate until the ranks exit, and
+// LeakSanitizer reports it from frames in plugins already unloaded (no suppression can name them):
+// leak checks are off in the MPI ranks, every other ASan and UBSan check stays on.
+constexpr const char* kRankSanitizerEnv = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
+#else
+constexpr const char* kRankSanitizerEnv = "";
+#endif
 using pds::test::slurp;
 const std::string kSource = PDS_SOURCE_DIR;
 const std::string kExe = PDS_SWEEP_EXE;
@@ -52,7 +60,8 @@ class SweepTool : public ::testing::Test {
            (dir_ / out).string() + " --no-report " + extra;
   }
   std::string mpirun(int ranks) const {
-    return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " + kMpiexec +
+    return std::string(kRankSanitizerEnv) +
+           "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " + kMpiexec +
            " -np " + std::to_string(ranks) + " ";
   }
   Outcome go(const std::string& cmd, const std::string& name) const { return run(cmd, dir_ / (name + ".log")); }
