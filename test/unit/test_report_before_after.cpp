@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "temp_dir_support.hpp"
 #include "tool_process_support.hpp"
 
 namespace fs = std::filesystem;
@@ -21,12 +22,6 @@ const fs::path kSource = PDS_SOURCE_DIR;
 
 class ReportBeforeAfter : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("pds_before_after_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::vector<std::string> flights() const {
     return {"--flight", (kSource / "data/synthetic/p3d5_like_flight").string(), "--flight",
@@ -57,7 +52,8 @@ class ReportBeforeAfter : public ::testing::Test {
     EXPECT_LT(after, before);
   }
 
-  fs::path dir_;
+  pds::test::TempDir tmp_{"before_after"};
+  const fs::path& dir_ = tmp_.path();
 };
 }  // namespace
 
