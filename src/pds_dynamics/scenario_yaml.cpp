@@ -159,8 +159,17 @@ void parseAtmosphere(const YamlFields& f, const YAML::Node& n, AtmosphereSpec& a
 }
 
 void parseStaging(const YamlFields& f, const YAML::Node& n, staging::StageSchedule& s) {
-  f.onlyKeys(n, {"initial_area_m2", "stages", "combine"}, "staging");
+  f.onlyKeys(n, {"initial_area_m2", "stages", "combine", "combine_inflation"}, "staging");
   if (n["initial_area_m2"]) s.initial_area_m2 = f.nonNegative(n, "initial_area_m2", "staging");
+  if (n["combine_inflation"]) {
+    const std::string rule = f.text(n, "combine_inflation", "staging");
+    if (rule == "fill_distance")
+      s.combined_inflation = staging::CombinedInflation::kFillDistance;
+    else if (rule == "sum_of_times")
+      s.combined_inflation = staging::CombinedInflation::kSumOfTimes;
+    else
+      f.fail("staging.combine_inflation", "expected 'fill_distance' or 'sum_of_times', got '" + rule + "'");
+  }
   if (n["stages"]) {
     const YAML::Node st = n["stages"];
     if (!st.IsSequence() || st.size() == 0) f.fail("staging.stages", "expected a non-empty list of stages");

@@ -57,8 +57,12 @@ StageSchedule combineStages(const StageSchedule& schedule, std::size_t first) {
   StageSchedule out = schedule;
   Stage& a = out.stages[first];
   const Stage& b = schedule.stages[first + 1];
+  const double prev_area_m2 = first == 0 ? schedule.initial_area_m2 : schedule.stages[first - 1].area_m2;
+  if (schedule.combined_inflation == CombinedInflation::kSumOfTimes)
+    a.inflate_s = a.inflate_s + b.inflate_s;
+  else
+    a.inflate_s *= (std::sqrt(b.area_m2) - std::sqrt(prev_area_m2)) / (std::sqrt(a.area_m2) - std::sqrt(prev_area_m2));
   a.area_m2 = b.area_m2;
-  a.inflate_s = a.inflate_s + b.inflate_s;
   out.stages.erase(out.stages.begin() + static_cast<std::ptrdiff_t>(first) + 1);
   if (!out.triggers.empty()) out.triggers.erase(out.triggers.begin() + static_cast<std::ptrdiff_t>(first) + 1);
   return out;

@@ -22,8 +22,18 @@ struct Trigger {
   double q_threshold_pa = 0.0;
 };
 
+// How long a merged stage (staging.combine) inflates.
+enum class CombinedInflation {
+  // The canopy fills over a fixed distance per unit of diameter grown (Knacke 1992, Parachute
+  // Recovery Systems Design Manual, ch. 5: filling time t_f = n D_0 / v): the first stage's time
+  // scaled by the diameters grown, (sqrt(A_2) - sqrt(A_0)) / (sqrt(A_1) - sqrt(A_0)).
+  kFillDistance,
+  kSumOfTimes,  // the two stages' inflation times added
+};
+
 struct StageSchedule {
   double initial_area_m2 = 0.0;  // area before stage 1 begins (canopy extracted, not inflated)
+  CombinedInflation combined_inflation = CombinedInflation::kFillDistance;
   std::vector<Stage> stages;
   std::vector<Trigger> triggers;  // one per stage (empty means all time triggers)
 };
@@ -35,7 +45,7 @@ struct StageSchedule {
 void validateSchedule(const StageSchedule& schedule, const std::string& source, const std::string& key_prefix = "");
 
 // Merges stage `first` (0-based) with the stage after it: one stage that starts when `first`
-// starts, reaches the later stage's area, and inflates over the sum of both inflation times.
+// starts, reaches the later stage's area, and inflates as schedule.combined_inflation says.
 // Throws std::invalid_argument when there is no stage after `first`.
 StageSchedule combineStages(const StageSchedule& schedule, std::size_t first);
 

@@ -220,6 +220,11 @@ cases:
     input: scenario/combine_out_of_range.yaml
     wrong: "combine names stage 5 of 5"
     message: ["key staging.combine", "expected stage numbers from 1 to 4", "got 5"]
+  - case: scenario_combine_inflation_unknown
+    kind: scenario
+    input: scenario/combine_inflation_unknown.yaml
+    wrong: "combine_inflation: instant"
+    message: ["key staging.combine_inflation", "expected 'fill_distance' or 'sum_of_times'", "got 'instant'"]
   - case: scenario_missing_base
     kind: scenario
     input: scenario/missing_base.yaml

@@ -1,6 +1,8 @@
 // The study's S' and the staging sequencer's state machine.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "pds_common/input_error.hpp"
 #include "pds_staging/staging_sequencer.hpp"
 
@@ -29,8 +31,25 @@ TEST(StageArea, RampsLinearlyThenHolds) {
   EXPECT_EQ(stageIndexAt(s, 15.0), 1);
 }
 
+TEST(StageArea, CombinedStagesFillTheLargerDiameterOverTheSameFillDistance) {
+  StageSchedule s = threeStages();
+  s.initial_area_m2 = 25.0;
+  const StageSchedule c = combineStages(s, 0);
+  ASSERT_EQ(c.stages.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.stages[0].area_m2, 200.0);
+  // diameter grows sqrt(200) - 5 instead of 10 - 5: the 2 s ramp scaled by (14.142 - 5) / 5
+  EXPECT_NEAR(c.stages[0].inflate_s, 2.0 * (std::sqrt(200.0) - 5.0) / 5.0, 1e-12);
+  s.stages[1].area_m2 = 100.0 + 1e-9;  // a stage that adds nothing takes no longer
+  EXPECT_NEAR(combineStages(s, 0).stages[0].inflate_s, 2.0, 1e-6);
+  // a later pair grows from the area of the stage before it
+  EXPECT_DOUBLE_EQ(combineStages(threeStages(), 1).stages[1].inflate_s,
+                   1.0 * (std::sqrt(500.0) - 10.0) / (std::sqrt(200.0) - 10.0));
+}
+
 TEST(StageArea, CombinedStagesOpenTheLaterAreaInOneRamp) {
-  const StageSchedule c = combineStages(threeStages(), 0);
+  StageSchedule s = threeStages();
+  s.combined_inflation = CombinedInflation::kSumOfTimes;
+  const StageSchedule c = combineStages(s, 0);
   ASSERT_EQ(c.stages.size(), 2u);
   EXPECT_DOUBLE_EQ(c.stages[0].area_m2, 200.0);
   EXPECT_DOUBLE_EQ(c.stages[0].inflate_s, 3.0);
