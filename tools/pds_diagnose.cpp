@@ -33,6 +33,13 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output directory (replaced atomically when complete)")->required();
   app.add_option("--overlay", overlays, "scenario overlay applied to the model first (e.g. an earlier round's overlay.yaml)");
   app.add_option("--effects", only, "only these effect ids (default: every registered effect)");
+  std::string domain = "trajectory";
+  app.add_option("--domain", domain,
+                 "where model and flight meet: trajectory (simulate each drop, compare the channels) or "
+                 "equation_error (evaluate the model along the measured flight, compare C_L and C_D: no trim to "
+                 "flip, for flights near a trim boundary; --refit-aero refits the C_L and C_D entries with each candidate)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"trajectory", "equation_error"}));
   app.add_flag("--refit-aero", opt.refit_aero,
                "refit the aero table first (the base the candidates are judged against), then each candidate jointly "
                "with the table (slower: one joint fit per candidate)");
@@ -47,6 +54,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plots", no_plots, "skip the before/after comparison and its plots");
   CLI11_PARSE(app, argc, argv);
   opt.only_effects = only;
+  opt.domain = domain == "equation_error" ? analysis::DiagnosisDomain::kEquationError : analysis::DiagnosisDomain::kTrajectory;
   if (!opt.refit_coefficients.empty() && !opt.refit_aero) {
     std::cerr << "pds_diagnose: error: --refit-coefficients needs --refit-aero\n";
     return 2;
@@ -95,7 +103,7 @@ int main(int argc, char** argv) {
                 << (v.diverged_evaluations ? " (" + std::to_string(v.diverged_evaluations) + " diverged trials)" : "")
                 << (v.failed ? " FAILED: " + v.failure : "") << "\n";
     }
-    std::cout << result.simulations << " simulations in " << result.wall_s << " s\n";
+    std::cout << result.simulations << " simulations in " << result.wall_s << " s" << " (domain " << result.domain << ")\n";
     if (result.aero_refit.done)
       std::cout << "aero refit (the base): cost " << result.aero_refit.cost_prior_table << " with the prior table -> "
                 << result.aero_refit.cost_refitted << " (" << result.aero_refit.coefficients.size() << " entries)\n";

@@ -267,6 +267,30 @@ std::vector<DiagnosisFlight> refitTable(const std::vector<DiagnosisFlight>& flig
   return refitted;
 }
 
+}  // namespace
+
+void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>& subset_estimates,
+                    const DiagnosisOptions& opt) {
+  // The residual-based standard error misses what differs from flight to flight (initial state,
+  // wind, sensor errors): add the jackknife spread of the subset fits (Efron & Stein 1981).
+  const double g = static_cast<double>(subset_estimates.size());
+  for (std::size_t i = 0; i < v.params.size() && g >= 2.0; ++i) {
+    double mean = 0.0, ss = 0.0;
+    for (const auto& e : subset_estimates) mean += e[i] / g;
+    for (const auto& e : subset_estimates) ss += (e[i] - mean) * (e[i] - mean);
+    const double jack_var = (g - 1.0) / g * ss;
+    ParameterEstimate& pe = v.params[i];
+    pe.std_error = std::sqrt(pe.std_error * pe.std_error + jack_var);
+    if (std::isfinite(pe.z)) pe.z = std::abs(pe.value - pe.null_value) / std::max(pe.std_error, 1e-300);
+  }
+  double best_z = 0.0;
+  for (const ParameterEstimate& pe : v.params)
+    if (std::isfinite(pe.z)) best_z = std::max(best_z, pe.z);
+  v.score = v.held_out_reduction_pct - opt.parameter_penalty_pct * static_cast<double>(v.candidate.fitted.size());
+  v.significant = best_z >= opt.significance_z && v.held_out_reduction_pct >= opt.min_held_out_reduction_pct;
+}
+
+namespace {
 CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const EffectCandidate& cand, double cost_before,
                        const DiagnosisOptions& opt) {
   CandidateVerdict v;
@@ -320,23 +344,7 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
     v.failure = std::string("held-out fit: ") + e.what();
     return v;
   }
-  // The residual-based standard error misses what differs from flight to flight (initial state,
-  // wind, sensor errors): add the jackknife spread of the subset fits (Efron & Stein 1981).
-  const double g = static_cast<double>(subset_estimates.size());
-  for (std::size_t i = 0; i < v.params.size() && g >= 2.0; ++i) {
-    double mean = 0.0, ss = 0.0;
-    for (const auto& e : subset_estimates) mean += e[i] / g;
-    for (const auto& e : subset_estimates) ss += (e[i] - mean) * (e[i] - mean);
-    const double jack_var = (g - 1.0) / g * ss;
-    ParameterEstimate& pe = v.params[i];
-    pe.std_error = std::sqrt(pe.std_error * pe.std_error + jack_var);
-    if (std::isfinite(pe.z)) pe.z = std::abs(pe.value - pe.null_value) / std::max(pe.std_error, 1e-300);
-  }
-  double best_z = 0.0;
-  for (const ParameterEstimate& pe : v.params)
-    if (std::isfinite(pe.z)) best_z = std::max(best_z, pe.z);
-  v.score = v.held_out_reduction_pct - opt.parameter_penalty_pct * static_cast<double>(cand.fitted.size());
-  v.significant = best_z >= opt.significance_z && v.held_out_reduction_pct >= opt.min_held_out_reduction_pct;
+  scoreCandidate(v, subset_estimates, opt);
   return v;
 }
 
@@ -445,22 +453,28 @@ std::vector<std::pair<std::string, double>> confounding(const std::vector<Diagno
 }
 
 void signature(const std::vector<DiagnosisFlight>& flights, const CompareOptions& o, DiagnosisResult& res) {
-  std::map<std::string, double> by_channel, by_stage, by_alpha;
+  SignatureTally tally;
   for (const DiagnosisFlight& f : flights) {
     std::vector<double> r;
     if (!flightResiduals(f, {}, o, r)) continue;
-    for (std::size_t i = 0; i < r.size() && i < f.r_channel.size(); ++i) {
-      const double e = r[i] * r[i];
-      by_channel[channelInfos()[static_cast<std::size_t>(f.r_channel[i])].name] += e;
-      by_stage[f.r_stage[i] < 0 ? std::string("before stage 1") : "stage " + std::to_string(f.r_stage[i] + 1)] += e;
-      if (std::isfinite(f.r_alpha_rad[i])) {
-        const double lo = kAlphaBin_deg * std::floor(f.r_alpha_rad[i] * kRadToDeg / kAlphaBin_deg);
-        std::ostringstream bin;
-        bin << lo << ".." << lo + kAlphaBin_deg << " deg";
-        by_alpha[bin.str()] += e;
-      }
-    }
+    for (std::size_t i = 0; i < r.size() && i < f.r_channel.size(); ++i)
+      tally.add(channelInfos()[static_cast<std::size_t>(f.r_channel[i])].name, f.r_stage[i], f.r_alpha_rad[i], r[i] * r[i]);
   }
+  tally.into(res);
+}
+}  // namespace
+
+void SignatureTally::add(const std::string& channel, int stage, double alpha_rad, double cost) {
+  by_channel[channel] += cost;
+  by_stage[stage < 0 ? std::string("before stage 1") : "stage " + std::to_string(stage + 1)] += cost;
+  if (!std::isfinite(alpha_rad)) return;
+  const double lo = kAlphaBin_deg * std::floor(alpha_rad * kRadToDeg / kAlphaBin_deg);
+  std::ostringstream bin;
+  bin << lo << ".." << lo + kAlphaBin_deg << " deg";
+  by_alpha[bin.str()] += cost;
+}
+
+void SignatureTally::into(DiagnosisResult& res) const {
   auto sorted = [](const std::map<std::string, double>& m) {
     std::vector<std::pair<std::string, double>> v(m.begin(), m.end());
     std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
@@ -470,7 +484,10 @@ void signature(const std::vector<DiagnosisFlight>& flights, const CompareOptions
   res.stage_cost = sorted(by_stage);
   res.alpha_bin_cost = sorted(by_alpha);
 }
-}  // namespace
+
+const char* domainName(DiagnosisDomain d) {
+  return d == DiagnosisDomain::kEquationError ? "equation_error" : "trajectory";
+}
 
 CompareOptions diagnosisCompareOptions() {
   CompareOptions o;
@@ -510,7 +527,70 @@ DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::D
   return f;
 }
 
+std::vector<CandidateVerdict> judgeCandidates(const std::vector<EffectCandidate>& candidates, const DiagnosisOptions& opt,
+                                              const std::function<CandidateVerdict(const EffectCandidate&)>& judge_one) {
+  std::vector<CandidateVerdict> ranking(candidates.size());
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  parallelFor(candidates.size(), opt.threads, [&](std::size_t i) {
+    ranking[i] = judge_one(candidates[i]);
+    if (opt.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      std::ostringstream s;
+      s.precision(3);
+      s << "[" << ++done << "/" << candidates.size() << "] " << candidates[i].label << ": cost " << ranking[i].cost_after
+        << " (" << ranking[i].cost_reduction_pct << "% fitted, " << ranking[i].held_out_reduction_pct << "% held out)";
+      opt.progress(s.str());
+    }
+  });
+  rankCandidates(ranking);
+  return ranking;
+}
+
+void rankCandidates(std::vector<CandidateVerdict>& ranking) {
+  std::stable_sort(ranking.begin(), ranking.end(), [](const CandidateVerdict& a, const CandidateVerdict& b) {
+    if (a.failed != b.failed) return !a.failed;
+    return a.score > b.score;
+  });
+}
+
+void concludeDiagnosis(DiagnosisResult& res, const DiagnosisOptions& opt) {
+  // The equation-error view's floor (what it leaves on the model's own drops) is approximate: the
+  // model's drops do not fly the flights' paths. There a significant candidate is reported even
+  // under the floor, and the floor only decides between no missing effect and unexplained.
+  const bool view = res.view_floor_cost > 0.0;
+  const bool lead_significant = !res.ranking.empty() && res.ranking.front().significant;
+  const bool at_noise = res.cost_before <= opt.noise_factor * (res.view_floor_cost + res.noise_cost);
+  std::ostringstream why;
+  why.precision(3);
+  if (at_noise && !(view && lead_significant)) {
+    res.verdict = "no_missing_effect";
+    why << "the base model's cost " << res.cost_before << " is within " << opt.noise_factor << "x the noise floor "
+        << res.noise_cost << " (the cost a perfect model would score against these flights' sensor noise)";
+    if (view)
+      why << " plus what this view leaves on the model's own simulated drops of these flights (" << res.view_floor_cost
+          << "), and no candidate is significant";
+  } else if (!res.ranking.empty() && res.ranking.front().significant) {
+    res.verdict = "effect_found";
+    const CandidateVerdict& lead = res.ranking.front();
+    why << lead.candidate.label << " removes " << lead.cost_reduction_pct << "% of the cost (" << lead.held_out_reduction_pct
+        << "% on held-out data)";
+  } else {
+    res.verdict = "unexplained";
+    why << "the base model's cost " << res.cost_before << " is "
+        << res.cost_before / std::max(res.noise_cost + res.view_floor_cost, 1e-300) << "x the noise floor"
+        << (view ? " (with the view's own floor)" : "") << " and no candidate removes it significantly; the residual is carried by "
+        << (res.channel_cost.empty() ? std::string("?") : res.channel_cost.front().first) << " in "
+        << (res.stage_cost.empty() ? std::string("?") : res.stage_cost.front().first);
+  }
+  if (res.aero_refit.done)
+    why << " (judged against the table refitted alone: cost " << res.aero_refit.cost_prior_table << " with the prior table, "
+        << res.aero_refit.cost_refitted << " refitted, " << res.aero_refit.coefficients.size() << " entries)";
+  res.explanation = why.str();
+}
+
 DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const DiagnosisOptions& opt) {
+  if (opt.domain == DiagnosisDomain::kEquationError) return diagnoseEquationError(given, opt);
   const auto t0 = std::chrono::steady_clock::now();
   if (given.empty()) throw std::invalid_argument("diagnose: no flight given");
   DiagnosisResult res;
@@ -532,54 +612,18 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const Diagno
       << " flight(s); trying " << candidates.size() << " candidate effects";
     opt.progress(s.str());
   }
-  res.ranking.resize(candidates.size());
-  std::mutex progress_mutex;
-  std::size_t done = 0;
-  parallelFor(candidates.size(), opt.threads, [&](std::size_t i) {
-    res.ranking[i] = judge(flights, candidates[i], res.cost_before, opt);
-    if (opt.progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      std::ostringstream s;
-      s.precision(3);
-      s << "[" << ++done << "/" << candidates.size() << "] " << candidates[i].label << ": cost " << res.ranking[i].cost_after
-        << " (" << res.ranking[i].cost_reduction_pct << "% fitted, " << res.ranking[i].held_out_reduction_pct
-        << "% held out)";
-      opt.progress(s.str());
-    }
-  });
-  std::stable_sort(res.ranking.begin(), res.ranking.end(), [](const CandidateVerdict& a, const CandidateVerdict& b) {
-    if (a.failed != b.failed) return !a.failed;
-    return a.score > b.score;
+  res.ranking = judgeCandidates(candidates, opt, [&](const EffectCandidate& c) {
+    return judge(flights, c, res.cost_before, opt);
   });
   res.simulations = res.aero_refit.simulations;
   for (const CandidateVerdict& v : res.ranking) res.simulations += v.simulations;
-
-  const bool at_noise = res.cost_before <= opt.noise_factor * res.noise_cost;
-  std::ostringstream why;
-  why.precision(3);
-  if (at_noise) {
-    res.verdict = "no_missing_effect";
-    why << "the base model's cost " << res.cost_before << " is within " << opt.noise_factor << "x the noise floor "
-        << res.noise_cost << " (the cost a perfect model would score against these flights' sensor noise)";
-  } else if (!res.ranking.empty() && res.ranking.front().significant) {
-    res.verdict = "effect_found";
+  concludeDiagnosis(res, opt);
+  if (res.verdict == "effect_found") {
     CandidateVerdict& lead = res.ranking.front();
     if (opt.progress) opt.progress("leader " + lead.candidate.label + ": locating it and its confounding with the table");
     lead.acts = whereItActs(flights, lead, opt.compare);
     if (!lead.aero_refitted) lead.confounded = confounding(flights, lead, opt, res.simulations);
-    why << lead.candidate.label << " removes " << lead.cost_reduction_pct << "% of the cost (" << lead.held_out_reduction_pct
-        << "% on held-out data)";
-  } else {
-    res.verdict = "unexplained";
-    why << "the base model's cost " << res.cost_before << " is " << res.cost_before / std::max(res.noise_cost, 1e-300)
-        << "x the noise floor and no candidate removes it significantly; the residual is carried by "
-        << (res.channel_cost.empty() ? std::string("?") : res.channel_cost.front().first) << " in "
-        << (res.stage_cost.empty() ? std::string("?") : res.stage_cost.front().first);
   }
-  if (res.aero_refit.done)
-    why << " (judged against the table refitted alone: cost " << res.aero_refit.cost_prior_table << " with the prior table, "
-        << res.aero_refit.cost_refitted << " refitted, " << res.aero_refit.coefficients.size() << " entries)";
-  res.explanation = why.str();
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,15 @@ namespace pds::analysis {
 // unreliable (a wrong wind estimate is one of the candidate effects).
 CompareOptions diagnosisCompareOptions();
 
+// Where the model meets the flight. kTrajectory (output error): the model is simulated from the
+// flight's initial state and compared channel by channel. kEquationError: the model is evaluated
+// along the measured flight and compared in C_L and C_D (equation_error.hpp); no trim to flip, so
+// it holds where flights sit near a trim boundary, but it sees only what changes the forces.
+enum class DiagnosisDomain { kTrajectory, kEquationError };
+const char* domainName(DiagnosisDomain d);
+
 struct DiagnosisOptions {
+  DiagnosisDomain domain = DiagnosisDomain::kTrajectory;
   CompareOptions compare = diagnosisCompareOptions();
   // Refit the aero table jointly: first the table alone (the base every candidate is judged
   // against), then each candidate's parameters with the table (pds_fit's lm, sensitivities for
@@ -99,11 +108,15 @@ struct AeroRefit {
 };
 
 struct DiagnosisResult {
+  std::string domain = "trajectory";  // domainName() of the options
   std::string verdict;  // effect_found | no_missing_effect | unexplained
   std::string explanation;
   AeroRefit aero_refit;
   double cost_before = 0.0;
   double noise_cost = 0.0;
+  // Equation error: what the view leaves on the model's own simulated drops of these flights (its
+  // quasi-steady, point-mass approximations); the verdict compares the cost above it with the noise.
+  double view_floor_cost = 0.0;
   std::vector<double> flight_cost_before;
   std::vector<CandidateVerdict> ranking;  // best first
   // The residual's signature (always filled): cost per channel, per stage, per alpha bin.
@@ -113,6 +126,26 @@ struct DiagnosisResult {
 };
 
 DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& options);
+// The equation-error diagnosis (diagnose() with domain kEquationError); equation_error_diagnosis.cpp.
+DiagnosisResult diagnoseEquationError(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& options);
+
+// Shared by both domains. The jackknife spread of the subset fits added to the standard errors,
+// then the score and significance of `v` (its params and held-out reduction filled in).
+void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>& subset_estimates,
+                    const DiagnosisOptions& options);
+void rankCandidates(std::vector<CandidateVerdict>& ranking);  // best first, failed last
+// Every candidate judged (in parallel, opt.threads, with a progress line each), then ranked.
+std::vector<CandidateVerdict> judgeCandidates(const std::vector<EffectCandidate>& candidates, const DiagnosisOptions& opt,
+                                              const std::function<CandidateVerdict(const EffectCandidate&)>& judge_one);
+// The residual's signature: cost summed by channel, stage (0-based, -1 before stage 1) and 10 deg
+// alpha bin, into the result's channel_cost, stage_cost and alpha_bin_cost (largest first).
+struct SignatureTally {
+  std::map<std::string, double> by_channel, by_stage, by_alpha;
+  void add(const std::string& channel, int stage, double alpha_rad, double cost);
+  void into(DiagnosisResult& result) const;
+};
+// verdict and explanation from the ranking, costs and noise floor.
+void concludeDiagnosis(DiagnosisResult& result, const DiagnosisOptions& options);
 
 // The residual vector of one flight with extra effects (false when the simulation diverged).
 bool flightResiduals(const DiagnosisFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,

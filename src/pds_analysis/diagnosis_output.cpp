@@ -56,19 +56,24 @@ nlohmann::json pairs(const std::vector<std::pair<std::string, double>>& v) {
 nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& o) {
   nlohmann::json j;
   j["format"] = "pds-diagnosis/1";
+  j["domain"] = r.domain;
   j["verdict"] = r.verdict;
   j["explanation"] = r.explanation;
   j["cost_before"] = r.cost_before;
   j["noise_floor_cost"] = r.noise_cost;
+  if (r.domain == "equation_error") j["view_floor_cost"] = r.view_floor_cost;
   j["noise_factor"] = o.noise_factor;
   nlohmann::json fl = nlohmann::json::array();
   for (std::size_t k = 0; k < flights.size(); ++k) {
     nlohmann::json noise = nlohmann::json::object();
     for (const ChannelInfo& info : channelInfos())
       if (o.compare.weight[index(info.id)] > 0.0) noise[info.name] = flights[k].noise_channel_rms[index(info.id)] * info.display_per_si;
-    fl.push_back({{"name", flights[k].target.name}, {"cost_before", flights[k].cost_before},
-                  {"noise_floor_cost", flights[k].noise_cost}, {"noise_rms_display_units", noise},
-                  {"scenario_notes", flights[k].notes}});
+    nlohmann::json e = {{"name", flights[k].target.name}, {"cost_before", flights[k].cost_before},
+                        {"noise_floor_cost", flights[k].noise_cost}, {"noise_rms_display_units", noise},
+                        {"scenario_notes", flights[k].notes}};
+    // cost_before above is the trajectory's (the simulated drop); the ranking's are in r.domain.
+    if (r.domain != "trajectory" && k < r.flight_cost_before.size()) e["cost_before_in_domain"] = r.flight_cost_before[k];
+    fl.push_back(e);
   }
   j["flights"] = fl;
   nlohmann::json ranking = nlohmann::json::array();
@@ -81,8 +86,13 @@ nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<Diagnos
                        {"simulations", r.aero_refit.simulations},
                        {"note", "the table refitted alone is the base every candidate is judged against; each candidate "
                                 "is then fitted jointly with the table (its table: the leader's fitted_table.yaml)"}};
+  if (r.domain == "equation_error")
+    j["equation_error"] = {{"residual", "(C_flight - C_predicted) q S' / (M g), over 0.01: force errors in 1 % of the weight"},
+                           {"channels", {"CL", "CD"}},
+                           {"held_out", "the candidate fitted without a flight, then held while the table is refitted on that flight alone"}};
   j["signature"] = {{"channels", pairs(r.channel_cost)}, {"stages", pairs(r.stage_cost)}, {"alpha_bins", pairs(r.alpha_bin_cost)}};
-  j["options"] = {{"refit_aero", o.refit_aero},
+  j["options"] = {{"domain", domainName(o.domain)},
+                  {"refit_aero", o.refit_aero},
                   {"parameter_penalty_pct", o.parameter_penalty_pct},
                   {"significance_z", o.significance_z},
                   {"min_held_out_reduction_pct", o.min_held_out_reduction_pct},
@@ -127,6 +137,11 @@ std::string diagnosisHtml(const DiagnosisResult& r, const std::vector<DiagnosisF
        "td.l{text-align:left}.sig{background:#dfd}.verdict{font-size:1.3em;padding:.5em;background:#eef}"
        "</style></head><body><h1>Which physical effect is missing?</h1>";
   h << "<p class=\"verdict\">Verdict: <b>" << r.verdict << "</b>. " << r.explanation << "</p>";
+  if (r.domain == "equation_error")
+    h << "<p>Domain: <b>equation error</b>. The model is evaluated along each measured flight, not simulated: the "
+         "study's C<sub>L</sub> and C<sub>D</sub> from F = Ma against what the model predicts the reduction would report "
+         "at the flight's own alpha, stage and speed (costs in force errors of 1 % of the weight). The before/after "
+         "plots below are simulated drops.</p>";
   h << "<p>Flights:";
   for (const DiagnosisFlight& f : flights) h << " " << f.target.name << " (cost " << f.cost_before << ", noise floor " << f.noise_cost << ")";
   h << ". Candidates fitted to all flights together; held-out: "

@@ -119,7 +119,6 @@ LmResult levenbergMarquardt(const LmProblem& p, const LmOptions& o) {
   Eigen::Map<const Eigen::VectorXd> rv0(r.data(), static_cast<Eigen::Index>(m));
   Eigen::MatrixXd A = J.transpose() * J;
   Eigen::VectorXd g = J.transpose() * rv0;
-  lambda *= std::max(1e-12, A.diagonal().maxCoeff());
   res.stop_reason = "iteration limit";
   for (int it = 1; it <= o.max_iterations; ++it) {
     res.iterations = it;

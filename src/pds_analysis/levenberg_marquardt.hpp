@@ -33,6 +33,8 @@ struct LmOptions {
   int max_iterations = 25;
   double relative_cost_tolerance = 1e-4;  // stop when a step improves the cost by less than this fraction
   double step_tolerance = 1e-6;           // stop when the step is below this fraction of the bounds' span
+  // Marquardt's damping, relative to the curvature: the step solves (A + lambda diag(1 + A)) dx = -g,
+  // so lambda is dimensionless (it is not scaled by the residuals' units).
   double initial_lambda = 1e-3;
   int threads = 0;  // 0: all hardware threads
   std::function<void(const LmIteration&)> on_iteration;

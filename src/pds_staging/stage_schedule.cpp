@@ -68,6 +68,14 @@ StageSchedule combineStages(const StageSchedule& schedule, std::size_t first) {
   return out;
 }
 
+double areaRateAt(const StageSchedule& schedule, double t_s) {
+  const int k = stageIndexAt(schedule, t_s);
+  if (k < 0) return 0.0;
+  const Stage& s = schedule.stages[static_cast<std::size_t>(k)];
+  const double prev = k == 0 ? schedule.initial_area_m2 : schedule.stages[static_cast<std::size_t>(k) - 1].area_m2;
+  return s.inflate_s > 0.0 && t_s < s.start_s + s.inflate_s ? (s.area_m2 - prev) / s.inflate_s : 0.0;
+}
+
 int stageIndexAt(const StageSchedule& schedule, double t_s) {
   int k = -1;
   for (std::size_t i = 0; i < schedule.stages.size(); ++i)
