@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -18,9 +17,12 @@ constexpr double kWindowEdgeTolerance = 1e-9;
 constexpr double kRankTolerance = 1e-12;
 constexpr int kSamplesBeyondCoefficients = 1;
 
-// Least-squares polynomial coefficients c (y ~ sum c_k u^k) by Householder QR of the Vandermonde
-// matrix; u is the time offset scaled to about [-1, 1] so the columns stay well conditioned.
-std::optional<std::vector<double>> fitPolynomial(const std::vector<double>& u, std::vector<double> y, int order) {
+// Smoothing weights of a window: the polynomial's value and slope at u = 0 are linear in the
+// samples, value = sum w0_r y_r and slope (per unit u) = sum w1_r y_r, with w_k the rows k of the
+// least-squares pseudo-inverse R^-1 Q^T of the Vandermonde matrix (Householder QR; u is the time
+// offset scaled to about [-1, 1] so the columns stay well conditioned). Returns false if the fit is
+// rank deficient.
+bool polynomialWeights(const std::vector<double>& u, int order, std::vector<double>& w0, std::vector<double>& w1) {
   const std::size_t rows = u.size();
   const std::size_t cols = static_cast<std::size_t>(order) + 1;
   std::vector<double> a(rows * cols);  // column-major
@@ -29,7 +31,14 @@ std::optional<std::vector<double>> fitPolynomial(const std::vector<double>& u, s
     for (std::size_t c = 0; c < cols; ++c, power *= u[r]) a[c * rows + r] = power;
   }
   double largest_diagonal = 0.0;
-  std::vector<double> diagonal(cols);
+  std::vector<double> diagonal(cols), v_norm2(cols, 0.0);
+  const auto reflect = [&](std::size_t k, double* x) {  // x -= 2 v (v.x) / |v|^2, v in column k
+    if (v_norm2[k] == 0.0) return;
+    double dot = 0.0;
+    for (std::size_t r = k; r < rows; ++r) dot += a[k * rows + r] * x[r];
+    const double scale = 2.0 * dot / v_norm2[k];
+    for (std::size_t r = k; r < rows; ++r) x[r] -= scale * a[k * rows + r];
+  };
   for (std::size_t k = 0; k < cols; ++k) {
     double norm = 0.0;
     for (std::size_t r = k; r < rows; ++r) norm += a[k * rows + r] * a[k * rows + r];
@@ -37,30 +46,38 @@ std::optional<std::vector<double>> fitPolynomial(const std::vector<double>& u, s
     const double alpha = a[k * rows + k] > 0.0 ? -norm : norm;
     diagonal[k] = alpha;
     largest_diagonal = std::max(largest_diagonal, std::abs(alpha));
-    if (norm == 0.0) return std::nullopt;
+    if (norm == 0.0) return false;
     // Householder vector v = x - alpha e_k stored in place of column k.
     a[k * rows + k] -= alpha;
-    double v_norm2 = 0.0;
-    for (std::size_t r = k; r < rows; ++r) v_norm2 += a[k * rows + r] * a[k * rows + r];
-    if (v_norm2 == 0.0) continue;
-    const auto reflect = [&](double* x) {
-      double dot = 0.0;
-      for (std::size_t r = k; r < rows; ++r) dot += a[k * rows + r] * x[r];
-      const double scale = 2.0 * dot / v_norm2;
-      for (std::size_t r = k; r < rows; ++r) x[r] -= scale * a[k * rows + r];
-    };
-    for (std::size_t c = k + 1; c < cols; ++c) reflect(&a[c * rows]);
-    reflect(y.data());
+    for (std::size_t r = k; r < rows; ++r) v_norm2[k] += a[k * rows + r] * a[k * rows + r];
+    for (std::size_t c = k + 1; c < cols; ++c) reflect(k, &a[c * rows]);
   }
   for (std::size_t k = 0; k < cols; ++k)
-    if (std::abs(diagonal[k]) <= kRankTolerance * largest_diagonal) return std::nullopt;
-  std::vector<double> coefficients(cols);
-  for (std::size_t k = cols; k-- > 0;) {
-    double sum = y[k];
-    for (std::size_t c = k + 1; c < cols; ++c) sum -= a[c * rows + k] * coefficients[c];
-    coefficients[k] = sum / diagonal[k];
-  }
-  return coefficients;
+    if (std::abs(diagonal[k]) <= kRankTolerance * largest_diagonal) return false;
+  // w_k = Q [R^-T e_k; 0], Q = H_0 H_1 ... H_{cols-1}; R(k, c) = a[c * rows + k] for c > k.
+  const auto weightsOf = [&](std::size_t k, std::vector<double>& w) {
+    w.assign(rows, 0.0);
+    for (std::size_t i = 0; i < cols; ++i) {
+      double sum = i == k ? 1.0 : 0.0;
+      for (std::size_t c = 0; c < i; ++c) sum -= a[i * rows + c] * w[c];
+      w[i] = sum / diagonal[i];
+    }
+    for (std::size_t h = cols; h-- > 0;) reflect(h, w.data());
+  };
+  weightsOf(0, w0);
+  weightsOf(1, w1);
+  return true;
+}
+
+// Window offsets this close (in units of the half window) share one set of weights: the interior
+// windows of evenly sampled data differ only by the rounding of their times.
+constexpr double kSameWindowTolerance = 1e-10;
+
+bool sameWindow(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(std::abs(a[i] - b[i]) <= kSameWindowTolerance)) return false;
+  return true;
 }
 
 void checkArguments(const std::vector<double>& t_s, const std::vector<double>& y, double window_s, int poly_order) {
@@ -98,7 +115,8 @@ SmoothedSeries smoothAndDifferentiate(const std::vector<double>& t_s, const std:
   const double tolerance_s = kWindowEdgeTolerance * window_s;
   const double first_s = valid_t.front();
   const double last_s = valid_t.back();
-  std::vector<double> u, window_y;
+  std::vector<double> u, cached_u, w0, w1;
+  bool cached_ok = false;
   for (std::size_t i = 0; i < y.size(); ++i) {
     if (!std::isfinite(y[i])) continue;
     const double t = t_s[i];
@@ -116,15 +134,20 @@ SmoothedSeries smoothAndDifferentiate(const std::vector<double>& t_s, const std:
     const auto count = static_cast<std::size_t>(end - begin);
     if (count < min_samples) continue;
     u.clear();
-    window_y.clear();
-    for (auto it = begin; it != end; ++it) {
-      u.push_back((*it - t) / half_s);
-      window_y.push_back(valid_y[static_cast<std::size_t>(it - valid_t.begin())]);
+    for (auto it = begin; it != end; ++it) u.push_back((*it - t) / half_s);
+    if (cached_u.empty() || !sameWindow(u, cached_u)) {
+      cached_ok = polynomialWeights(u, poly_order, w0, w1);
+      cached_u.swap(u);
     }
-    const auto c = fitPolynomial(u, window_y, poly_order);
-    if (!c) continue;
-    out.value[i] = (*c)[0];
-    out.derivative[i] = (*c)[1] / half_s;
+    if (!cached_ok) continue;
+    const double* window_y = valid_y.data() + (begin - valid_t.begin());
+    double value = 0.0, slope = 0.0;
+    for (std::size_t r = 0; r < count; ++r) {
+      value += w0[r] * window_y[r];
+      slope += w1[r] * window_y[r];
+    }
+    out.value[i] = value;
+    out.derivative[i] = slope / half_s;
   }
   return out;
 }
