@@ -339,7 +339,7 @@ JacobianMethod jacobianMethodFromName(const std::string& name) {
 
 const char* jacobianMethodDescription(JacobianMethod m) {
   return m == JacobianMethod::kSensitivities
-             ? "CVODES forward sensitivities (staggered, error-controlled): one run per flight per Jacobian"
+             ? "CVODES forward sensitivities (staggered, state error control): one run per flight per Jacobian"
              : "finite differences, one run per flight per coefficient, parallel";
 }
 

@@ -64,7 +64,7 @@ FitMethod fitMethodFromName(const std::string& name);  // pds::InputError for an
 const char* fitMethodName(FitMethod m);
 
 // How lm gets its Jacobian: CVODES forward sensitivities of the state to the fitted entries (one
-// run per flight gives every column, with the solver's error control on the sensitivities), or
+// run per flight gives every column; the steps are set by the state's error control alone), or
 // one-sided finite differences of re-run drops (one run per flight per column; kept for comparison).
 enum class JacobianMethod { kSensitivities, kFiniteDifferences };
 JacobianMethod jacobianMethodFromName(const std::string& name);  // "sensitivities" | "fd"
