@@ -90,16 +90,22 @@ struct TableProblem {
     for (dynamics::EffectSpec& e : effectsAt(x)) s.effects.push_back(std::move(e));
     return s;
   }
-  bool residuals(const std::vector<double>& x, std::vector<double>& r) const {
+  // Flights in parallel on up to `threads` threads; rows stacked in flight order.
+  bool residuals(const std::vector<double>& x, std::vector<double>& r, int threads = 1) const {
     throwIfInterrupted();
-    r.clear();
-    for (std::size_t f : use) {
+    std::vector<std::vector<double>> per(use.size());
+    std::vector<char> ok(use.size(), 1);
+    parallelFor(use.size(), threads, [&](std::size_t k) {
       try {
-        const WeightedResiduals w = evaluateModel(scenarioAt(f, x), {}, (*flights)[f].target, *compare);
-        r.insert(r.end(), w.r.begin(), w.r.end());
+        per[k] = evaluateModel(scenarioAt(use[k], x), {}, (*flights)[use[k]].target, *compare).r;
       } catch (const dynamics::SimulationError&) {
-        return false;
+        ok[k] = 0;
       }
+    });
+    r.clear();
+    for (std::size_t k = 0; k < use.size(); ++k) {
+      if (!ok[k]) return false;
+      r.insert(r.end(), per[k].begin(), per[k].end());
     }
     return true;
   }
@@ -107,39 +113,39 @@ struct TableProblem {
     std::vector<double> r;
     return residuals(x, r) ? sumSquares(r) : kInf;
   }
-  // The table columns from one forward-sensitivity run per flight; each effect parameter's column
-  // from one more run per flight (a one-sided difference, stepped away from its nearer bound); the
-  // residuals from one plain run per flight.
+  // The Jacobian at x, whose residuals (from a plain run per flight, `residuals`) are r: the table
+  // columns from one forward-sensitivity run per flight; each effect parameter's column from one
+  // more run per flight (a one-sided difference, stepped away from its nearer bound).
   // Flights and runs in parallel; rows stacked in flight order.
-  bool residualsAndJacobian(const std::vector<double>& x, const std::vector<double>& steps, int threads,
-                            std::vector<double>& r, Eigen::MatrixXd& J) const {
+  bool jacobian(const std::vector<double>& x, const std::vector<double>& r, const std::vector<double>& steps,
+                int threads, Eigen::MatrixXd& J) const {
     throwIfInterrupted();
     const std::size_t nt = tableCount(), n = size();
     std::vector<aero::TableEntry> fitted;
     for (std::size_t k : fit) fitted.push_back(entries[k]);
     const std::vector<double> table_steps(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(nt));
-    std::vector<SensitivityResiduals> per(use.size());
+    // Each flight's rows in r: the residual layout is fixed per flight (weightedResiduals).
+    std::vector<std::size_t> row0(use.size() + 1, 0);
+    for (std::size_t k = 0; k < use.size(); ++k) row0[k + 1] = row0[k] + residualCount((*flights)[use[k]].target, *compare);
+    if (row0.back() != r.size()) throw std::logic_error("TableProblem::jacobian: r is not the flights' residuals");
+    std::vector<Eigen::MatrixXd> per(use.size());
     std::vector<char> ok(use.size(), 1);
-    parallelFor(use.size(), threads, [&](std::size_t k) {
-      const dynamics::Scenario s = scenarioAt(use[k], x);
-      try {
-        // The residuals themselves always from a plain run, as every trial step's are: the
-        // sensitivity run's error control steps differently, and near a trim bifurcation its
-        // trajectory can settle at the other trim (LM would then compare trials with a cost
-        // that a plain run of the same table does not give).
-        std::vector<double> plain = evaluateModel(s, {}, (*flights)[use[k]].target, *compare).r;
-        if (nt > 0) {
-          per[k] = sensitivityResiduals(s, (*flights)[use[k]].target, *compare, fitted, table_steps);
-          if (per[k].r.size() != plain.size())
-            throw std::logic_error("residualsAndJacobian: the sensitivity run has other residuals than a plain run");
-        } else {
-          per[k].J.resize(static_cast<Eigen::Index>(plain.size()), 0);
+    if (nt > 0)
+      parallelFor(use.size(), threads, [&](std::size_t k) {
+        try {
+          // The residuals themselves always come from a plain run, as every trial step's do: the
+          // sensitivity run steps differently, and near a trim bifurcation its trajectory can
+          // settle at the other trim (LM would then compare trials with a cost that a plain run
+          // of the same table does not give). Its own residuals are only the columns' base.
+          SensitivityResiduals sr = sensitivityResiduals(scenarioAt(use[k], x), (*flights)[use[k]].target, *compare,
+                                                         fitted, table_steps);
+          if (sr.r.size() != row0[k + 1] - row0[k])
+            throw std::logic_error("TableProblem::jacobian: the sensitivity run has other residuals than a plain run");
+          per[k] = std::move(sr.J);
+        } catch (const dynamics::SimulationError&) {
+          ok[k] = 0;
         }
-        per[k].r = std::move(plain);
-      } catch (const dynamics::SimulationError&) {
-        ok[k] = 0;
-      }
-    });
+      });
     for (char o : ok)
       if (!o) return false;
     const std::size_t ne = n - nt;
@@ -159,23 +165,19 @@ struct TableProblem {
     });
     for (char o : moved_ok)
       if (!o) return false;
-    Eigen::Index rows = 0;
-    for (const SensitivityResiduals& f : per) rows += static_cast<Eigen::Index>(f.r.size());
-    r.clear();
-    J.resize(rows, static_cast<Eigen::Index>(n));
-    Eigen::Index at = 0;
+    J.resize(static_cast<Eigen::Index>(r.size()), static_cast<Eigen::Index>(n));
     for (std::size_t k = 0; k < use.size(); ++k) {
-      const SensitivityResiduals& f = per[k];
-      const Eigen::Index m = static_cast<Eigen::Index>(f.r.size());
-      r.insert(r.end(), f.r.begin(), f.r.end());
-      if (nt > 0) J.block(at, 0, m, static_cast<Eigen::Index>(nt)) = f.J;
+      const Eigen::Index at = static_cast<Eigen::Index>(row0[k]);
+      const Eigen::Index m = static_cast<Eigen::Index>(row0[k + 1] - row0[k]);
+      if (nt > 0) J.block(at, 0, m, static_cast<Eigen::Index>(nt)) = per[k];
       for (std::size_t j = 0; j < ne; ++j) {
         const std::vector<double>& rm = moved[k * ne + j];
-        if (rm.size() != f.r.size()) throw std::logic_error("residualsAndJacobian: an effect's run has other residuals");
+        if (static_cast<Eigen::Index>(rm.size()) != m)
+          throw std::logic_error("TableProblem::jacobian: an effect's run has other residuals");
         for (Eigen::Index i = 0; i < m; ++i)
-          J(at + i, static_cast<Eigen::Index>(nt + j)) = (rm[static_cast<std::size_t>(i)] - f.r[static_cast<std::size_t>(i)]) / h[j];
+          J(at + i, static_cast<Eigen::Index>(nt + j)) =
+              (rm[static_cast<std::size_t>(i)] - r[static_cast<std::size_t>(at + i)]) / h[j];
       }
-      at += m;
     }
     return true;
   }
@@ -203,14 +205,18 @@ LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const
     p.fd_step.push_back(k < tp.tableCount() ? std::min(o.fd_step, kMaxFdFraction * (tp.hi[k] - tp.lo[k]))
                                             : kEffectFdFraction * (tp.hi[k] - tp.lo[k]));
   p.x0 = x0;
-  p.residuals = [&tp](const std::vector<double>& x, std::vector<double>& r) { return tp.residuals(x, r); };
   if (o.jacobian == JacobianMethod::kSensitivities) {
     const std::vector<double> steps = p.fd_step;
     const int threads = o.lm.threads;
-    p.residuals_and_jacobian = [&tp, steps, threads](const std::vector<double>& x, std::vector<double>& r,
-                                                      Eigen::MatrixXd& J) {
-      return tp.residualsAndJacobian(x, steps, threads, r, J);
+    p.residuals = [&tp, threads](const std::vector<double>& x, std::vector<double>& r) {
+      return tp.residuals(x, r, threads);
     };
+    p.jacobian = [&tp, steps, threads](const std::vector<double>& x, const std::vector<double>& r, Eigen::MatrixXd& J) {
+      return tp.jacobian(x, r, steps, threads, J);
+    };
+  } else {
+    // The difference columns already run in parallel.
+    p.residuals = [&tp](const std::vector<double>& x, std::vector<double>& r) { return tp.residuals(x, r); };
   }
   return p;
 }
@@ -218,9 +224,10 @@ LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const
 MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time_point t0, long sims_before,
                     std::vector<CostPoint>* history, const std::string& label) {
   const long per_eval = static_cast<long>(tp.use.size());
-  // A sensitivity Jacobian runs each flight with the sensitivities, plainly, and once per effect parameter.
-  const long per_jacobian =
-      o.jacobian == JacobianMethod::kSensitivities ? per_eval * static_cast<long>(2 + tp.size() - tp.tableCount()) : per_eval;
+  // A sensitivity Jacobian runs each flight with the sensitivities and once per effect parameter
+  // (the residuals at its point are the start's or the accepted trial's).
+  const long sens_per_jacobian = tp.tableCount() > 0 ? per_eval : 0;
+  const long per_jacobian = sens_per_jacobian + per_eval * static_cast<long>(tp.size() - tp.tableCount());
   const std::vector<double>& x0 = tp.x0;
   std::mt19937_64 rng(o.seed);
   MethodOutcome best;
@@ -252,7 +259,7 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
       continue;  // a random start where the model cannot fly
     }
     sims += r.evaluations * per_eval + r.jacobian_evaluations * per_jacobian;
-    best.sensitivity_simulations += r.jacobian_evaluations * per_eval;
+    best.sensitivity_simulations += r.jacobian_evaluations * sens_per_jacobian;
     best.diverged_trials += r.failed_evaluations;
     best.rejected_steps += r.rejected_steps;
     if (history && s > 0 && r.cost < best.cost) history->push_back({sims_before + sims, r.cost, secondsSince(t0)});

@@ -163,6 +163,14 @@ ModelTrack simulateTrack(const dynamics::Scenario& scenario, const dynamics::Eff
   return modelTrackFromSimulation(scenario, sim.run(), target, o, std::move(label));
 }
 
+std::size_t residualCount(const FlightTarget& target, const CompareOptions& o) {
+  std::size_t n = 0;
+  for (std::size_t c = 0; c < kChannelCount; ++c)
+    if (o.weight[c] > 0.0)
+      for (double y : target.compared[c]) n += std::isfinite(y) ? 1 : 0;
+  return n;
+}
+
 double residual(Channel c, double model, double flight) {
   const double r = model - flight;
   return channelInfo(c).angle ? wrapPi(r) : r;

@@ -100,6 +100,8 @@ struct WeightedResiduals {
   std::array<std::size_t, kChannelCount> n_model_missing{};  // usable flight samples where the model is NaN (r = 0)
 };
 
+// Length of weightedResiduals(...).r for this target and options, whatever the model.
+std::size_t residualCount(const FlightTarget& target, const CompareOptions& o);
 // Residual of one sample (model - flight), wrapped for angle channels; NaN when either is NaN.
 double residual(Channel c, double model, double flight);
 // Fills `out` (reusing its storage).

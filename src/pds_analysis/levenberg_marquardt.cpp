@@ -71,30 +71,20 @@ LmResult levenbergMarquardt(const LmProblem& p, const LmOptions& o) {
   std::vector<double> x = clampToBounds(p, p.x0), r;
   Eigen::MatrixXd J;
   long jacobian_evaluations = 0;
-  bool start_ok = false;
-  if (p.residuals_and_jacobian) {
-    ++jacobian_evaluations;
-    start_ok = p.residuals_and_jacobian(x, r, J);
-  } else {
-    start_ok = evaluate(x, r);
-  }
-  if (!start_ok) throw std::runtime_error("levenbergMarquardt: the model cannot be evaluated at the start point");
+  if (!evaluate(x, r)) throw std::runtime_error("levenbergMarquardt: the model cannot be evaluated at the start point");
   const std::size_t m = r.size();
   double cost = sumSquares(r);
   res.initial_cost = cost;
   res.cost_history.push_back(cost);
 
-  if (!p.residuals_and_jacobian) J.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(n));
+  J.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(n));
   auto jacobian = [&](const std::vector<double>& at, const std::vector<double>& r_at) {
-    if (p.residuals_and_jacobian) {
-      std::vector<double> r_again;
+    if (p.jacobian) {
       Eigen::MatrixXd J_at;
       ++jacobian_evaluations;
-      // r_at came from a plain run; a sensitivity run of the same point differs by the solver's
-      // tolerance only, and its Jacobian is what is used.
-      if (p.residuals_and_jacobian(at, r_again, J_at) && J_at.rows() == static_cast<Eigen::Index>(m) &&
+      if (p.jacobian(at, r_at, J_at) && J_at.rows() == static_cast<Eigen::Index>(m) &&
           J_at.cols() == static_cast<Eigen::Index>(n)) {
-        J = J_at;
+        J = std::move(J_at);
       } else {
         ++failed;
         J.setZero();  // no information: the next trial steps are plain descent on lambda alone
@@ -115,7 +105,7 @@ LmResult levenbergMarquardt(const LmProblem& p, const LmOptions& o) {
   };
 
   double lambda = o.initial_lambda, nu = 2.0;
-  if (!p.residuals_and_jacobian) jacobian(x, r);
+  jacobian(x, r);
   Eigen::Map<const Eigen::VectorXd> rv0(r.data(), static_cast<Eigen::Index>(m));
   Eigen::MatrixXd A = J.transpose() * J;
   Eigen::VectorXd g = J.transpose() * rv0;

@@ -17,9 +17,10 @@ struct LmProblem {
   std::vector<double> fd_step;  // absolute finite-difference step per parameter
   // Fills r (same length every call); returns false when the model cannot be evaluated there.
   std::function<bool(const std::vector<double>& x, std::vector<double>& r)> residuals;
-  // Optional: the residuals and their Jacobian (r.size() x n) from one evaluation. When set, it
-  // replaces the finite differences; a point where it fails (the model diverges) counts as failed.
-  std::function<bool(const std::vector<double>& x, std::vector<double>& r, Eigen::MatrixXd& J)> residuals_and_jacobian;
+  // Optional: the Jacobian (r.size() x n) at x, whose residuals from `residuals` are r (the start
+  // point's, or the accepted trial's: not evaluated again). When set, it replaces the finite
+  // differences; a point where it fails (the model diverges) counts as failed.
+  std::function<bool(const std::vector<double>& x, const std::vector<double>& r, Eigen::MatrixXd& J)> jacobian;
 };
 
 struct LmIteration {
@@ -45,7 +46,7 @@ struct LmResult {
   std::vector<double> cost_history;  // after each accepted iteration, starting with the initial cost
   int iterations = 0;
   long evaluations = 0;  // residual evaluations (each one model run per flight)
-  long jacobian_evaluations = 0;  // residuals_and_jacobian calls (each one model run per flight)
+  long jacobian_evaluations = 0;  // LmProblem::jacobian calls
   bool converged = false;
   std::string stop_reason;
   // Evaluations the model could not make (a diverged simulation): each counted as an infinite cost
