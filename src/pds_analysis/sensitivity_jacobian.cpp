@@ -36,7 +36,7 @@ SensitivityResiduals sensitivityResiduals(const dynamics::Scenario& scenario, co
   moved.summary = nominal.summary;
   for (std::size_t j = 0; j < entries.size(); ++j) {
     const double h = steps[j];
-    moved.samples = sim.linearisedSamples(j, h);
+    sim.linearisedSamples(j, h, moved.samples);
     const std::vector<double> r_up = weightedResiduals(target, modelTrackFromSimulation(scenario, moved, target, o), o).r;
     if (static_cast<Eigen::Index>(r_up.size()) != m)
       throw std::logic_error("sensitivityResiduals: the residual layout changed with the table");

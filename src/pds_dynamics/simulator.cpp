@@ -133,23 +133,29 @@ void Simulator::keepSensitivitySample() {
   if (sens_entries_.empty()) return;
   sample_t_s_.push_back(t_s_);
   sample_states_.push_back(x_);
-  sample_sens_.push_back(integrator_.sensitivities());
+  const std::vector<double>& s = integrator_.sensitivities();
+  sample_sens_.insert(sample_sens_.end(), s.begin(), s.end());
 }
 
 std::vector<ModelSnapshot> Simulator::linearisedSamples(std::size_t j, double h) const {
+  std::vector<ModelSnapshot> out;
+  linearisedSamples(j, h, out);
+  return out;
+}
+
+void Simulator::linearisedSamples(std::size_t j, double h, std::vector<ModelSnapshot>& out) const {
   if (j >= sens_entries_.size()) throw std::out_of_range("Simulator::linearisedSamples: no sensitivity " + std::to_string(j));
   PdsModel moved = model_;
   const aero::TableEntry& e = sens_entries_[j];
   moved.setTableValue(e, model_.scenario().aero.value(e) + h);
-  std::vector<ModelSnapshot> out;
-  out.reserve(sample_states_.size());
+  const std::size_t per_sample = sens_entries_.size() * State::kSize;
+  out.resize(sample_states_.size());
   for (std::size_t k = 0; k < sample_states_.size(); ++k) {
     StateVector x = sample_states_[k];
-    const double* s = sample_sens_[k].data() + j * State::kSize;
+    const double* s = sample_sens_.data() + k * per_sample + j * State::kSize;
     for (int i = 0; i < State::kSize; ++i) x[i] += h * s[i];
-    out.push_back(moved.snapshot(sample_t_s_[k], x.data(), {&stages_->realised()}));
+    out[k] = moved.snapshot(sample_t_s_[k], x.data(), {&stages_->realised()});
   }
-  return out;
 }
 
 void Simulator::fireDueStages(double t_s, double q_pa) {
@@ -173,6 +179,13 @@ const ModelSnapshot& Simulator::start() {
   sample_t_s_.clear();
   sample_states_.clear();
   sample_sens_.clear();
+  if (!sens_entries_.empty()) {
+    // One block for the whole run: a vector per sample cost a page fault each.
+    const std::size_t samples = static_cast<std::size_t>(n_outputs_) + 1;
+    sample_t_s_.reserve(samples);
+    sample_states_.reserve(samples);
+    sample_sens_.reserve(samples * sens_entries_.size() * State::kSize);
+  }
   keepSensitivitySample();
   return last_;
 }

@@ -70,6 +70,8 @@ class Simulator {
   // The run's output samples as a run with entry j's value moved by h would give them to first
   // order in h: each state moved by h dx/dp_j, the outputs computed with the moved table.
   std::vector<ModelSnapshot> linearisedSamples(std::size_t j, double h) const;
+  // The same into `out`, reusing its storage (one column after another of a Jacobian).
+  void linearisedSamples(std::size_t j, double h, std::vector<ModelSnapshot>& out) const;
 
   const ModelSnapshot& start();
   bool done() const { return done_; }
@@ -118,7 +120,7 @@ class Simulator {
   long sens_rhs_evaluations_ = 0;
   std::vector<double> sample_t_s_;
   std::vector<StateVector> sample_states_;
-  std::vector<std::vector<double>> sample_sens_;  // per sample: [j * kSize + i]
+  std::vector<double> sample_sens_;  // sample k's sensitivities at [k * ns * kSize + j * kSize + i]
 };
 
 }  // namespace pds::dynamics
