@@ -19,11 +19,11 @@ double wrapPi(double a) { return a - 2.0 * M_PI * std::round(a / (2.0 * M_PI)); 
 
 bool isCoefficient(Channel c) { return c == Channel::kCL || c == Channel::kCD || c == Channel::kCDSystem; }
 
-// Linear interpolation of (t, y) at the sorted times tq; NaN outside [t.front(), t.back()].
-std::vector<double> interpolateAt(const std::vector<double>& t, const std::vector<double>& y,
-                                  const std::vector<double>& tq, bool angle) {
-  std::vector<double> out(tq.size(), kNaN);
-  if (t.empty()) return out;
+// Linear interpolation of (t, y) at the sorted times tq into out; NaN outside [t.front(), t.back()].
+void interpolateAt(const std::vector<double>& t, const std::vector<double>& y, const std::vector<double>& tq,
+                   bool angle, std::vector<double>& out) {
+  out.assign(tq.size(), kNaN);
+  if (t.empty()) return;
   std::size_t j = 0;
   for (std::size_t i = 0; i < tq.size(); ++i) {
     const double q = tq[i];
@@ -41,7 +41,6 @@ std::vector<double> interpolateAt(const std::vector<double>& t, const std::vecto
     const double d = angle ? wrapPi(y[j + 1] - y[j]) : y[j + 1] - y[j];
     out[i] = y[j] + f * d;
   }
-  return out;
 }
 
 void readMap(CompareOptions& o, const YamlFields& f, const YAML::Node& n, const std::string& path, bool scales) {
@@ -138,18 +137,35 @@ FlightTarget prepareFlight(replay::DropRecord record, const CompareOptions& o) {
   return t;
 }
 
+namespace {
+// m's reduction and values (not its record) for a model record; own and t_rel are scratch.
+void fillTrack(const replay::DropRecord& model_record, const FlightTarget& target, const CompareOptions& o,
+               ModelTrack& m, ChannelSeries& own, std::vector<double>& t_rel) {
+  replay::reduceFlight(model_record, reductionOptions(model_record.meta, o), m.reduction);
+  channelsFromReduction(model_record, m.reduction, own);
+  t_rel.resize(model_record.size());
+  for (std::size_t i = 0; i < t_rel.size(); ++i) t_rel[i] = model_record.time_s[i] - model_record.meta.release_time_s;
+  for (const ChannelInfo& info : channelInfos())
+    interpolateAt(t_rel, own[index(info.id)], target.t_rel_s, info.angle, m.values[index(info.id)]);
+}
+}  // namespace
+
 ModelTrack modelTrackFromRecord(const replay::DropRecord& model_record, const FlightTarget& target,
                                 const CompareOptions& o, std::string label) {
   ModelTrack m;
   m.label = std::move(label);
   m.record = model_record;
-  m.reduction = replay::reduceFlight(model_record, reductionOptions(model_record.meta, o));
-  const ChannelSeries own = channelsFromReduction(model_record, m.reduction);
-  std::vector<double> t_rel(model_record.size());
-  for (std::size_t i = 0; i < t_rel.size(); ++i) t_rel[i] = model_record.time_s[i] - model_record.meta.release_time_s;
-  for (const ChannelInfo& info : channelInfos())
-    m.values[index(info.id)] = interpolateAt(t_rel, own[index(info.id)], target.t_rel_s, info.angle);
+  ChannelSeries own;
+  std::vector<double> t_rel;
+  fillTrack(model_record, target, o, m, own, t_rel);
   return m;
+}
+
+void modelResiduals(const dynamics::Scenario& scenario, const dynamics::SimulationResult& result,
+                    const FlightTarget& target, const CompareOptions& o, ResidualWorkspace& ws, WeightedResiduals& out) {
+  recordFromSimulation(scenario, result, ws.record);
+  fillTrack(ws.record, target, o, ws.track, ws.own, ws.t_rel_s);
+  weightedResiduals(target, ws.track, o, out);
 }
 
 ModelTrack modelTrackFromSimulation(const dynamics::Scenario& scenario, const dynamics::SimulationResult& result,

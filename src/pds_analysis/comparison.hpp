@@ -85,6 +85,13 @@ struct ModelTrack {
 
 ModelTrack modelTrackFromRecord(const replay::DropRecord& model_record, const FlightTarget& target,
                                 const CompareOptions& o, std::string label = "model");
+// Storage reused from one model run to the next by modelResiduals.
+struct ResidualWorkspace {
+  replay::DropRecord record;
+  ModelTrack track;  // its record stays empty
+  ChannelSeries own;
+  std::vector<double> t_rel_s;
+};
 ModelTrack modelTrackFromSimulation(const dynamics::Scenario& scenario, const dynamics::SimulationResult& result,
                                     const FlightTarget& target, const CompareOptions& o, std::string label = "model");
 // Simulates `scenario` (a scenarioForRecord of the target's record) with `effects`.
@@ -108,6 +115,10 @@ double residual(Channel c, double model, double flight);
 void weightedResiduals(const FlightTarget& target, const ModelTrack& model, const CompareOptions& o,
                        WeightedResiduals& out);
 WeightedResiduals weightedResiduals(const FlightTarget& target, const ModelTrack& model, const CompareOptions& o);
+// weightedResiduals(target, modelTrackFromSimulation(scenario, result, target, o), o, out) with the
+// storage of `ws` (the columns of a sensitivity Jacobian, one after another).
+void modelResiduals(const dynamics::Scenario& scenario, const dynamics::SimulationResult& result,
+                    const FlightTarget& target, const CompareOptions& o, ResidualWorkspace& ws, WeightedResiduals& out);
 // Simulate, reduce and score in one call (what a fit evaluates thousands of times).
 WeightedResiduals evaluateModel(const dynamics::Scenario& scenario, const dynamics::EffectList& effects,
                                 const FlightTarget& target, const CompareOptions& o);

@@ -38,6 +38,11 @@ std::optional<Channel> channelByName(const std::string& name) {
 
 ChannelSeries channelsFromReduction(const replay::DropRecord& rec, const replay::FlightReduction& red) {
   ChannelSeries s;
+  channelsFromReduction(rec, red, s);
+  return s;
+}
+
+void channelsFromReduction(const replay::DropRecord& rec, const replay::FlightReduction& red, ChannelSeries& s) {
   auto set = [&](Channel c, const std::vector<double>& v) { s[index(c)] = v; };
   set(Channel::kTrueParafoilPitch, red.true_parafoil_pitch_rad);
   set(Channel::kVz, red.Vz_mps);
@@ -52,15 +57,14 @@ ChannelSeries channelsFromReduction(const replay::DropRecord& rec, const replay:
   set(Channel::kRelativeYaw, red.relative_yaw_rad);
   set(Channel::kCDSystem, red.CD_system);
   set(Channel::kDynamicPressure, red.q_pa);
-  auto radians = [](const std::vector<double>& deg) {
-    std::vector<double> r(deg.size());
+  auto radians = [&](Channel c, const std::vector<double>& deg) {
+    std::vector<double>& r = s[index(c)];
+    r.resize(deg.size());
     for (std::size_t i = 0; i < deg.size(); ++i) r[i] = deg[i] / kDeg;
-    return r;
   };
-  set(Channel::kVehiclePitch, radians(rec.pitch_deg));
-  set(Channel::kVehicleRoll, radians(rec.roll_deg));
+  radians(Channel::kVehiclePitch, rec.pitch_deg);
+  radians(Channel::kVehicleRoll, rec.roll_deg);
   set(Channel::kAltitude, rec.alt_m);
-  return s;
 }
 
 }  // namespace pds::analysis

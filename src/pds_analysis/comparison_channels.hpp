@@ -63,5 +63,7 @@ using ChannelSeries = std::array<std::vector<double>, kChannelCount>;
 
 // The channels of a reduced record (NaN where the reduction or the record has none).
 ChannelSeries channelsFromReduction(const replay::DropRecord& record, const replay::FlightReduction& reduction);
+// The same into `out`, reusing its storage.
+void channelsFromReduction(const replay::DropRecord& record, const replay::FlightReduction& reduction, ChannelSeries& out);
 
 }  // namespace pds::analysis

@@ -25,7 +25,10 @@ SensitivityResiduals sensitivityResiduals(const dynamics::Scenario& scenario, co
   const dynamics::SimulationResult nominal = sim.run();
 
   SensitivityResiduals out;
-  out.r = weightedResiduals(target, modelTrackFromSimulation(scenario, nominal, target, o), o).r;
+  ResidualWorkspace ws;
+  WeightedResiduals w;
+  modelResiduals(scenario, nominal, target, o, ws, w);
+  out.r = w.r;
   out.rhs_evaluations = nominal.summary.rhs_evaluations;
   out.sensitivity_rhs_evaluations = nominal.summary.sensitivity_rhs_evaluations;
   const Eigen::Index m = static_cast<Eigen::Index>(out.r.size());
@@ -37,7 +40,8 @@ SensitivityResiduals sensitivityResiduals(const dynamics::Scenario& scenario, co
   for (std::size_t j = 0; j < entries.size(); ++j) {
     const double h = steps[j];
     sim.linearisedSamples(j, h, moved.samples);
-    const std::vector<double> r_up = weightedResiduals(target, modelTrackFromSimulation(scenario, moved, target, o), o).r;
+    modelResiduals(scenario, moved, target, o, ws, w);
+    const std::vector<double>& r_up = w.r;
     if (static_cast<Eigen::Index>(r_up.size()) != m)
       throw std::logic_error("sensitivityResiduals: the residual layout changed with the table");
     for (Eigen::Index i = 0; i < m; ++i) out.J(i, static_cast<Eigen::Index>(j)) = (r_up[i] - out.r[i]) / h;

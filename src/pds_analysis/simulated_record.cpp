@@ -40,6 +40,11 @@ replay::DropRecordMeta metaFromScenario(const dynamics::Scenario& sc) {
 
 replay::DropRecord recordFromSimulation(const dynamics::Scenario& sc, const dynamics::SimulationResult& result) {
   replay::DropRecord r;
+  recordFromSimulation(sc, result, r);
+  return r;
+}
+
+void recordFromSimulation(const dynamics::Scenario& sc, const dynamics::SimulationResult& result, replay::DropRecord& r) {
   r.meta = metaFromScenario(sc);
   // Stages as they actually fired (a condition trigger may have moved a start).
   for (const auto& e : result.summary.stage_events)
@@ -48,8 +53,10 @@ replay::DropRecord recordFromSimulation(const dynamics::Scenario& sc, const dyna
   const std::size_t n = result.samples.size();
   for (replay::Column* c : {&r.time_s, &r.alt_m, &r.vel_n_mps, &r.vel_e_mps, &r.vel_d_mps, &r.roll_deg, &r.pitch_deg,
                             &r.yaw_deg, &r.wind_n_mps, &r.wind_e_mps, &r.ax_mps2, &r.ay_mps2, &r.az_mps2, &r.p_dps,
-                            &r.q_dps, &r.r_dps, &r.rho_kgpm3})
+                            &r.q_dps, &r.r_dps, &r.rho_kgpm3}) {
+    c->clear();
     c->reserve(n);
+  }
   for (const dynamics::ModelSnapshot& s : result.samples) {
     const Eigen::Vector3d euler = dynamics::eulerZyxFromRotation(s.R_nv);
     r.time_s.push_back(s.t_s);
@@ -70,7 +77,6 @@ replay::DropRecord recordFromSimulation(const dynamics::Scenario& sc, const dyna
     r.r_dps.push_back(s.vehicle_rates_body_radps.z() * kRadToDeg);
     r.rho_kgpm3.push_back(s.rho_kgpm3);
   }
-  return r;
 }
 
 void writeParafoilStates(const dynamics::SimulationResult& result, const std::filesystem::path& path) {

@@ -16,6 +16,9 @@ replay::DropRecordMeta metaFromScenario(const dynamics::Scenario& scenario);
 // What the vehicle's sensors would have recorded: INS velocity, attitude, accelerometer, rates,
 // air-data wind (after any sensor effect) and density, one row per sample.
 replay::DropRecord recordFromSimulation(const dynamics::Scenario& scenario, const dynamics::SimulationResult& result);
+// The same into `out`, reusing the storage of its columns.
+void recordFromSimulation(const dynamics::Scenario& scenario, const dynamics::SimulationResult& result,
+                          replay::DropRecord& out);
 
 // DIR/STEM_parafoil.csv: time, stage, area, parafoil alpha/beta, attitude, airspeed, q, C_L, C_D,
 // C_M, Cm_conf, relative yaw/pitch, line force. Written atomically.

@@ -58,6 +58,8 @@ void checkOptions(const FlightReductionOptions& o) {
 }
 
 void resize(FlightReduction& f, std::size_t n) {
+  f.missing_columns.clear();
+  f.notes.clear();
   for (auto* v : {&f.time_s, &f.Vz_mps, &f.Vh_mps, &f.Vh_nowind_mps, &f.gamma_rad, &f.V_r_mps, &f.rho_kgpm3, &f.q_pa,
                   &f.area_m2, &f.CL, &f.CD, &f.CD_system, &f.alpha_vehicle_rad, &f.alpha_parafoil_rad,
                   &f.true_parafoil_pitch_rad, &f.body_z_tilt_rad, &f.relative_yaw_rad})
@@ -134,12 +136,14 @@ void fillAttitude(const DropRecord& r, const FlightReductionOptions& o, const Ai
 void fillCoefficients(const DropRecord& r, const FlightReductionOptions& o, FlightReduction& f) {
   // Study: dgamma/dt = delta gamma / delta t and dV_r/dt = delta V_r / delta t, here as the slope of a
   // local least-squares fit (smoothing_derivative.hpp) because 50 Hz differences amplify INS noise.
-  const auto gamma = smoothAndDifferentiate(f.time_s, f.gamma_rad, o.smoothing_window_s, o.smoothing_order);
-  const auto speed = smoothAndDifferentiate(f.time_s, f.V_r_mps, o.smoothing_window_s, o.smoothing_order);
-  f.gamma_smooth_rad = gamma.value;
-  f.dgamma_dt_radps = gamma.derivative;
-  f.V_r_smooth_mps = speed.value;
-  f.dVr_dt_mps2 = speed.derivative;
+  SmoothedSeries gamma{std::move(f.gamma_smooth_rad), std::move(f.dgamma_dt_radps)};
+  SmoothedSeries speed{std::move(f.V_r_smooth_mps), std::move(f.dVr_dt_mps2)};
+  smoothAndDifferentiate(f.time_s, f.gamma_rad, o.smoothing_window_s, o.smoothing_order, gamma);
+  smoothAndDifferentiate(f.time_s, f.V_r_mps, o.smoothing_window_s, o.smoothing_order, speed);
+  f.gamma_smooth_rad = std::move(gamma.value);
+  f.dgamma_dt_radps = std::move(gamma.derivative);
+  f.V_r_smooth_mps = std::move(speed.value);
+  f.dVr_dt_mps2 = std::move(speed.derivative);
 
   const double mass_kg = o.total_mass_kg, g_mps2 = r.meta.gravity_mps2;
   for (std::size_t i = 0; i < f.size(); ++i) {
@@ -163,9 +167,14 @@ void fillCoefficients(const DropRecord& r, const FlightReductionOptions& o, Flig
 double vehicleAndParafoilMass_kg(const DropRecordMeta& meta) { return meta.vehicle_mass_kg + meta.parafoil_mass_kg; }
 
 FlightReduction reduceFlight(const DropRecord& r, const FlightReductionOptions& o) {
+  FlightReduction f;
+  reduceFlight(r, o, f);
+  return f;
+}
+
+void reduceFlight(const DropRecord& r, const FlightReductionOptions& o, FlightReduction& f) {
   checkOptions(o);
   const bool has_wind = r.has(r.wind_n_mps) && r.has(r.wind_e_mps);
-  FlightReduction f;
   resize(f, r.size());
   reportMissingColumns(r, o, has_wind, f);
   staging::StageSchedule schedule;
@@ -184,7 +193,6 @@ FlightReduction reduceFlight(const DropRecord& r, const FlightReductionOptions& 
   if (has_wind && !any_wind && o.velocity_source != HorizontalVelocitySource::kGroundOnly)
     f.notes.emplace_back("wind columns hold no complete sample: no sample is wind-corrected");
   fillCoefficients(r, o, f);
-  return f;
 }
 
 }  // namespace pds::replay

@@ -70,6 +70,8 @@ struct FlightReduction {
 
 // Throws std::invalid_argument for options out of range (total_mass_kg not > 0, bad smoothing).
 FlightReduction reduceFlight(const DropRecord& record, const FlightReductionOptions& options);
+// The same into `out`, reusing its storage (one model record after another).
+void reduceFlight(const DropRecord& record, const FlightReductionOptions& options, FlightReduction& out);
 
 // Vehicle plus parafoil (canopy and lines) mass, without enclosed or apparent air mass.
 double vehicleAndParafoilMass_kg(const DropRecordMeta& meta);

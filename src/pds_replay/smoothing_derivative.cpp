@@ -99,8 +99,16 @@ void checkArguments(const std::vector<double>& t_s, const std::vector<double>& y
 
 SmoothedSeries smoothAndDifferentiate(const std::vector<double>& t_s, const std::vector<double>& y, double window_s,
                                       int poly_order) {
+  SmoothedSeries out;
+  smoothAndDifferentiate(t_s, y, window_s, poly_order, out);
+  return out;
+}
+
+void smoothAndDifferentiate(const std::vector<double>& t_s, const std::vector<double>& y, double window_s,
+                            int poly_order, SmoothedSeries& out) {
   checkArguments(t_s, y, window_s, poly_order);
-  SmoothedSeries out{std::vector<double>(y.size(), kNaN), std::vector<double>(y.size(), kNaN)};
+  out.value.assign(y.size(), kNaN);
+  out.derivative.assign(y.size(), kNaN);
 
   std::vector<double> valid_t, valid_y;
   for (std::size_t i = 0; i < y.size(); ++i) {
@@ -109,7 +117,7 @@ SmoothedSeries smoothAndDifferentiate(const std::vector<double>& t_s, const std:
     valid_y.push_back(y[i]);
   }
   const std::size_t min_samples = static_cast<std::size_t>(poly_order) + 1 + kSamplesBeyondCoefficients;
-  if (valid_t.size() < min_samples) return out;
+  if (valid_t.size() < min_samples) return;
 
   const double half_s = 0.5 * window_s;
   const double tolerance_s = kWindowEdgeTolerance * window_s;
@@ -149,7 +157,6 @@ SmoothedSeries smoothAndDifferentiate(const std::vector<double>& t_s, const std:
     out.value[i] = value;
     out.derivative[i] = slope / half_s;
   }
-  return out;
 }
 
 }  // namespace pds::replay

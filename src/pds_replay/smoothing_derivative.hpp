@@ -38,5 +38,8 @@ struct SmoothedSeries {
 SmoothedSeries smoothAndDifferentiate(const std::vector<double>& t_s, const std::vector<double>& y,
                                       double window_s = kDefaultSmoothingWindow_s,
                                       int poly_order = kDefaultSmoothingOrder);
+// The same into `out`, reusing its storage.
+void smoothAndDifferentiate(const std::vector<double>& t_s, const std::vector<double>& y, double window_s,
+                            int poly_order, SmoothedSeries& out);
 
 }  // namespace pds::replay
