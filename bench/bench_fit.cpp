@@ -10,10 +10,12 @@
 
 #include "../test/unit/diagnosis_test_support.hpp"
 #include "pds_analysis/aero_fit.hpp"
+#include "pds_common/heap_retention.hpp"
 
 using namespace pds;
 
 int main(int argc, char** argv) {
+  retainFreedHeapMemory();  // as pds_fit does
   const long budget = argc > 1 ? std::atol(argv[1]) : 2000;
   const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
   const double duration_s = argc > 3 ? std::atof(argv[3]) : 120.0;
@@ -48,7 +50,7 @@ int main(int argc, char** argv) {
               rr.simulations, rr.wall_s);
   o.method = analysis::FitMethod::kLm;
   const analysis::AeroFitResult rl = analysis::fitAeroTable(flights, prior, bounds, o);
-  std::printf("lm (%d threads, %s): cost %.4g -> %.4g, %ld simulations (%ld with sensitivities), %.2f s, %d iterations (%s)\n",
+  std::printf("lm (%d threads, %s): cost %.4g -> %.6g, %ld simulations (%ld with sensitivities), %.2f s, %d iterations (%s)\n",
               threads, rl.jacobian.c_str(), rl.initial_cost, rl.final_cost, rl.simulations, rl.sensitivity_simulations,
               rl.wall_s, rl.iterations, rl.stop_reason.c_str());
   bool reached = false;

@@ -6,10 +6,13 @@
 #include "../test/unit/diagnosis_test_support.hpp"
 #include "pds_analysis/aero_fit.hpp"
 #include "pds_analysis/sensitivity_jacobian.hpp"
+#include "pds_common/heap_retention.hpp"
 
 using namespace pds;
 
 namespace {
+const bool kHeapRetained = (retainFreedHeapMemory(), true);  // as pds_fit does
+
 struct Setup {
   analysis::CompareOptions o;
   analysis::FitFlight flight;

@@ -12,12 +12,14 @@
 #include "pds_analysis/diagnosis_report.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/heap_retention.hpp"
 #include "pds_common/interruption.hpp"
 
 namespace fs = std::filesystem;
 using namespace pds;
 
 int main(int argc, char** argv) {
+  retainFreedHeapMemory();
   CLI::App app{"Find the physical effect the model is missing: fit each candidate effect (every registered effect,\n"
                "per stage where it has a stage) to all flights together, judge it on held-out data, and write\n"
                "OUT/diagnosis.json, OUT/report.html, OUT/overlay.yaml (the leader, fitted) and OUT/comparison/ (the\n"

@@ -6,12 +6,14 @@
 
 #include "pds_analysis/aero_fit_output.hpp"
 #include "pds_analysis/run_summary.hpp"
+#include "pds_common/heap_retention.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
 
 using namespace pds;
 
 int main(int argc, char** argv) {
+  retainFreedHeapMemory();
   CLI::App app{"Fit the aero table (C_L, C_D, C_M breakpoints), and effect parameters with it (bounds file\n"
                "`effects:`), to flights: one table for all flights (lm, default), the study's random search\n"
                "(random), or per-flight fits averaged (trendline). Entries at alpha no flight visits are flagged\n"
