@@ -8,7 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "diagnosis_test_support.hpp"
+#include "equation_error_test_support.hpp"
 
 using namespace pds;
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "diagnosis_test_support.hpp"
+#include "equation_error_test_support.hpp"
 #include "pds_analysis/equation_error.hpp"
 
 #include <algorithm>
