@@ -427,6 +427,7 @@ DiagnosisResult diagnoseEquationError(const std::vector<DiagnosisFlight>& given,
   if (opt.progress) opt.progress("equation error: what the view leaves on the model's own drops of these flights");
   try {
     res.view_floor_cost = viewFloor(given, opt, cx);
+    res.simulations = static_cast<long>(given.size());  // the floor's drops; nothing else is simulated
   } catch (const dynamics::SimulationError& e) {
     throw std::runtime_error(std::string("the base model diverges on a flight's own drop, which the equation-error view's "
                                          "floor needs: ") + e.what());
