@@ -260,7 +260,7 @@ CandidateVerdict judge(const Context& cx, const EffectCandidate& cand, double co
   try {
     Fit p{&flights, all, {}, &cand, {}, cx.base_effects, cx.table, cx.tp};
     const LmResult fit = levenbergMarquardt(problemOf(p, withTable(bestStart(p), cx.tp)), quietLm(opt));
-    v.cost_after = fit.cost;
+    v.cost_after = costOf(p, fit.x);  // the data's cost: lm's includes the table's prior rows
     v.lm_cost_history = fit.cost_history;
     v.cost_reduction_pct = cost_before > 0.0 ? 100.0 * (cost_before - fit.cost) / cost_before : 0.0;
     for (std::size_t i = 0; i < ne; ++i) {

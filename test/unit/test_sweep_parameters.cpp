@@ -78,7 +78,10 @@ TEST(SweepParameters, CombineMergesAfterTheOtherStageEdits) {
   const auto& s0 = v132().schedule.stages;
   EXPECT_EQ(combined.schedule.stages[0].start_s, s0[0].start_s);
   EXPECT_EQ(combined.schedule.stages[0].area_m2, 200.0);
-  EXPECT_DOUBLE_EQ(combined.schedule.stages[0].inflate_s, s0[0].inflate_s + s0[1].inflate_s);
+  // the merged stage fills 200 m^2 over stage 1's fill distance per diameter grown
+  const double a0 = std::sqrt(v132().schedule.initial_area_m2);
+  EXPECT_DOUBLE_EQ(combined.schedule.stages[0].inflate_s,
+                   s0[0].inflate_s * (std::sqrt(200.0) - a0) / (std::sqrt(s0[0].area_m2) - a0));
   EXPECT_EQ(combined.schedule.stages[1].start_s, s0[2].start_s);
 }
 
