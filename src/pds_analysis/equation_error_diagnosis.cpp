@@ -262,7 +262,7 @@ CandidateVerdict judge(const Context& cx, const EffectCandidate& cand, double co
     const LmResult fit = levenbergMarquardt(problemOf(p, withTable(bestStart(p), cx.tp)), quietLm(opt));
     v.cost_after = costOf(p, fit.x);  // the data's cost: lm's includes the table's prior rows
     v.lm_cost_history = fit.cost_history;
-    v.cost_reduction_pct = cost_before > 0.0 ? 100.0 * (cost_before - fit.cost) / cost_before : 0.0;
+    v.cost_reduction_pct = cost_before > 0.0 ? 100.0 * (cost_before - v.cost_after) / cost_before : 0.0;
     for (std::size_t i = 0; i < ne; ++i) {
       const FittedParameter& fp = cand.fitted[i];
       ParameterEstimate pe{fp.name, fp.unit, fit.x[i], fit.std_error[i], fp.null_value, fit.at_bound[i], NAN};
