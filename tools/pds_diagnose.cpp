@@ -80,12 +80,10 @@ int main(int argc, char** argv) {
     std::optional<analysis::ComparisonRun> before_after;
     if (!no_plots && result.verdict == "effect_found") {
       const analysis::CandidateVerdict& leader = result.ranking.front();
-      std::vector<double> x;
-      for (const auto& p : leader.params) x.push_back(p.value);
       std::vector<analysis::BeforeAfterFlight> ba;
       for (const analysis::DiagnosisFlight& f : prepared) {
         dynamics::Scenario after = f.scenario;
-        after.effects.push_back(leader.candidate.spec(x));
+        after.effects.push_back(analysis::fittedSpec(leader));
         if (leader.aero_refitted) after.aero = leader.table;
         ba.push_back({&f.target, f.scenario, std::move(after)});
       }

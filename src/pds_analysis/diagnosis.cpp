@@ -348,11 +348,17 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
   return v;
 }
 
+}  // namespace
+
 std::vector<double> fittedValues(const CandidateVerdict& v) {
   std::vector<double> x;
   for (const ParameterEstimate& p : v.params) x.push_back(p.value);
   return x;
 }
+
+dynamics::EffectSpec fittedSpec(const CandidateVerdict& v) { return v.candidate.spec(fittedValues(v)); }
+
+namespace {
 
 WhereItActs whereItActs(const std::vector<DiagnosisFlight>& flights, const CandidateVerdict& v, const CompareOptions& o) {
   WhereItActs w;
@@ -362,7 +368,7 @@ WhereItActs whereItActs(const std::vector<DiagnosisFlight>& flights, const Candi
   for (const DiagnosisFlight& f : flights) {
     const ModelTrack without = simulateTrack(f.scenario, {}, f.target, o, "without");
     dynamics::Scenario with_s = f.scenario;
-    with_s.effects.push_back(v.candidate.spec(fittedValues(v)));
+    with_s.effects.push_back(fittedSpec(v));
     const ModelTrack with = simulateTrack(with_s, {}, f.target, o, "with");
     const std::size_t n = f.target.t_rel_s.size();
     std::vector<double> change(n, 0.0);

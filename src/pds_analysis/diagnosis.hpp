@@ -129,6 +129,10 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const Diag
 // The equation-error diagnosis (diagnose() with domain kEquationError); equation_error_diagnosis.cpp.
 DiagnosisResult diagnoseEquationError(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& options);
 
+// The candidate's fitted parameter values, and its scenario entry with them (what overlay.yaml adds).
+std::vector<double> fittedValues(const CandidateVerdict& v);
+dynamics::EffectSpec fittedSpec(const CandidateVerdict& v);
+
 // Shared by both domains. The jackknife spread of the subset fits added to the standard errors,
 // then the score and significance of `v` (its params and held-out reduction filled in).
 void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>& subset_estimates,

@@ -11,32 +11,10 @@ namespace pds::analysis {
 
 namespace {
 
-constexpr double kEvenSamplingTolerance = 1e-6;  // of the sample interval
-
-// The derivative filter's impulse response at the record's middle, when every interval is equal.
-std::vector<double> derivativeKernel(const std::vector<double>& t_s, const CompareOptions& o) {
-  const std::size_t n = t_s.size();
-  if (n < 8) return {};
-  const double dt = (t_s.back() - t_s.front()) / static_cast<double>(n - 1);
-  for (std::size_t i = 1; i < n; ++i)
-    if (std::abs(t_s[i] - t_s[i - 1] - dt) > kEvenSamplingTolerance * dt) return {};
-  const std::size_t c = n / 2;
-  std::vector<double> impulse(n, 0.0);
-  impulse[c] = 1.0;
-  const std::vector<double> out = replay::smoothAndDifferentiate(t_s, impulse, o.smoothing_window_s, o.smoothing_order).derivative;
-  std::size_t m = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (std::isfinite(out[i]) && out[i] != 0.0) m = std::max(m, i > c ? i - c : c - i);
-  if (m == 0 || 4 * m >= n) return {};
-  std::vector<double> k(2 * m + 1);
-  for (std::size_t j = 0; j <= 2 * m; ++j) k[j] = out[c + m - j];  // k[o + m] weighs sample i + o for output i
-  return k;
-}
-
 std::vector<std::size_t> usedSamples(const replay::FlightReduction& red, const std::vector<double>& t_rel_s,
-                                     const CompareOptions& o, std::size_t margin) {
+                                     const CompareOptions& o) {
   std::vector<std::size_t> used;
-  for (std::size_t i = margin; i + margin < red.size(); ++i)
+  for (std::size_t i = 0; i < red.size(); ++i)
     if (t_rel_s[i] >= 0.0 && red.area_m2[i] >= o.coefficient_min_area_m2 && std::isfinite(red.CL[i]) &&
         std::isfinite(red.CD[i]) && std::isfinite(red.alpha_parafoil_rad[i]) && red.q_pa[i] > 0.0)
       used.push_back(i);
@@ -57,8 +35,7 @@ double costAgainst(const EquationErrorFlight& f, const replay::FlightReduction& 
 // The reduction applied to a force history: the study's C = M (derivative of the smoothed speed)/qS'
 // sees a force through the local-polynomial derivative filter, i.e. the derivative of the smoothed
 // integral of the force. Gaps (NaN) are held at the last finite value.
-std::vector<double> asReduced(const std::vector<double>& t_s, std::vector<double> force, const CompareOptions& o,
-                              const std::vector<double>& kernel) {
+std::vector<double> asReduced(const std::vector<double>& t_s, std::vector<double> force, const CompareOptions& o) {
   double last = 0.0;
   for (double& v : force) {
     if (std::isfinite(v))
@@ -69,32 +46,27 @@ std::vector<double> asReduced(const std::vector<double>& t_s, std::vector<double
   std::vector<double> integral(force.size(), 0.0);
   for (std::size_t i = 1; i < force.size(); ++i)
     integral[i] = integral[i - 1] + 0.5 * (force[i] + force[i - 1]) * (t_s[i] - t_s[i - 1]);
-  if (kernel.empty()) return replay::smoothAndDifferentiate(t_s, integral, o.smoothing_window_s, o.smoothing_order).derivative;
-  const std::size_t m = kernel.size() / 2, n = integral.size();
-  std::vector<double> out(n, NAN);
-  for (std::size_t i = m; i + m < n; ++i) {
-    double sum = 0.0;
-    for (std::size_t j = 0; j < kernel.size(); ++j) sum += kernel[j] * integral[i + j - m];
-    out[i] = sum;
-  }
-  return out;
+  return replay::smoothAndDifferentiate(t_s, integral, o.smoothing_window_s, o.smoothing_order).derivative;
 }
 
+// What an effect sees at sample i of the (possibly re-reduced) flight; `area_rate_m2ps` gets dS'/dt.
 dynamics::EffectContext contextAt(const EquationErrorFlight& f, const replay::FlightReduction& red, std::size_t i,
-                                  const std::vector<double>& pitch_rate) {
+                                  double& area_rate_m2ps) {
   dynamics::EffectContext ctx;
-  const staging::StageSchedule& s = f.scenario.schedule;
   ctx.t_s = red.time_s[i];  // the simulator's clock: record time, schedule included
-  ctx.stage = staging::stageIndexAt(s, ctx.t_s);
-  ctx.stage_start_s = ctx.stage >= 0 ? s.stages[static_cast<std::size_t>(ctx.stage)].start_s : 0.0;
+  const staging::AreaNow an = staging::areaNow(f.scenario.schedule, ctx.t_s);
+  ctx.stage = an.stage;
+  ctx.stage_start_s = an.stage_start_s;
   ctx.alpha_rad = red.alpha_parafoil_rad[i];
   ctx.vehicle_alpha_rad = red.alpha_vehicle_rad[i];
   ctx.relative_yaw_rad = std::isfinite(red.relative_yaw_rad[i]) ? red.relative_yaw_rad[i] : 0.0;
   ctx.airspeed_mps = red.V_r_smooth_mps[i];
-  ctx.pitch_rate_radps = std::isfinite(pitch_rate[i]) ? pitch_rate[i] : 0.0;
+  // A sensor effect moves the recorded wind, not the pitch: the flight's own pitch rate holds.
+  ctx.pitch_rate_radps = std::isfinite(f.pitch_rate_radps[i]) ? f.pitch_rate_radps[i] : 0.0;
   ctx.rho_kgpm3 = red.rho_kgpm3[i];
-  ctx.area_m2 = staging::areaAt(s, ctx.t_s);
+  ctx.area_m2 = an.area_m2;
   ctx.chord_m = f.scenario.parafoil.chord_m;
+  area_rate_m2ps = an.rate_m2ps;
   return ctx;
 }
 
@@ -103,13 +75,13 @@ dynamics::EffectContext contextAt(const EquationErrorFlight& f, const replay::Fl
 bool correctedForSensorEffects(const EquationErrorFlight& f, const dynamics::EffectList& effects,
                                replay::DropRecord& out) {
   if (effects.empty() || !f.record.has(f.record.wind_n_mps) || !f.record.has(f.record.wind_e_mps)) return false;
-  const std::vector<double> no_rate(f.record.size(), 0.0);
   bool changed = false;
+  double unused_rate = 0.0;
   out = f.record;
   for (std::size_t i = 0; i < f.record.size(); ++i) {
     const double wn = f.record.wind_n_mps[i], we = f.record.wind_e_mps[i];
     if (!std::isfinite(wn) || !std::isfinite(we) || !std::isfinite(f.reduction.alpha_vehicle_rad[i])) continue;
-    const dynamics::EffectContext ctx = contextAt(f, f.reduction, i, no_rate);
+    const dynamics::EffectContext ctx = contextAt(f, f.reduction, i, unused_rate);
     const Eigen::Vector3d sensed(wn, we, 0.0);
     Eigen::Vector3d w = sensed;
     for (const auto& e : effects) e->modifySensedWind(ctx, w);
@@ -138,8 +110,7 @@ EquationErrorFlight prepareEquationErrorFlight(const replay::DropRecord& record,
   f.reduction = replay::reduceFlight(record, ro);
   f.t_rel_s.resize(record.size());
   for (std::size_t i = 0; i < record.size(); ++i) f.t_rel_s[i] = record.time_s[i] - f.release_time_s;
-  f.derivative_kernel = derivativeKernel(record.time_s, o);
-  f.used = usedSamples(f.reduction, f.t_rel_s, o, f.derivative_kernel.size() / 2);
+  f.used = usedSamples(f.reduction, f.t_rel_s, o);
   f.pitch_rate_radps = replay::smoothAndDifferentiate(record.time_s, f.reduction.true_parafoil_pitch_rad,
                                                       o.smoothing_window_s, o.smoothing_order)
                            .derivative;
@@ -159,14 +130,14 @@ EquationErrorPrediction predictEquationError(const EquationErrorFlight& f, const
   const replay::FlightReduction& red = sensor ? re_reduced : f.reduction;
 
   const std::size_t n = red.size();
-  const std::vector<double>& pitch_rate = f.pitch_rate_radps;  // a sensor effect moves the wind, not the pitch
   const dynamics::ParafoilParams& pp = f.scenario.parafoil;
   const double cda_meta = f.record.meta.vehicle_drag_area_m2;
   std::vector<double> lift_n(n, NAN), drag_n(n, NAN);
   for (std::size_t i = 0; i < n; ++i) {
     if (f.t_rel_s[i] < 0.0 || !std::isfinite(red.alpha_parafoil_rad[i]) || !std::isfinite(red.q_pa[i])) continue;
-    dynamics::EffectContext ctx = contextAt(f, red, i, pitch_rate);
-    double area_m2 = ctx.area_m2, rate_m2ps = staging::areaRateAt(f.scenario.schedule, ctx.t_s);
+    double rate_m2ps = 0.0;
+    dynamics::EffectContext ctx = contextAt(f, red, i, rate_m2ps);
+    double area_m2 = ctx.area_m2;
     for (const auto& e : effects) e->modifyArea(ctx.t_s, f.scenario.schedule, area_m2, rate_m2ps);
     area_m2 = std::max(area_m2, 0.0);
     ctx.area_m2 = area_m2;
@@ -182,8 +153,8 @@ EquationErrorPrediction predictEquationError(const EquationErrorFlight& f, const
     lift_n[i] = q * c.CL * area_m2 - m_x * v * red.dgamma_dt_radps[i];
     drag_n[i] = q * (c.CD * area_m2 + cda - cda_meta) + m_x * red.dVr_dt_mps2[i] + m_added_rate * v;
   }
-  const std::vector<double> lift_red = asReduced(red.time_s, lift_n, f.compare, f.derivative_kernel);
-  const std::vector<double> drag_red = asReduced(red.time_s, drag_n, f.compare, f.derivative_kernel);
+  const std::vector<double> lift_red = asReduced(red.time_s, lift_n, f.compare);
+  const std::vector<double> drag_red = asReduced(red.time_s, drag_n, f.compare);
 
   EquationErrorPrediction p;
   for (std::size_t i : f.used) {

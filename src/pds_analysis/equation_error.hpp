@@ -36,10 +36,6 @@ struct EquationErrorFlight {
   double noise_cost = 0.0;      // the cost between the flight and its smoothed self
   std::size_t stage_count = 0;
   std::vector<double> pitch_rate_radps;  // d(true parafoil pitch)/dt, for effects that read it
-  // The reduction's derivative filter as a kernel (offset -m..m) when the record is evenly sampled:
-  // the smoothing is linear, so one impulse response gives it, and used samples keep m samples
-  // from either end. Empty: the general smoother runs on each prediction.
-  std::vector<double> derivative_kernel;
 };
 
 EquationErrorFlight prepareEquationErrorFlight(const replay::DropRecord& record, const dynamics::Scenario& scenario,

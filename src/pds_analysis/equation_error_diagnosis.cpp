@@ -331,11 +331,9 @@ CandidateVerdict judge(const Context& cx, const EffectCandidate& cand, double co
 // Where the leader changes the predicted C_L and C_D (its fitted values, its joint table).
 WhereItActs whereItActs(const Context& cx, const CandidateVerdict& v) {
   WhereItActs w;
-  std::vector<double> theta;
-  for (const ParameterEstimate& p : v.params) theta.push_back(p.value);
   const aero::AeroTable& table = cx.tp ? v.table : *cx.table;
   dynamics::EffectList with = *cx.base_effects;
-  const dynamics::EffectList c = dynamics::createEffects({v.candidate.spec(theta)}, "leader");
+  const dynamics::EffectList c = dynamics::createEffects({fittedSpec(v)}, "leader");
   with.insert(with.end(), c.begin(), c.end());
   double lo_t = INFINITY, hi_t = -INFINITY, lo_a = INFINITY, hi_a = -INFINITY;
   double lift = 0.0, drag = 0.0;

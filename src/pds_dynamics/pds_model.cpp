@@ -53,20 +53,6 @@ Eigen::Matrix<double, 5, 1> solveSpd5(const Eigen::Matrix<double, 5, 5>& S, cons
   return x;
 }
 
-struct AreaNow {
-  double area_m2, rate_m2ps;
-  int stage;
-  double stage_start_s;
-};
-
-AreaNow areaNow(const staging::StageSchedule& s, double t_s) {
-  const int k = staging::stageIndexAt(s, t_s);
-  if (k < 0) return {s.initial_area_m2, 0.0, -1, 0.0};
-  const staging::Stage& st = s.stages[static_cast<std::size_t>(k)];
-  const double prev = k == 0 ? s.initial_area_m2 : s.stages[static_cast<std::size_t>(k) - 1].area_m2;
-  const bool ramping = st.inflate_s > 0.0 && t_s < st.start_s + st.inflate_s;
-  return {staging::areaAt(s, t_s), ramping ? (st.area_m2 - prev) / st.inflate_s : 0.0, k, st.start_s};
-}
 }  // namespace
 
 PdsModel::PdsModel(const Scenario& scenario, EffectList effects)
@@ -107,7 +93,7 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const double psi_d = x[State::kRelYawRate], th_d = x[State::kRelPitchRate];
 
   // Staging: the study's S' (linear ramp per stage), then any effect on the area.
-  AreaNow an = areaNow(*st.realised, t_s);
+  staging::AreaNow an = staging::areaNow(*st.realised, t_s);
   for (const auto& e : effects_) e->modifyArea(t_s, *st.realised, an.area_m2, an.rate_m2ps);
   const double area_m2 = std::max(an.area_m2, 0.0);
 

@@ -68,12 +68,13 @@ StageSchedule combineStages(const StageSchedule& schedule, std::size_t first) {
   return out;
 }
 
-double areaRateAt(const StageSchedule& schedule, double t_s) {
-  const int k = stageIndexAt(schedule, t_s);
-  if (k < 0) return 0.0;
-  const Stage& s = schedule.stages[static_cast<std::size_t>(k)];
-  const double prev = k == 0 ? schedule.initial_area_m2 : schedule.stages[static_cast<std::size_t>(k) - 1].area_m2;
-  return s.inflate_s > 0.0 && t_s < s.start_s + s.inflate_s ? (s.area_m2 - prev) / s.inflate_s : 0.0;
+AreaNow areaNow(const StageSchedule& s, double t_s) {
+  const int k = stageIndexAt(s, t_s);
+  if (k < 0) return {s.initial_area_m2, 0.0, -1, 0.0};
+  const Stage& st = s.stages[static_cast<std::size_t>(k)];
+  const double prev = k == 0 ? s.initial_area_m2 : s.stages[static_cast<std::size_t>(k) - 1].area_m2;
+  const bool ramping = st.inflate_s > 0.0 && t_s < st.start_s + st.inflate_s;
+  return {areaAt(s, t_s), ramping ? (st.area_m2 - prev) / st.inflate_s : 0.0, k, st.start_s};
 }
 
 int stageIndexAt(const StageSchedule& schedule, double t_s) {

@@ -51,8 +51,14 @@ StageSchedule combineStages(const StageSchedule& schedule, std::size_t first);
 
 // S'(t) for a schedule whose stages all started at their start_s.
 double areaAt(const StageSchedule& schedule, double t_s);
-// dS'/dt: the ramp's slope while a stage inflates, else 0.
-double areaRateAt(const StageSchedule& schedule, double t_s);
+// The schedule at t_s: S', dS'/dt (the ramp's slope while a stage inflates, else 0), the stage in
+// progress (0-based, -1 before stage 1) and when it started.
+struct AreaNow {
+  double area_m2, rate_m2ps;
+  int stage;
+  double stage_start_s;
+};
+AreaNow areaNow(const StageSchedule& schedule, double t_s);
 
 // Index of the stage whose start is the latest one <= t_s, or -1 before stage 1.
 int stageIndexAt(const StageSchedule& schedule, double t_s);

@@ -87,9 +87,7 @@ TEST(Diagnosis, TwoHiddenEffectsAreFoundInTwoRounds) {
     ASSERT_EQ(r.verdict, "effect_found") << "round " << round + 1 << ": " << r.explanation;
     const analysis::CandidateVerdict& lead = r.ranking.front();
     found.push_back(lead.candidate.effect);
-    std::vector<double> x;
-    for (const auto& p : lead.params) x.push_back(p.value);
-    base.effects.push_back(lead.candidate.spec(x));  // what the overlay adds
+    base.effects.push_back(analysis::fittedSpec(lead));  // what the overlay adds
   }
   std::sort(found.begin(), found.end());
   EXPECT_EQ(found, (std::vector<std::string>{"inflation_lag", "pitch_damping"}));

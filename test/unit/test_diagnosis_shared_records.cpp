@@ -40,9 +40,7 @@ TEST(DiagnosisSharedRecords, GiveTheirTwoEffectsInTwoRoundsInTheEquationErrorVie
   ASSERT_NE(std::find(named.begin(), named.end(), a.candidate.label), named.end()) << a.candidate.label;
   EXPECT_TRUE(a.significant);
 
-  std::vector<double> x;
-  for (const auto& p : a.params) x.push_back(p.value);
-  base.effects.push_back(a.candidate.spec(x));
+  base.effects.push_back(analysis::fittedSpec(a));
   const analysis::DiagnosisResult second = analysis::diagnose(sharedFlights(base, opt.compare), opt);
   ASSERT_EQ(second.verdict, "effect_found") << second.explanation;
   const analysis::CandidateVerdict& b = second.ranking.front();

@@ -70,9 +70,7 @@ TEST(EquationErrorDiagnosis, FindsTwoHiddenDeploymentEffectsInTwoRounds) {
   const analysis::DiagnosisResult first = analysis::diagnose(test::hiddenEffectFlights(hidden, base, opt.compare), opt);
   ASSERT_EQ(first.verdict, "effect_found") << first.explanation;
   const analysis::CandidateVerdict& a = first.ranking.front();
-  std::vector<double> x;
-  for (const auto& p : a.params) x.push_back(p.value);
-  base.effects.push_back(a.candidate.spec(x));
+  base.effects.push_back(analysis::fittedSpec(a));
   const analysis::DiagnosisResult second = analysis::diagnose(test::hiddenEffectFlights(hidden, base, opt.compare), opt);
   ASSERT_EQ(second.verdict, "effect_found") << second.explanation;
   const analysis::CandidateVerdict& b = second.ranking.front();
