@@ -5,11 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <sstream>
-#include <tuple>
 
-#include "pds_analysis/aero_fit.hpp"
 #include "pds_analysis/diagnosis.hpp"
 #include "pds_analysis/equation_error.hpp"
 #include "pds_analysis/simulated_record.hpp"
@@ -295,28 +292,26 @@ CandidateVerdict judge(const Context& cx, const EffectCandidate& cand, double co
     // have its own of; the effect's parameters must carry over.
     std::vector<std::vector<double>> subset;
     double before = 0.0, after = 0.0;
+    const std::vector<double> start = withTable(std::vector<double>(fit.x.begin(), fit.x.begin() + static_cast<long>(ne)), cx.tp);
+    auto holdOut = [&](const Fit& train, std::vector<std::size_t> test, std::vector<const std::vector<char>*> test_masks,
+                       double test_base) {
+      const LmResult ft = levenbergMarquardt(problemOf(train, start), quietLm(opt));
+      const std::vector<double> theta(ft.x.begin(), ft.x.begin() + static_cast<long>(ne));
+      subset.push_back(theta);
+      after += costWithCandidateHeld(flights, std::move(test), std::move(test_masks), cand, theta, *cx.base_effects,
+                                     *cx.table, cx.tp, opt);
+      before += test_base;
+    };
     if (flights.size() >= 2) {
       for (std::size_t k = 0; k < flights.size(); ++k) {
         std::vector<std::size_t> train;
         for (std::size_t j = 0; j < flights.size(); ++j)
           if (j != k) train.push_back(j);
-        Fit pt{&flights, train, {}, &cand, {}, cx.base_effects, cx.table, cx.tp};
-        const LmResult ft = levenbergMarquardt(problemOf(pt, withTable(std::vector<double>(fit.x.begin(), fit.x.begin() + static_cast<long>(ne)), cx.tp)), quietLm(opt));
-        const std::vector<double> theta(ft.x.begin(), ft.x.begin() + static_cast<long>(ne));
-        subset.push_back(theta);
-        after += costWithCandidateHeld(flights, {k}, {}, cand, theta, *cx.base_effects, *cx.table, cx.tp, opt);
-        before += cx.flight_base_cost[k];
+        holdOut(Fit{&flights, train, {}, &cand, {}, cx.base_effects, cx.table, cx.tp}, {k}, {}, cx.flight_base_cost[k]);
       }
     } else {
-      for (const auto& [train, test, test_base] :
-           {std::tuple{&cx.even[0], &cx.odd[0], cx.odd_base}, std::tuple{&cx.odd[0], &cx.even[0], cx.even_base}}) {
-        Fit pt{&flights, {0}, {train}, &cand, {}, cx.base_effects, cx.table, cx.tp};
-        const LmResult ft = levenbergMarquardt(problemOf(pt, withTable(std::vector<double>(fit.x.begin(), fit.x.begin() + static_cast<long>(ne)), cx.tp)), quietLm(opt));
-        const std::vector<double> theta(ft.x.begin(), ft.x.begin() + static_cast<long>(ne));
-        subset.push_back(theta);
-        after += costWithCandidateHeld(flights, {0}, {test}, cand, theta, *cx.base_effects, *cx.table, cx.tp, opt);
-        before += test_base;
-      }
+      holdOut(Fit{&flights, {0}, {&cx.even[0]}, &cand, {}, cx.base_effects, cx.table, cx.tp}, {0}, {&cx.odd[0]}, cx.odd_base);
+      holdOut(Fit{&flights, {0}, {&cx.odd[0]}, &cand, {}, cx.base_effects, cx.table, cx.tp}, {0}, {&cx.even[0]}, cx.even_base);
     }
     v.held_out_reduction_pct = before > 0.0 ? 100.0 * (before - after) / before : 0.0;
     scoreCandidate(v, subset, opt);
