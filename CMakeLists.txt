@@ -103,7 +103,7 @@ if(CATKIN_ENABLE_TESTING)
       target_link_libraries(${name} pds_analysis)
     endif()
     target_compile_definitions(${name} PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      PDS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+      PDS_SHARED_RECORDS_DIR="${PROJECT_SOURCE_DIR}/test/data/shared_records")
   endforeach()
   include(cmake/pds_rostests.cmake OPTIONAL)
   include(cmake/pds_node_faults.cmake OPTIONAL)

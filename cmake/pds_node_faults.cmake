@@ -5,7 +5,7 @@
 foreach(mode required watchdog)
   add_test(NAME rostest_node_fault_${mode}
     COMMAND ${PROJECT_SOURCE_DIR}/test/rostest/node_fault.sh ${CATKIN_DEVEL_PREFIX} ${mode}
-      ${PROJECT_SOURCE_DIR}/test/rostest/scenarios/short_p3d5.yaml ${PROJECT_SOURCE_DIR}/../shared/data/p3d5_like
+      ${PROJECT_SOURCE_DIR}/test/rostest/scenarios/short_p3d5.yaml ${PROJECT_SOURCE_DIR}/test/data/shared_records/p3d5_like
       ${CMAKE_BINARY_DIR}/node_fault_${mode})
   set_tests_properties(rostest_node_fault_${mode} PROPERTIES
     ENVIRONMENT "ROS_HOSTNAME=localhost" TIMEOUT 300)

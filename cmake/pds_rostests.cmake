@@ -30,4 +30,4 @@ set_tests_properties(rostest_batch_equals_ros PROPERTIES ENVIRONMENT "${pds_rost
 catkin_add_gtest(test_ros_conversions test/ros/test_conversions.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_ros_conversions pds_ros ${GTEST_MAIN_LIBRARIES})
 target_compile_definitions(test_ros_conversions PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  PDS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  PDS_SHARED_RECORDS_DIR="${PROJECT_SOURCE_DIR}/test/data/shared_records")

@@ -5,7 +5,7 @@
        allows. The launch ends by itself when the drop ends (and, with record:=true, once the bag
        holds every message of it). Every node is required: when one dies mid-drop, roslaunch ends
        the whole scenario, and the recorder closes what it holds as BAG.partial (readable).
-       Example: roslaunch pds deployment.launch flight:=/path/to/shared/data/p3d5_like record:=true -->
+       Example: roslaunch pds deployment.launch flight:=$(rospack find pds)/test/data/shared_records/p3d5_like record:=true -->
   <arg name="scenario" default="$(find pds)/config/p3d5_like.yaml" doc="scenario YAML"/>
   <arg name="flight" default="" doc="drop record (NAME.csv, NAME.yaml or stem) or .bag to replay alongside"/>
   <arg name="record" default="false" doc="write a bag of every /pds and /flight topic, /tf and /tf_static"/>

@@ -1,6 +1,6 @@
 <launch>
   <!-- A recorded drop alone: pds_replay drives /clock and publishes in /flight; optional bag.
-       Example: roslaunch pds replay.launch flight:=$(rospack find pds)/../shared/data/p3d3_like -->
+       Example: roslaunch pds replay.launch flight:=$(rospack find pds)/test/data/shared_records/p3d3_like -->
   <arg name="flight" doc="drop record (NAME.csv, NAME.yaml or stem) or .bag"/>
   <arg name="realtime_factor" default="0" doc="0: as fast as possible; N: N x real time"/>
   <arg name="record" default="false"/>

@@ -3,7 +3,7 @@
 
 Usage: make_fuzz_seeds.py OUT_DIR [--record-to-bag PDS_RECORD_TO_BAG]
 Writes OUT_DIR/drop_record, OUT_DIR/scenario and (with --record-to-bag) OUT_DIR/bag from the shared
-sample records (../shared/data, when it exists), the bad-record corpus (test/bad_records), the
+sample records (test/data/shared_records, copied from ../shared/data), the bad-record corpus (test/bad_records), the
 bad-input corpus (test/bad_inputs, when it exists), the configs and the rostest scenarios.
 Large records are cut to their first rows: a fuzzer mutates small inputs much faster.
 """
@@ -19,7 +19,7 @@ RECORD_ROWS = 60  # CSV lines kept of a long record
 BAG_ROWS = 8
 
 root = pathlib.Path(__file__).resolve().parent.parent
-shared = root.parent / "shared"
+shared_records = root / "test/data/shared_records"
 
 
 def head_lines(data: bytes, n: int) -> bytes:
@@ -33,7 +33,7 @@ def save(out: pathlib.Path, name: str, data: bytes) -> None:
 
 def record_pairs():
     """(name, yaml bytes, csv bytes) of every record pair in the corpora."""
-    dirs = [shared / "data", root / "test/bad_records", root / "test/bad_inputs/record"]
+    dirs = [shared_records, root / "test/bad_records", root / "test/bad_inputs/record"]
     for d in dirs:
         if not d.is_dir():
             continue
@@ -83,8 +83,8 @@ def bag_seeds(out: pathlib.Path, scratch: pathlib.Path, record_to_bag: str) -> i
                 b"ax_mps2,ay_mps2,az_mps2,p_dps,q_dps,r_dps,rho_kgpm3\n")
     for i in range(4):
         tiny_csv += f"{1 + 0.02 * i:.2f},{3000 - i:.1f},10,0.5,40,0.1,{5 + i},1,1,,0.1,0,-9.8,0,0.5,0,0.9\n".encode()
-    sources = [("p3d5_like", (shared / "data/p3d5_like.yaml").read_bytes() if (shared / "data").is_dir() else None,
-                head_lines((shared / "data/p3d5_like.csv").read_bytes(), BAG_ROWS) if (shared / "data").is_dir() else None),
+    sources = [("p3d5_like", (shared_records / "p3d5_like.yaml").read_bytes(),
+                head_lines((shared_records / "p3d5_like.csv").read_bytes(), BAG_ROWS)),
                ("tiny", (root / "test/bad_records/csv_not_a_number.yaml").read_bytes(), tiny_csv)]
     for name, yaml, csv in sources:
         if yaml is None:

@@ -1,4 +1,4 @@
-// A drop record (../shared/spec/drop-record.md, format pds-drop-record/1): the vehicle's own
+// A drop record (doc/drop-record.md, format pds-drop-record/1): the vehicle's own
 // measurements plus the facts of the test article and its staging. Aerospace conventions as the
 // spec fixes them: NED local level, FRD body, Z-Y-X Euler angles, SI units (angles in degrees
 // only where the column name says so).

@@ -1,4 +1,4 @@
-// The CSV columns of format pds-drop-record/1 (../shared/spec/drop-record.md), in spec order, with
+// The CSV columns of format pds-drop-record/1 (doc/drop-record.md), in spec order, with
 // the DropRecord member each one fills. Shared by the reader and the writer.
 #pragma once
 

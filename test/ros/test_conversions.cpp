@@ -116,7 +116,7 @@ TEST(Conversions, AeroTableRoundTripsAndBadTablesNameTheField) {
 }
 
 replay::DropRecord sharedRecord() {
-  replay::DropRecord r = replay::readDropRecord(fs::path(PDS_SHARED_DIR) / "data/p3d3_like");
+  replay::DropRecord r = replay::readDropRecord(fs::path(PDS_SHARED_RECORDS_DIR) / "p3d3_like");
   r.wind_n_mps.clear();  // an optional pair the record lacks
   r.wind_e_mps.clear();
   return r;

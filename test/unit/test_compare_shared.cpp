@@ -21,8 +21,7 @@ constexpr double kClearDifference = 0.1;
 class SharedRecord : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SharedRecord, ComparesAndShowsStageOneLiftAndStageTwoDrag) {
-  const fs::path stem = fs::path(PDS_SHARED_DIR) / "data" / GetParam();
-  if (!fs::exists(stem.string() + ".csv")) GTEST_SKIP() << stem << " is absent";
+  const fs::path stem = fs::path(PDS_SHARED_RECORDS_DIR) / GetParam();
   const CompareOptions o;
   const FlightTarget target = prepareFlight(replay::readDropRecord(stem), o);
   std::vector<std::string> notes;

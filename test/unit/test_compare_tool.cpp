@@ -28,8 +28,7 @@ bool anyStagingLeft(const fs::path& dir) {
 }
 
 TEST(CompareTool, WritesTheCompleteReport) {
-  const fs::path flight = fs::path(PDS_SHARED_DIR) / "data" / "p3d5_like";
-  if (!fs::exists(flight.string() + ".csv")) GTEST_SKIP() << flight << " is absent";
+  const fs::path flight = fs::path(PDS_SHARED_RECORDS_DIR) / "p3d5_like";
   ASSERT_TRUE(fs::exists(tool())) << tool();
   pds::test::TempDir tmp("cmp_tool");
   const fs::path out = tmp.path() / "report";
@@ -65,8 +64,7 @@ TEST(CompareTool, WritesTheCompleteReport) {
 }
 
 TEST(CompareTool, AFailingRunLeavesNoDirectory) {
-  const fs::path flight = fs::path(PDS_SHARED_DIR) / "data" / "p3d5_like";
-  if (!fs::exists(flight.string() + ".csv")) GTEST_SKIP() << flight << " is absent";
+  const fs::path flight = fs::path(PDS_SHARED_RECORDS_DIR) / "p3d5_like";
   pds::test::TempDir tmp("cmp_tool_fail");
   const fs::path out = tmp.path() / "report";
   const std::string model = "--model " + pds::test::configPath("v132.yaml").string();

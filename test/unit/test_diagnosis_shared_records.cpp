@@ -1,4 +1,4 @@
-// The two shared records (../shared/data, an independent model: its README names the two effects,
+// The two shared records (test/data/shared_records, copied from ../shared/data: an independent model: its README names the two effects,
 // C_L x 0.55 in stage 1 and C_D + 0.20 for the first 4 s of stage 2) diagnosed in the
 // equation-error view with the table refitted: the two effects come back in two rounds, each
 // significant, with its parameters near the README's values, and the error falls with each.
@@ -21,7 +21,7 @@ constexpr double kDurationTolerance_s = 0.3;
 std::vector<analysis::DiagnosisFlight> sharedFlights(const dynamics::Scenario& base, const analysis::CompareOptions& o) {
   std::vector<analysis::DiagnosisFlight> out;
   for (const char* name : {"p3d5_like", "p3d3_like"})
-    out.push_back(analysis::prepareDiagnosisFlight(base, replay::readDropRecord(fs::path(PDS_SHARED_DIR) / "data" / name), o));
+    out.push_back(analysis::prepareDiagnosisFlight(base, replay::readDropRecord(fs::path(PDS_SHARED_RECORDS_DIR) / name), o));
   return out;
 }
 
@@ -29,7 +29,6 @@ std::vector<analysis::DiagnosisFlight> sharedFlights(const dynamics::Scenario& b
 }  // namespace
 
 TEST(DiagnosisSharedRecords, GiveTheirTwoEffectsInTwoRoundsInTheEquationErrorView) {
-  if (!fs::exists(fs::path(PDS_SHARED_DIR) / "data" / "p3d5_like.csv")) GTEST_SKIP() << "../shared/data is absent";
   dynamics::Scenario base = dynamics::loadScenario(std::string(PDS_SOURCE_DIR) + "/config/v132.yaml");
   const analysis::DiagnosisOptions opt = test::equationErrorOptions();
 

@@ -1,4 +1,4 @@
-// Drop record reader and writer (format pds-drop-record/1, ../shared/spec/drop-record.md).
+// Drop record reader and writer (format pds-drop-record/1, doc/drop-record.md).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -206,7 +206,7 @@ TEST(DropRecordErrors, CommittedBadRecordsMatchAndAreRefused) {
     fs::create_directories(out);
     std::ostringstream readme;
     readme << "# Malformed drop records\n\n"
-              "Each case breaks one rule of `../shared/spec/drop-record.md` in an otherwise valid record.\n"
+              "Each case breaks one rule of `doc/drop-record.md` in an otherwise valid record.\n"
               "`test/unit/test_drop_record.cpp` writes the same files to a temporary directory and\n"
               "checks that `pds::replay::readDropRecord` refuses each with a `pds::InputError` whose\n"
               "message names the file and contains every fragment below; it also checks that the files\n"
@@ -222,7 +222,7 @@ TEST(DropRecordErrors, CommittedBadRecordsMatchAndAreRefused) {
     }
     writeText(fs::path(out) / "README.md", readme.str());
   }
-  if (!fs::is_directory(dir)) GTEST_SKIP() << dir << " is absent";
+  ASSERT_TRUE(fs::is_directory(dir)) << dir;
   for (const BadCase& c : badCases()) {
     EXPECT_EQ(fs::exists(dir / (c.name + ".csv")), c.has_csv) << c.name;
     EXPECT_EQ(fs::exists(dir / (c.name + ".yaml")), c.has_yaml) << c.name;
@@ -240,8 +240,7 @@ TEST(DropRecordErrors, CommittedBadRecordsMatchAndAreRefused) {
 // ---- Shared sample records ----
 
 void expectSharedRecord(const std::string& stem, const std::string& name) {
-  const fs::path base = fs::path(PDS_SHARED_DIR) / "data";
-  if (!fs::is_directory(base)) GTEST_SKIP() << base << " is absent";
+  const fs::path base = fs::path(PDS_SHARED_RECORDS_DIR);
   const DropRecord r = readDropRecord(base / stem);
   EXPECT_EQ(r.meta.name, name);
   EXPECT_EQ(r.size(), 6001u);
@@ -269,7 +268,7 @@ void expectSharedRecord(const std::string& stem, const std::string& name) {
 TEST(DropRecordShared, P3d5LikeLoads) {
   expectSharedRecord("p3d5_like", "p3d5_like");
   if (HasFatalFailure() || IsSkipped()) return;
-  const DropRecord r = readDropRecord(fs::path(PDS_SHARED_DIR) / "data" / "p3d5_like.csv");
+  const DropRecord r = readDropRecord(fs::path(PDS_SHARED_RECORDS_DIR) / "p3d5_like.csv");
   EXPECT_DOUBLE_EQ(r.vel_d_mps[0], 46.386);
   EXPECT_DOUBLE_EQ(r.rho_kgpm3[0], 0.692522);
 }
@@ -277,8 +276,7 @@ TEST(DropRecordShared, P3d5LikeLoads) {
 TEST(DropRecordShared, P3d3LikeLoads) { expectSharedRecord("p3d3_like", "p3d3_like"); }
 
 TEST(DropRecordShared, SharedRecordRoundTripsThroughTheWriter) {
-  const fs::path base = fs::path(PDS_SHARED_DIR) / "data";
-  if (!fs::is_directory(base)) GTEST_SKIP() << base << " is absent";
+  const fs::path base = fs::path(PDS_SHARED_RECORDS_DIR);
   const DropRecord original = readDropRecord(base / "p3d3_like.yaml");
   TempDir dir;
   writeDropRecord(original, dir.path(), "copy");

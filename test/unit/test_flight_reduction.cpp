@@ -344,8 +344,7 @@ TEST(ParafoilAttitude, ReductionOutputsTruePitchAndRelativeYaw) {
 // ---- The shared sample records settle at their documented trims ----
 
 void expectTrim(const std::string& stem, double min_alpha_deg, double max_alpha_deg) {
-  const std::filesystem::path base = std::filesystem::path(PDS_SHARED_DIR) / "data";
-  if (!std::filesystem::is_directory(base)) GTEST_SKIP() << base << " is absent";
+  const std::filesystem::path base = std::filesystem::path(PDS_SHARED_RECORDS_DIR);
   const DropRecord r = readDropRecord(base / stem);
   FlightReductionOptions o;
   o.total_mass_kg = vehicleAndParafoilMass_kg(r.meta);

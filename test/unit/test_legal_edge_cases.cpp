@@ -1,4 +1,4 @@
-// Records that look odd but are legal (../shared/spec/drop-record.md): missing optional columns,
+// Records that look odd but are legal (doc/drop-record.md): missing optional columns,
 // uneven sampling, a gap, samples before release, a single-stage schedule, Windows line endings.
 // Each is made as files from a simulated flight (the default model plus the bundled flights'
 // hidden inflation lag, so that the plain model has something to miss), read by the reader and
