@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Prints the error before and after adding the diagnosed effect, per flight, channel and stage,
+"""Prints the error before and after adding the diagnosed effects, per flight, channel and stage,
 from a pds_compare comparison.json made with --overlay (models[0] = before, models[1] = after)."""
 import json
 import sys
@@ -14,9 +14,10 @@ def main(comparison_path, diagnosis_path):
         comp = json.load(f)
     with open(diagnosis_path) as f:
         diag = json.load(f)
-    lead = diag["ranking"][0]
-    params = ", ".join(f"{k} = {v:.4g}" for k, v in lead["params"].items())
-    print(f"[pds] diagnosis: {diag['verdict']}; leader {lead['label']} ({params})")
+    for found in diag["found"]:
+        params = ", ".join(f"{k} = {v:.4g}" for k, v in found["params"].items())
+        print(f"[pds] diagnosis round {found['round']}: {found['label']} ({params})")
+    print(f"[pds] last round ({len(diag['rounds'])}): {diag['verdict']}")
     total = comp["total_cost"]
     print(f"[pds] weighted error (cost) over all flights: before {total[0]:.4g}  after {total[1]:.4g}"
           f"  ({100.0 * (total[0] - total[1]) / total[0]:.1f}% removed)")

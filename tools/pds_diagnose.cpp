@@ -1,6 +1,7 @@
-// pds_diagnose: which physical effect is the model missing? Fits every candidate effect to the
-// flights, ranks them by the error they remove on held-out data, and writes the verdict, the
-// ranking and an overlay that adds the leader.
+// pds_diagnose: which physical effects is the model missing? Fits every candidate effect to the
+// flights, ranks them by the error they remove on held-out data, adds the leader and repeats until
+// nothing significant remains; writes every round's verdict and ranking and an overlay that adds
+// everything found.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
@@ -20,12 +21,13 @@ using namespace pds;
 
 int main(int argc, char** argv) {
   retainFreedHeapMemory();
-  CLI::App app{"Find the physical effect the model is missing: fit each candidate effect (every registered effect,\n"
-               "per stage where it has a stage) to all flights together, judge it on held-out data, and write\n"
-               "OUT/diagnosis.json, OUT/report.html, OUT/overlay.yaml (the leader, fitted) and OUT/comparison/ (the\n"
-               "flights without and with it, plotted), atomically: an interrupted or failed run leaves OUT as it\n"
-               "was. Same inputs, same bytes, whatever --threads. Ctrl-C stops after the current simulations\n"
-               "(exit status 130)."};
+  CLI::App app{"Find the physical effects the model is missing, in rounds: fit each candidate effect (every registered\n"
+               "effect, per stage where it has a stage) to all flights together, judge it on held-out data, add the\n"
+               "significant leader to the model and diagnose again, until nothing significant remains (or --max-rounds).\n"
+               "Writes OUT/diagnosis.json (every round; the last round's verdict at the top), OUT/report.html (the error\n"
+               "per flight round by round), OUT/overlay.yaml (everything found, fitted) and OUT/comparison/ (the flights\n"
+               "without and with it, plotted), atomically: an interrupted or failed run leaves OUT as it was. Same\n"
+               "inputs, same bytes, whatever --threads. Ctrl-C stops after the current simulations (exit status 130)."};
   std::string model, out_dir, weights, python = "/usr/bin/python3";
   bool no_plots = false;
   std::vector<std::string> flights, overlays, only;
@@ -35,6 +37,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output directory (replaced atomically when complete)")->required();
   app.add_option("--overlay", overlays, "scenario overlay applied to the model first (e.g. an earlier round's overlay.yaml)");
   app.add_option("--effects", only, "only these effect ids (default: every registered effect)");
+  int max_rounds = 4;
+  app.add_option("--max-rounds", max_rounds, "at most this many rounds (1: one diagnosis of the model as given)")
+      ->capture_default_str()->check(CLI::Range(1, 20));
   std::string domain = "trajectory";
   app.add_option("--domain", domain,
                  "where model and flight meet: trajectory (simulate each drop, compare the channels) or "
@@ -69,46 +74,50 @@ int main(int argc, char** argv) {
     if (!weights.empty()) analysis::loadWeights(opt.compare, weights);
     dynamics::Scenario base = dynamics::loadScenario(model);
     for (const auto& o : overlays) dynamics::applyScenarioOverlay(base, o);
-    std::vector<analysis::DiagnosisFlight> prepared;
+    std::vector<replay::DropRecord> records;
     for (std::size_t i = 0; i < flights.size(); ++i) {
       throwIfInterrupted();
-      std::cerr << "pds_diagnose: reading and reducing flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
-      prepared.push_back(analysis::prepareDiagnosisFlight(base, replay::readDropRecord(flights[i]), opt.compare));
+      std::cerr << "pds_diagnose: reading flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
+      records.push_back(replay::readDropRecord(flights[i]));
     }
-    const analysis::DiagnosisResult result = analysis::diagnose(prepared, opt);
+    const analysis::DiagnosisRounds rounds = analysis::diagnoseInRounds(base, records, opt, max_rounds);
     throwIfInterrupted();  // a Ctrl-C once the report is being written lets it finish
     std::optional<analysis::ComparisonRun> before_after;
-    if (!no_plots && result.verdict == "effect_found") {
-      const analysis::CandidateVerdict& leader = result.ranking.front();
+    std::string found_label;
+    for (const analysis::CandidateVerdict& v : rounds.found) found_label += " + " + v.candidate.label;
+    if (!no_plots && !rounds.found.empty()) {
       std::vector<analysis::BeforeAfterFlight> ba;
-      for (const analysis::DiagnosisFlight& f : prepared) {
-        dynamics::Scenario after = f.scenario;
-        after.effects.push_back(analysis::fittedSpec(leader));
-        if (leader.aero_refitted) after.aero = leader.table;
-        ba.push_back({&f.target, f.scenario, std::move(after)});
+      for (const analysis::DiagnosisFlight& f : rounds.rounds.front().flights)
+        ba.push_back({&f.target, f.scenario, rounds.withFound(f.scenario)});
+      std::cerr << "pds_diagnose: comparing the flights before and after adding" << found_label << "\n";
+      before_after = analysis::beforeAfterComparison(ba, "model " + base.name, "model " + base.name + found_label +
+                                                         (rounds.table ? " (table refitted with it)" : ""),
+                                                     opt.compare, model, "everything found (overlay.yaml)");
+    }
+    analysis::writeDiagnosisReport(rounds, opt, model, overlays, out_dir, before_after ? &*before_after : nullptr, python);
+    for (std::size_t k = 0; k < rounds.rounds.size(); ++k) {
+      const analysis::DiagnosisResult& result = rounds.rounds[k].result;
+      std::cout << "round " << k + 1 << ": verdict " << result.verdict << "\n  " << result.explanation << "\n";
+      for (std::size_t i = 0; i < result.ranking.size() && i < 5; ++i) {
+        const auto& v = result.ranking[i];
+        std::cout << "  " << i + 1 << ". " << v.candidate.label << ": cost " << v.cost_before << " -> " << v.cost_after << " ("
+                  << v.cost_reduction_pct << "%, held out " << v.held_out_reduction_pct << "%)"
+                  << (v.significant ? " significant" : "")
+                  << (v.diverged_evaluations ? " (" + std::to_string(v.diverged_evaluations) + " diverged trials)" : "")
+                  << (v.failed ? " FAILED: " + v.failure : "") << "\n";
       }
-      std::cerr << "pds_diagnose: comparing the flights before and after adding " << leader.candidate.label << "\n";
-      before_after = analysis::beforeAfterComparison(ba, "model " + base.name, "model " + base.name + " + " + leader.candidate.label +
-                                                         (leader.aero_refitted ? " (table refitted with it)" : ""),
-                                                     opt.compare, model, "the leader (overlay.yaml)");
+      if (result.aero_refit.done)
+        std::cout << "  aero refit (the base): cost " << result.aero_refit.cost_prior_table << " with the prior table -> "
+                  << result.aero_refit.cost_refitted << " (" << result.aero_refit.coefficients.size() << " entries)\n";
     }
-    analysis::writeDiagnosisReport(result, prepared, opt, base, model, overlays, flights, out_dir,
-                                   before_after ? &*before_after : nullptr, python);
-    std::cout << "verdict: " << result.verdict << "\n" << result.explanation << "\n";
-    for (std::size_t i = 0; i < result.ranking.size() && i < 5; ++i) {
-      const auto& v = result.ranking[i];
-      std::cout << "  " << i + 1 << ". " << v.candidate.label << ": cost " << v.cost_before << " -> " << v.cost_after << " ("
-                << v.cost_reduction_pct << "%, held out " << v.held_out_reduction_pct << "%)"
-                << (v.significant ? " significant" : "")
-                << (v.diverged_evaluations ? " (" + std::to_string(v.diverged_evaluations) + " diverged trials)" : "")
-                << (v.failed ? " FAILED: " + v.failure : "") << "\n";
-    }
-    std::cout << result.simulations << " simulations in " << result.wall_s << " s" << " (domain " << result.domain << ")\n";
-    if (result.aero_refit.done)
-      std::cout << "aero refit (the base): cost " << result.aero_refit.cost_prior_table << " with the prior table -> "
-                << result.aero_refit.cost_refitted << " (" << result.aero_refit.coefficients.size() << " entries)\n";
-    std::cout << "wrote " << out_dir << "/diagnosis.json, report.html" << (result.verdict == "effect_found" ? ", overlay.yaml" : "")
-              << "\n";
+    std::cout << "found:" << (rounds.found.empty() ? std::string(" nothing") : found_label.substr(2)) << " ("
+              << (rounds.stop == analysis::RoundsStop::kRoundLimit ? "stopped at --max-rounds" : "nothing significant remains")
+              << ")\n";
+    for (std::size_t i = 0; i < records.size(); ++i)
+      std::cout << "  flight " << rounds.rounds.front().flights[i].target.name << ": trajectory cost "
+                << rounds.rounds.front().flight_cost_start[i] << " -> " << rounds.flight_cost_final[i] << "\n";
+    std::cout << rounds.simulations << " simulations in " << rounds.wall_s << " s" << " (domain " << rounds.last().domain << ")\n";
+    std::cout << "wrote " << out_dir << "/diagnosis.json, report.html" << (rounds.found.empty() ? "" : ", overlay.yaml") << "\n";
     return 0;
   } catch (const Interrupted&) {
     return interrupted();

@@ -101,41 +101,74 @@ nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<Diagnos
   return j;
 }
 
-std::string leaderOverlayYaml(const DiagnosisResult& r, const std::string& provenance) {
-  if (r.verdict != "effect_found" || r.ranking.empty()) return "";
-  const CandidateVerdict& v = r.ranking.front();
+nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptions& o) {
+  nlohmann::json j = diagnosisJson(rounds.last(), rounds.rounds.back().flights, o);
+  j["format"] = "pds-diagnosis/2";  // /1 had one round and no `rounds`, `found`, `stop`
+  nlohmann::json each = nlohmann::json::array();
+  for (std::size_t k = 0; k < rounds.rounds.size(); ++k) {
+    nlohmann::json r = diagnosisJson(rounds.rounds[k].result, rounds.rounds[k].flights, o);
+    r.erase("format");
+    r.erase("options");
+    r["round"] = k + 1;
+    each.push_back(std::move(r));
+  }
+  j["rounds"] = each;
+  nlohmann::json found = nlohmann::json::array();
+  for (std::size_t k = 0; k < rounds.found.size(); ++k) {
+    nlohmann::json v = candidateJson(rounds.found[k]);
+    v["round"] = k + 1;
+    found.push_back(std::move(v));
+  }
+  j["found"] = found;
+  j["stop"] = roundsStopName(rounds.stop);
+  // Each flight's free-simulation cost: the model as given, then after each round's leader.
+  nlohmann::json fall = nlohmann::json::array();
+  const std::vector<DiagnosisFlight>& first = rounds.rounds.front().flights;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    nlohmann::json c = nlohmann::json::array();
+    for (const DiagnosisRound& r : rounds.rounds) c.push_back(r.flight_cost_start[i]);
+    if (rounds.stop == RoundsStop::kRoundLimit) c.push_back(rounds.flight_cost_final[i]);
+    fall.push_back({{"flight", first[i].target.name}, {"cost", c}});
+  }
+  j["trajectory_cost_by_round"] = fall;
+  j["simulations"] = rounds.simulations;
+  return j;
+}
+
+std::string foundOverlayYaml(const DiagnosisRounds& r, const std::string& provenance) {
+  if (r.found.empty()) return "";
   std::ostringstream o;
   o << std::setprecision(10);
-  o << "# Scenario overlay written by pds_diagnose: adds the leading effect with its fitted parameters.\n";
+  o << "# Scenario overlay written by pds_diagnose: adds every effect the rounds found, with its fitted parameters.\n";
   o << "# " << provenance << "\n";
-  o << "# " << v.candidate.label << ": cost " << v.cost_before << " -> " << v.cost_after << " (" << v.cost_reduction_pct
-    << "% fitted, " << v.held_out_reduction_pct << "% held out)\n";
+  for (std::size_t k = 0; k < r.found.size(); ++k) {
+    const CandidateVerdict& v = r.found[k];
+    o << "# round " << k + 1 << ": " << v.candidate.label << ", cost " << v.cost_before << " -> " << v.cost_after << " ("
+      << v.cost_reduction_pct << "% fitted, " << v.held_out_reduction_pct << "% held out)\n";
+  }
   o << "# Use it: pds_compare --model SCENARIO --overlay THIS ..., or roslaunch pds deployment.launch overlay:=THIS\n";
   o << "format: pds-scenario/1\n";
-  if (v.aero_refitted) o << "aero: {table: fitted_table.yaml}  # refitted jointly with the effect (--refit-aero)\n";
-  o << "effects:\n  - id: " << v.candidate.effect << "\n    params: {";
-  bool first = true;
-  for (const auto& [name, value] : v.candidate.settings) {
-    o << (first ? "" : ", ") << name << ": " << value;
-    first = false;
+  if (r.table) o << "aero: {table: fitted_table.yaml}  # refitted jointly with the effects (--refit-aero)\n";
+  o << "effects:\n";
+  for (const CandidateVerdict& v : r.found) {
+    o << "  - id: " << v.candidate.effect << "\n    params: {";
+    bool first = true;
+    for (const auto& [name, value] : v.candidate.settings) {
+      o << (first ? "" : ", ") << name << ": " << value;
+      first = false;
+    }
+    for (const ParameterEstimate& p : v.params) {
+      o << (first ? "" : ", ") << p.name << ": " << p.value;
+      first = false;
+    }
+    o << "}\n";
   }
-  for (const ParameterEstimate& p : v.params) {
-    o << (first ? "" : ", ") << p.name << ": " << p.value;
-    first = false;
-  }
-  o << "}\n";
   return o.str();
 }
 
-std::string diagnosisHtml(const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights, const std::string& compare_link,
-                          const std::string& leader_plots_html) {
-  std::ostringstream h;
-  h << std::setprecision(4);
-  h << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>pds diagnosis</title><style>"
-       "body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}"
-       "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}th{background:#eee}"
-       "td.l{text-align:left}.sig{background:#dfd}.verdict{font-size:1.3em;padding:.5em;background:#eef}"
-       "</style></head><body><h1>Which physical effect is missing?</h1>";
+namespace {
+// One round: its verdict, flights, ranking, leader and the base model's residual signature.
+void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights) {
   h << "<p class=\"verdict\">Verdict: <b>" << r.verdict << "</b>. " << r.explanation << "</p>";
   if (r.domain == "equation_error")
     h << "<p>Domain: <b>equation error</b>. The model is evaluated along each measured flight, not simulated: the "
@@ -147,9 +180,7 @@ std::string diagnosisHtml(const DiagnosisResult& r, const std::vector<DiagnosisF
   h << ". Candidates fitted to all flights together; held-out: "
     << (flights.size() >= 2 ? "fitted without a flight, scored on it" : "fitted on alternate 10 s windows, scored on the others")
     << ". Simulations: " << r.simulations << ".</p>";
-  if (!compare_link.empty())
-    h << "<p><a href=\"" << compare_link << "\">Model against flight, before and after adding the leader</a> (channels, stages, coefficients).</p>";
-  h << "<h2>Ranking</h2><table><tr><th>#</th><th>candidate</th><th>fitted parameters</th><th>cost before</th>"
+  h << "<h3>Ranking</h3><table><tr><th>#</th><th>candidate</th><th>fitted parameters</th><th>cost before</th>"
        "<th>cost after</th><th>reduction %</th><th>held-out reduction %</th><th>score</th><th>significant</th></tr>";
   for (std::size_t i = 0; i < r.ranking.size(); ++i) {
     const CandidateVerdict& v = r.ranking[i];
@@ -162,7 +193,7 @@ std::string diagnosisHtml(const DiagnosisResult& r, const std::vector<DiagnosisF
   h << "</table>";
   if (r.verdict == "effect_found") {
     const CandidateVerdict& v = r.ranking.front();
-    h << "<h2>Leader: " << v.candidate.label << "</h2><p>" << v.candidate.description << "</p><ul>";
+    h << "<h3>Leader: " << v.candidate.label << "</h2><p>" << v.candidate.description << "</p><ul>";
     h << "<li>acts from t = " << v.acts.t_start_s << " to " << v.acts.t_end_s << " s after release, in stage(s)";
     for (int s : v.acts.stages) h << " " << s;
     h << ", at parafoil alpha " << v.acts.alpha_lo_deg << " to " << v.acts.alpha_hi_deg << " deg</li>";
@@ -171,14 +202,57 @@ std::string diagnosisHtml(const DiagnosisResult& r, const std::vector<DiagnosisF
     h << "</li><li>confounded with table coefficients:";
     for (const auto& [entry, corr] : v.confounded) h << " " << entry << " (|corr| " << corr << ")";
     h << "</li></ul><p>The overlay <code>overlay.yaml</code> adds it with these parameters.</p>";
-    if (!leader_plots_html.empty())
-      h << "<h3>Before and after adding it, in the channels it changes most</h3>\n" << leader_plots_html;
   }
-  h << "<h2>Residual signature of the base model</h2><table><tr><th>where</th><th>cost</th></tr>";
+  h << "<h3>Residual signature of the round's base model</h3><table><tr><th>where</th><th>cost</th></tr>";
   for (const auto* group : {&r.channel_cost, &r.stage_cost, &r.alpha_bin_cost})
     for (std::size_t i = 0; i < group->size() && i < 6; ++i)
       h << "<tr><td class=\"l\">" << (*group)[i].first << "</td><td>" << (*group)[i].second << "</td></tr>";
-  h << "</table></body></html>\n";
+  h << "</table>";
+}
+}  // namespace
+
+std::string diagnosisHtml(const DiagnosisRounds& rounds, const std::string& compare_link, const std::string& found_plots_html) {
+  std::ostringstream h;
+  h << std::setprecision(4);
+  h << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>pds diagnosis</title><style>"
+       "body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}"
+       "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}th{background:#eee}"
+       "td.l{text-align:left}.sig{background:#dfd}.verdict{font-size:1.3em;padding:.5em;background:#eef}"
+       ".worse{background:#fdd}</style></head><body><h1>Which physical effect is missing?</h1>";
+  h << "<p class=\"verdict\">Found: <b>";
+  if (rounds.found.empty()) h << "nothing";
+  for (std::size_t k = 0; k < rounds.found.size(); ++k) h << (k ? ", then " : "") << rounds.found[k].candidate.label;
+  h << "</b> in " << rounds.rounds.size() << " round(s); the last round's verdict: <b>" << rounds.last().verdict << "</b> ("
+    << (rounds.stop == RoundsStop::kRoundLimit ? "stopped at the round limit" : "nothing significant remains") << ").</p>";
+  if (!compare_link.empty())
+    h << "<p><a href=\"" << compare_link << "\">Model against flight, before and after adding everything found</a> "
+         "(channels, stages, coefficients).</p>";
+  // The error round by round: each flight's free-simulation cost (what pds_compare reports).
+  h << "<h2>The error, round by round</h2><p>Each flight's trajectory cost (the weighted squared error of its free "
+       "simulation against the record, as pds_compare counts it) with the model as given, then after adding each round's "
+       "leader.</p><table><tr><th>flight</th><th>model as given</th>";
+  for (const CandidateVerdict& v : rounds.found) h << "<th>+ " << v.candidate.label << "</th>";
+  h << "</tr>";
+  const std::vector<DiagnosisFlight>& names = rounds.rounds.front().flights;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    h << "<tr><td class=\"l\">" << names[i].target.name << "</td>";
+    double prev = rounds.rounds.front().flight_cost_start[i];
+    h << "<td>" << prev << "</td>";
+    for (std::size_t k = 0; k < rounds.found.size(); ++k) {
+      const double c = k + 1 < rounds.rounds.size() ? rounds.rounds[k + 1].flight_cost_start[i] : rounds.flight_cost_final[i];
+      h << "<td" << (c > prev ? " class=\"worse\"" : "") << ">" << c << "</td>";
+      prev = c;
+    }
+    h << "</tr>";
+  }
+  h << "</table>";
+  if (!found_plots_html.empty())
+    h << "<h3>Before and after adding everything found, in the channels the first leader changes most</h3>\n" << found_plots_html;
+  for (std::size_t k = 0; k < rounds.rounds.size(); ++k) {
+    h << "<h2>Round " << k + 1 << "</h2>";
+    roundHtml(h, rounds.rounds[k].result, rounds.rounds[k].flights);
+  }
+  h << "</body></html>\n";
   return h.str();
 }
 

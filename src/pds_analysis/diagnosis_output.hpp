@@ -1,21 +1,26 @@
-// What pds_diagnose writes: diagnosis.json (verdict, ranking with every number), the scenario
-// overlay YAML that adds the leading effect with its fitted parameters, and report.html.
+// What pds_diagnose writes: diagnosis.json (every round's verdict and ranking with every number, the
+// last round's at the top level), the scenario overlay YAML that adds every effect found with its
+// fitted parameters, and report.html.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "pds_analysis/diagnosis.hpp"
+#include "pds_analysis/diagnosis_rounds.hpp"
 
 namespace pds::analysis {
 
 nlohmann::json diagnosisJson(const DiagnosisResult& result, const std::vector<DiagnosisFlight>& flights,
                              const DiagnosisOptions& options);
-// `effects:` overlay adding the leader (empty text when no effect was found).
-std::string leaderOverlayYaml(const DiagnosisResult& result, const std::string& provenance);
-// The ranking, the leader's parameters and where it acts, the verdict; links the before/after
-// comparison when `compare_link` is not empty and shows `leader_plots_html` (its <img> tags).
-std::string diagnosisHtml(const DiagnosisResult& result, const std::vector<DiagnosisFlight>& flights,
-                          const std::string& compare_link, const std::string& leader_plots_html = "");
+// The rounds: the last round's fields at the top level, then `rounds` (each round's), `found` (each
+// round's leader), `stop` and `trajectory_cost_by_round` (per flight, in --flight order: as given, then after each leader).
+nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptions& options);
+// `effects:` overlay adding every effect found, in order (empty text when nothing was found).
+std::string foundOverlayYaml(const DiagnosisRounds& rounds, const std::string& provenance);
+// What was found, each flight's error round by round, then each round's ranking, leader and
+// signature; links the before/after comparison when `compare_link` is not empty and shows
+// `found_plots_html` (its <img> tags).
+std::string diagnosisHtml(const DiagnosisRounds& rounds, const std::string& compare_link,
+                          const std::string& found_plots_html = "");
 
 }  // namespace pds::analysis

@@ -12,10 +12,8 @@ namespace pds::analysis {
 
 namespace fs = std::filesystem;
 
-void writeDiagnosisReport(const DiagnosisResult& result, const std::vector<DiagnosisFlight>& flights,
-                          const DiagnosisOptions& options, const dynamics::Scenario& /*base*/, const std::string& model_path,
-                          const std::vector<std::string>& overlays, const std::vector<std::string>& /*flight_paths*/,
-                          const fs::path& out_dir, const ComparisonRun* before_after, const std::string& python) {
+void writeDiagnosisReport(const DiagnosisRounds& rounds, const DiagnosisOptions& options, const std::string& model_path,
+                          const std::vector<std::string>& overlays, const fs::path& out_dir, const ComparisonRun* before_after, const std::string& python) {
   const fs::path target = fs::absolute(out_dir);
   fs::create_directories(target.parent_path());
   const fs::path staging = target.string() + ".tmp-" + std::to_string(::getpid());
@@ -24,21 +22,21 @@ void writeDiagnosisReport(const DiagnosisResult& result, const std::vector<Diagn
   try {
     std::string provenance = "from pds_diagnose --model " + model_path;
     for (const auto& o : overlays) provenance += " --overlay " + o;
-    const std::string overlay = leaderOverlayYaml(result, provenance);
+    const std::string overlay = foundOverlayYaml(rounds, provenance);
     if (!overlay.empty()) writeFileAtomically(staging / "overlay.yaml", [&](std::ostream& o) { o << overlay; });
-    if (!overlay.empty() && result.ranking.front().aero_refitted)
-      aero::saveAeroTable(result.ranking.front().table, staging / "fitted_table.yaml",
-                          "refitted by pds_diagnose --refit-aero jointly with " + result.ranking.front().candidate.label);
-    const std::string json = diagnosisJson(result, flights, options).dump(2);
+    if (!overlay.empty() && rounds.table)
+      aero::saveAeroTable(*rounds.table, staging / "fitted_table.yaml",
+                          "refitted by pds_diagnose --refit-aero jointly with the effects found");
+    const std::string json = diagnosisJson(rounds, options).dump(2);
     writeFileAtomically(staging / "diagnosis.json", [&](std::ostream& o) { o << json << "\n"; });
     std::string plots_html;
     if (before_after) {
       writeComparisonReport(*before_after, staging / "comparison", fs::path(PDS_SCRIPTS_DIR) / "plot_comparison.py", python);
-      const std::vector<std::string>& acts = result.ranking.front().acts.channels;
+      const std::vector<std::string>& acts = rounds.found.front().acts.channels;
       plots_html = beforeAfterPlotsHtml(*before_after, "comparison",
                                         std::vector<std::string>(acts.begin(), acts.begin() + std::min<std::size_t>(acts.size(), 3)));
     }
-    const std::string html = diagnosisHtml(result, flights, before_after ? "comparison/report.html" : "", plots_html);
+    const std::string html = diagnosisHtml(rounds, before_after ? "comparison/report.html" : "", plots_html);
     writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });
     publishDirectoryAtomically(staging, target);
   } catch (...) {

@@ -142,6 +142,7 @@ TEST_F(DeterminismTools, PdsDiagnoseWritesTheSameBytesWithOneOrTwoThreads) {
                        "inflation_lag", "pitch_damping", "--max-iterations", "3"},
                       {1, 2});
   const nlohmann::json d = nlohmann::json::parse(pds::test::slurp(dir_ / "pds_diagnose_t1_0" / "diagnosis.json"));
-  EXPECT_EQ(d["ranking"].size(), 2u);
+  ASSERT_GE(d["rounds"].size(), 1u);
+  EXPECT_EQ(d["rounds"][0]["ranking"].size(), 2u);
   EXPECT_FALSE(d.contains("wall_s"));
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "diagnosis_test_support.hpp"
+#include "pds_analysis/diagnosis_rounds.hpp"
 
 using namespace pds;
 
@@ -75,20 +76,41 @@ TEST(Diagnosis, NoHiddenEffectGivesNoMissingEffect) {
   EXPECT_LE(r.cost_before, opt.noise_factor * r.noise_cost);
 }
 
-TEST(Diagnosis, TwoHiddenEffectsAreFoundInTwoRounds) {
+TEST(Diagnosis, TwoHiddenEffectsAreFoundInRoundsAndTheErrorFallsOnEveryFlight) {
   const std::vector<dynamics::EffectSpec> hidden = {
       test::effect("inflation_lag", {{"tau_s", 0.7}}), test::effect("pitch_damping", {{"delta_Cm_q", -3.0}})};
-  dynamics::Scenario base = test::configScenario("v132.yaml");
-  analysis::DiagnosisOptions opt;
+  const dynamics::Scenario base = test::configScenario("v132.yaml");
+  const analysis::DiagnosisOptions opt;
+  const analysis::DiagnosisRounds r = analysis::diagnoseInRounds(base, test::hiddenEffectRecords(hidden), opt, 4);
   std::vector<std::string> found;
-  for (int round = 0; round < 2; ++round) {
-    const auto flights = test::hiddenEffectFlights(hidden, base, opt.compare);
-    const analysis::DiagnosisResult r = analysis::diagnose(flights, opt);
-    ASSERT_EQ(r.verdict, "effect_found") << "round " << round + 1 << ": " << r.explanation;
-    const analysis::CandidateVerdict& lead = r.ranking.front();
-    found.push_back(lead.candidate.effect);
-    base.effects.push_back(analysis::fittedSpec(lead));  // what the overlay adds
-  }
+  for (const analysis::CandidateVerdict& v : r.found) found.push_back(v.candidate.effect);
   std::sort(found.begin(), found.end());
   EXPECT_EQ(found, (std::vector<std::string>{"inflation_lag", "pitch_damping"}));
+  // A third round finds nothing more, and stops there.
+  EXPECT_EQ(r.rounds.size(), 3u);
+  EXPECT_EQ(r.stop, analysis::RoundsStop::kNothingSignificant);
+  EXPECT_NE(r.last().verdict, "effect_found");
+  // Each round starts where the previous leader left each flight: the error falls on every flight.
+  for (std::size_t i = 0; i < r.flight_cost_final.size(); ++i) {
+    for (std::size_t k = 1; k < r.rounds.size(); ++k)
+      EXPECT_LT(r.rounds[k].flight_cost_start[i], r.rounds[k - 1].flight_cost_start[i]) << "flight " << i << ", round " << k + 1;
+    EXPECT_DOUBLE_EQ(r.flight_cost_final[i], r.rounds.back().flight_cost_start[i]);
+  }
+}
+
+TEST(Diagnosis, RoundsStopAtTheLimitWithTheFinalCostAfterTheLastLeader) {
+  const std::vector<dynamics::EffectSpec> hidden = {test::effect("inflation_lag", {{"tau_s", 0.7}})};
+  analysis::DiagnosisOptions opt;
+  opt.only_effects = {"inflation_lag", "pitch_damping"};
+  const analysis::DiagnosisRounds r =
+      analysis::diagnoseInRounds(test::configScenario("v132.yaml"), test::hiddenEffectRecords(hidden), opt, 1);
+  ASSERT_EQ(r.rounds.size(), 1u);
+  ASSERT_EQ(r.found.size(), 1u);
+  EXPECT_EQ(r.found[0].candidate.effect, "inflation_lag");
+  EXPECT_EQ(r.stop, analysis::RoundsStop::kRoundLimit);
+  for (std::size_t i = 0; i < r.flight_cost_final.size(); ++i)
+    EXPECT_LT(r.flight_cost_final[i], 0.5 * r.rounds[0].flight_cost_start[i]) << "flight " << i;
+  const dynamics::Scenario with = r.withFound(test::configScenario("v132.yaml"));
+  ASSERT_EQ(with.effects.size(), 1u);
+  EXPECT_EQ(with.effects[0].id, "inflation_lag");
 }

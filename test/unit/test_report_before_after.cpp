@@ -75,6 +75,8 @@ TEST_F(ReportBeforeAfter, DiagnosisReportShowsTheLeadersChannelsBeforeAndAfter) 
   const pds::test::ToolRun r = runTool("pds_diagnose", args, dir_ / "diag.log");
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json d = nlohmann::json::parse(slurp(dir_ / "diag" / "diagnosis.json"));
-  ASSERT_EQ(d["verdict"], "effect_found");
+  ASSERT_EQ(d["found"].size(), 1u);
+  EXPECT_EQ(d["found"][0]["effect"], "inflation_lag");
+  EXPECT_EQ(d["rounds"][0]["verdict"], "effect_found");
   expectBeforeAfter(dir_ / "diag", 2, true);
 }

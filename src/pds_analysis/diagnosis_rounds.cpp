@@ -1,0 +1,75 @@
+#include "pds_analysis/diagnosis_rounds.hpp"
+
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+namespace pds::analysis {
+
+const char* roundsStopName(RoundsStop s) {
+  switch (s) {
+    case RoundsStop::kNothingSignificant: return "nothing_significant";
+    case RoundsStop::kRoundLimit: return "round_limit";
+  }
+  return "?";
+}
+
+dynamics::Scenario DiagnosisRounds::withFound(dynamics::Scenario base) const {
+  for (const CandidateVerdict& v : found) base.effects.push_back(fittedSpec(v));
+  if (table) base.aero = *table;
+  return base;
+}
+
+namespace {
+std::vector<DiagnosisFlight> prepareAll(const dynamics::Scenario& model, const std::vector<replay::DropRecord>& records,
+                                        const CompareOptions& o) {
+  std::vector<DiagnosisFlight> flights;
+  for (const replay::DropRecord& r : records) flights.push_back(prepareDiagnosisFlight(model, r, o));
+  return flights;
+}
+
+std::vector<double> trajectoryCosts(const std::vector<DiagnosisFlight>& flights) {
+  std::vector<double> c;
+  for (const DiagnosisFlight& f : flights) c.push_back(f.cost_before);
+  return c;
+}
+}  // namespace
+
+DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, const std::vector<replay::DropRecord>& records,
+                                 const DiagnosisOptions& opt, int max_rounds) {
+  if (max_rounds < 1) throw std::invalid_argument("diagnoseInRounds: max_rounds must be at least 1");
+  const auto t0 = std::chrono::steady_clock::now();
+  DiagnosisRounds out;
+  std::vector<DiagnosisFlight> flights = prepareAll(base, records, opt.compare);
+  for (int k = 1;; ++k) {
+    if (opt.progress) opt.progress("round " + std::to_string(k) + (k == 1 ? " (the model as given)" : " (with what earlier rounds found)"));
+    DiagnosisRound round;
+    round.flight_cost_start = trajectoryCosts(flights);
+    round.result = diagnose(flights, opt);
+    round.flights = flights;
+    out.simulations += round.result.simulations + static_cast<long>(flights.size());
+    const bool found = round.result.verdict == "effect_found";
+    if (found) {
+      out.found.push_back(round.result.ranking.front());
+      if (out.found.back().aero_refitted) out.table = out.found.back().table;
+    }
+    out.rounds.push_back(std::move(round));
+    if (!found) {
+      out.stop = RoundsStop::kNothingSignificant;
+      break;
+    }
+    // Every round's flights are prepared against base + everything found so far: the next round's
+    // start is the cost after this round's leader (and the final cost after the last one).
+    flights = prepareAll(out.withFound(base), records, opt.compare);
+    if (k == max_rounds) {
+      out.stop = RoundsStop::kRoundLimit;
+      break;
+    }
+  }
+  out.flight_cost_final = trajectoryCosts(flights);
+  out.final_flights = std::move(flights);
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace pds::analysis

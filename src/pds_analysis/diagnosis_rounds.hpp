@@ -1,0 +1,47 @@
+// Diagnosis in rounds: diagnose, add the leader (fitted) to the model, diagnose again, until no
+// candidate is significant. Each round starts from everything found before it, so a model missing
+// two effects gets both, the larger first, and the error can be followed round by round per flight.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pds_analysis/diagnosis.hpp"
+
+namespace pds::analysis {
+
+struct DiagnosisRound {
+  DiagnosisResult result;
+  std::vector<DiagnosisFlight> flights;  // as this round judged them (base + everything found before)
+  // Each flight's free-simulation (trajectory) cost at the start of the round, whatever the domain:
+  // what pds_compare reports for the model with everything found before this round.
+  std::vector<double> flight_cost_start;
+};
+
+enum class RoundsStop {
+  kNothingSignificant,  // the last round's verdict is not effect_found
+  kRoundLimit,          // max_rounds reached with an effect still found
+};
+const char* roundsStopName(RoundsStop s);
+
+struct DiagnosisRounds {
+  std::vector<DiagnosisRound> rounds;
+  std::vector<CandidateVerdict> found;        // each round's leader, in order (fitted)
+  std::optional<aero::AeroTable> table;       // the last refitted table among the leaders (--refit-aero)
+  std::vector<double> flight_cost_final;      // each flight's trajectory cost with everything found
+  std::vector<DiagnosisFlight> final_flights; // the flights prepared against base + everything found
+  RoundsStop stop = RoundsStop::kNothingSignificant;
+  long simulations = 0;
+  double wall_s = 0.0;
+  const DiagnosisResult& last() const { return rounds.back().result; }
+  // base + every effect found (and the refitted table): the scenario overlay.yaml describes.
+  dynamics::Scenario withFound(dynamics::Scenario base) const;
+};
+
+// `records` are the flights as read; each round prepares them against base + everything found.
+// max_rounds >= 1 (1: a single diagnosis, as before rounds existed).
+DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, const std::vector<replay::DropRecord>& records,
+                                 const DiagnosisOptions& options, int max_rounds);
+
+}  // namespace pds::analysis
