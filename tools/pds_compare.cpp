@@ -11,6 +11,8 @@
 #include "pds_analysis/record_scenario.hpp"
 #include "pds_analysis/run_summary.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/interruption.hpp"
+#include "pds_common/staged_output.hpp"
 
 namespace fs = std::filesystem;
 using namespace pds;
@@ -55,24 +57,38 @@ analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const
     for (const auto& ov : a.overlays) dynamics::applyScenarioOverlay(probe, ov);
   }
   const std::size_t n = a.flights.size();
+  auto position = [n](std::size_t i) { return " " + std::to_string(i + 1) + "/" + std::to_string(n); };
+  // Every input is read (and its scenario made) before the output is checked, all before the first
+  // simulation: a bad input gets its own message, a refused --out costs no simulation.
+  std::vector<dynamics::Scenario> scenarios(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string of = " " + std::to_string(i + 1) + "/" + std::to_string(n);
+    const std::string of = position(i);
     std::cerr << "reading and reducing flight" << of << " (" << a.flights[i] << ")...\n";
     analysis::FlightComparison fc;
     fc.target = analysis::prepareFlight(replay::readDropRecord(a.flights[i]), o);
     fc.id = "f" + std::to_string(i + 1) + "_" + analysis::fileSafeName(fc.target.name);
     fc.geometry = aero::CanopyGeometry{fc.target.record.meta.line_length_m, fc.target.record.meta.chord_m,
                                        fc.target.record.meta.rigging_angle_deg * M_PI / 180.0};
-    const dynamics::Scenario* table_source = nullptr;
-    dynamics::Scenario sc;
     if (!a.model_records.empty()) {
       std::cerr << "reducing model record" << of << " (" << a.model_records[i] << ")...\n";
       fc.models.push_back(analysis::modelTrackFromRecord(replay::readDropRecord(a.model_records[i]), fc.target, o,
                                                           "model record " + fs::path(a.model_records[i]).stem().string()));
       fc.notes.push_back("model: the drop record " + a.model_records[i] + " (not simulated here)");
+    } else {
+      scenarios[i] = analysis::scenarioForRecord(*base, fc.target.record, fc.target.reduction, &fc.notes);
+    }
+    run.flights.push_back(std::move(fc));
+  }
+  checkOutputFolder(a.out);
+  for (std::size_t i = 0; i < n; ++i) {
+    throwIfInterrupted();
+    const std::string of = position(i);
+    analysis::FlightComparison& fc = run.flights[i];
+    const dynamics::Scenario* table_source = nullptr;
+    if (!a.model_records.empty()) {
       if (base) table_source = &*base;
     } else {
-      sc = analysis::scenarioForRecord(*base, fc.target.record, fc.target.reduction, &fc.notes);
+      const dynamics::Scenario& sc = scenarios[i];
       std::cerr << "simulating flight" << of << " (" << fc.target.name << ")...\n";
       fc.models.push_back(analysis::simulateTrack(sc, {}, fc.target, o, "model " + base->name));
       table_source = &sc;
@@ -95,7 +111,6 @@ analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const
     for (const auto& m : fc.models)
       fc.reports.push_back(analysis::compareInDetail(fc.target, m, fc.table ? &*fc.table : nullptr, fc.geometry, o));
     fc.summary = analysis::plainSummary(fc.reports.front(), fc.reports.size() > 1 ? &fc.reports[1] : nullptr);
-    run.flights.push_back(std::move(fc));
   }
   return run;
 }
@@ -128,6 +143,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--python", a.python, "python with matplotlib that draws the plots");
   CLI11_PARSE(app, argc, argv);
+  installInterruptHandler("pds_compare");
   try {
     if (!a.weights_file.empty()) analysis::loadWeights(o, a.weights_file);
     for (const auto& w : a.weights) {
@@ -148,6 +164,8 @@ int main(int argc, char** argv) {
     for (const auto& f : run.flights) std::cout << f.summary << "\n\n";
     std::cout << "wrote " << (fs::path(a.out) / "report.html").string() << ", comparison.json, plots/\n";
     return 0;
+  } catch (const Interrupted&) {
+    return reportInterrupted("pds_compare", a.out);
   } catch (const InputError& e) {
     std::cerr << "pds_compare: error: " << e.what() << "\n";
     return 2;
@@ -156,6 +174,7 @@ int main(int argc, char** argv) {
               << "): " << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {
+    if (interruptRequested()) return reportInterrupted("pds_compare", a.out);
     std::cerr << "pds_compare: error: " << e.what() << "\n";
     return 1;
   }

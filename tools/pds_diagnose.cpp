@@ -12,6 +12,7 @@
 #include "pds_analysis/diagnosis_report.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/staged_output.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/interruption.hpp"
 
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
       std::cerr << "pds_diagnose: reading and reducing flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
       prepared.push_back(analysis::prepareDiagnosisFlight(base, replay::readDropRecord(flights[i]), opt.compare));
     }
+    checkOutputFolder(out_dir);  // before the candidates' simulations, after every input's own check
     const analysis::DiagnosisResult result = analysis::diagnose(prepared, opt);
     throwIfInterrupted();  // a Ctrl-C once the report is being written lets it finish
     std::optional<analysis::ComparisonRun> before_after;

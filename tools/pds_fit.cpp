@@ -8,6 +8,7 @@
 #include "pds_analysis/run_summary.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/staged_output.hpp"
 #include "pds_common/interruption.hpp"
 
 using namespace pds;
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
       prepared.push_back(analysis::prepareFitFlight(base, replay::readDropRecord(flights[i]), opt.compare));
       run.flight_names.push_back(prepared.back().target.name);
     }
+    checkOutputFolder(out_dir);  // before the fit's simulations, after every input's own check
     run.result = analysis::fitAeroTable(prepared, base.aero, bounds, opt);
     run.model_source = model;
     run.bounds_source = bounds_file.empty() ? "default: relative 0.3, absolute_min 0.05" : bounds_file;

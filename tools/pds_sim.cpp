@@ -10,6 +10,8 @@
 #include "pds_analysis/synthetic_truth.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/interruption.hpp"
+#include "pds_common/staged_output.hpp"
 
 namespace fs = std::filesystem;
 using namespace pds;
@@ -23,7 +25,8 @@ int main(int argc, char** argv) {
   std::string scenario_path, out_dir, name;
   std::vector<std::string> overlays;
   app.add_option("scenario", scenario_path, "scenario YAML (format pds-scenario/1), e.g. config/v132.yaml")->required();
-  app.add_option("--out", out_dir, "output directory (created if missing)")->required();
+  app.add_option("--out", out_dir, "output directory (created if missing; other files in it are left alone, and "
+                                   "NAME's files are replaced only when pds wrote them)")->required();
   app.add_option("--overlay", overlays, "scenario overlay YAML applied on top, in order (e.g. an effects overlay)");
   app.add_option("--name", name, "file stem of the outputs (default: the scenario name)");
   std::uint64_t noise_seed = 0;
@@ -34,15 +37,26 @@ int main(int argc, char** argv) {
   app.add_option("--noise-scale", noise_scale, "multiplies every sensor noise level (default 1)")
       ->check(CLI::NonNegativeNumber)->needs(noise_opt);
   CLI11_PARSE(app, argc, argv);
+  installInterruptHandler("pds_sim");
   try {
     dynamics::Scenario sc = dynamics::loadScenario(scenario_path);
     for (const auto& o : overlays) dynamics::applyScenarioOverlay(sc, o);
-    if (name.empty()) name = sc.name;
+    if (name.empty()) {
+      name = sc.name;
+      checkFileStem(name, scenario_path, "key name");
+    } else {
+      checkFileStem(name, "", "--name");
+    }
+    std::vector<std::string> files{name + ".csv", name + ".yaml", name + "_parafoil.csv", name + "_summary.json"};
+    if (*noise_opt) files.push_back(name + "_truth.yaml");
+    StagedFileSet::check(out_dir, name, files);  // before the simulation; nothing is made yet
     const auto t0 = std::chrono::steady_clock::now();
     dynamics::Simulator sim(sc);
     const dynamics::SimulationResult result = sim.run();
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    fs::create_directories(out_dir);
+    throwIfInterrupted();
+    // All files are staged together and moved into --out at once, replacing only this stem's last output.
+    StagedFileSet out(out_dir, name, files);
     replay::DropRecord record = analysis::recordFromSimulation(sc, result);
     std::vector<std::string> comments{"simulated by pds_sim from " + scenario_path};
     if (*noise_opt) {
@@ -50,18 +64,23 @@ int main(int argc, char** argv) {
       analysis::addSensorNoise(record, noise, noise_seed);
       comments.push_back("synthetic flight with sensor noise; the truth is in " + name + "_truth.yaml");
       const std::string truth = analysis::truthYaml(sc, scenario_path, overlays, noise, noise_seed);
-      writeFileAtomically(fs::path(out_dir) / (name + "_truth.yaml"), [&](std::ostream& o) { o << truth; });
+      writeFileAtomically(out.dir() / (name + "_truth.yaml"), [&](std::ostream& o) { o << truth; });
     }
-    replay::writeDropRecord(record, out_dir, name, comments);
-    analysis::writeParafoilStates(result, fs::path(out_dir) / (name + "_parafoil.csv"));
+    replay::writeDropRecord(record, out.dir(), name, comments);
+    throwIfInterrupted();
+    analysis::writeParafoilStates(result, out.dir() / (name + "_parafoil.csv"));
     const std::string summary = analysis::summaryJson(sc, result).dump(2);
-    writeFileAtomically(fs::path(out_dir) / (name + "_summary.json"), [&](std::ostream& o) { o << summary << "\n"; });
+    writeFileAtomically(out.dir() / (name + "_summary.json"), [&](std::ostream& o) { o << summary << "\n"; });
+    out.publish();
     std::cout << analysis::summaryText(sc, result);
     std::cout << "simulated " << result.samples.back().t_s - sc.release_time_s << " s in " << wall_s * 1e3 << " ms ("
               << result.summary.rhs_evaluations << " right-hand-side evaluations)\n";
     std::cout << "wrote " << (fs::path(out_dir) / name).string() << ".csv/.yaml (drop record), " << name
-              << "_parafoil.csv, " << name << "_summary.json\n";
+              << "_parafoil.csv, " << name << "_summary.json" << (*noise_opt ? ", " + name + "_truth.yaml" : "") << "\n";
     return 0;
+  } catch (const Interrupted&) {
+    const fs::path manifest = fs::path(out_dir) / ("." + name + kOutputStamp);
+    return reportInterrupted("pds_sim", fs::exists(manifest), (fs::path(out_dir) / name).string() + ".*");
   } catch (const InputError& e) {
     std::cerr << "pds_sim: error: " << e.what() << "\n";
     return 2;

@@ -12,6 +12,7 @@
 
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/child_process.hpp"
+#include "pds_common/staged_output.hpp"
 
 namespace pds::analysis {
 
@@ -223,12 +224,9 @@ std::string aeroFitHtml(const AeroFitRun& run, bool with_plots) {
 
 void writeAeroFitOutputs(const AeroFitRun& run, const fs::path& out_dir, const fs::path& plot_script,
                          const std::string& python, const std::function<void(const std::string&)>& progress) {
-  const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  const fs::path staging = parent / (out_dir.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  std::error_code ec;
-  fs::remove_all(staging, ec);
-  try {
+  StagedOutput out(out_dir);
+  const fs::path& staging = out.dir();
+  {
     fs::create_directories(staging / "plots");
     std::ostringstream comment;
     comment << "fitted by pds_fit (" << run.result.method << ") to";
@@ -267,11 +265,8 @@ void writeAeroFitOutputs(const AeroFitRun& run, const fs::path& out_dir, const f
     }
     const std::string html = aeroFitHtml(run, plots);
     writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });
-    publishDirectoryAtomically(staging, out_dir);
-  } catch (...) {
-    fs::remove_all(staging, ec);
-    throw;
   }
+  out.publish();
 }
 
 }  // namespace pds::analysis

@@ -3,7 +3,7 @@
 // error, the correlation, the cost history, method, simulations, faults), the table curves with
 // their +-2 sigma bands (curves.csv), plots (PNG, scripts/plot_fit.py) and report.html. No wall time
 // goes into them (pds_fit prints it): the same inputs give byte-identical files. Everything
-// is staged in DIR.tmp-PID and published by rename: complete or not at all.
+// is staged in DIR.tmp-XXXXXX and published by rename: complete or not at all.
 #pragma once
 
 #include <filesystem>

@@ -13,6 +13,7 @@
 
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/child_process.hpp"
+#include "pds_common/staged_output.hpp"
 
 namespace pds::analysis {
 
@@ -119,8 +120,9 @@ void writeComparisonReport(const ComparisonRun& run, const fs::path& out_dir, co
   if (::access(python.c_str(), X_OK) != 0)
     throw std::runtime_error("the plots need " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)"
                              ", and " + python + " is not there");
-  const fs::path staging = pds::makeStagingDirectory(out_dir);
-  try {
+  StagedOutput out(out_dir);
+  const fs::path& staging = out.dir();
+  {
     fs::create_directories(staging / "plots");
     for (const FlightComparison& f : run.flights) {
       writeAlignedCsv(f, staging / alignedCsvName(f));
@@ -138,12 +140,8 @@ void writeComparisonReport(const ComparisonRun& run, const fs::path& out_dir, co
         if (!fs::exists(staging / p.file)) throw std::runtime_error("the plot script did not write " + p.file);
     const std::string html = comparisonHtml(run);
     writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });
-    publishDirectoryAtomically(staging, out_dir);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(staging, ec);
-    throw;
   }
+  out.publish();
 }
 
 }  // namespace pds::analysis

@@ -1,12 +1,11 @@
 #include "pds_analysis/diagnosis_report.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 
 #include "pds_analysis/diagnosis_output.hpp"
 #include "pds_aero/aero_table.hpp"
 #include "pds_common/atomic_file.hpp"
+#include "pds_common/staged_output.hpp"
 
 namespace pds::analysis {
 
@@ -16,12 +15,9 @@ void writeDiagnosisReport(const DiagnosisResult& result, const std::vector<Diagn
                           const DiagnosisOptions& options, const dynamics::Scenario& /*base*/, const std::string& model_path,
                           const std::vector<std::string>& overlays, const std::vector<std::string>& /*flight_paths*/,
                           const fs::path& out_dir, const ComparisonRun* before_after, const std::string& python) {
-  const fs::path target = fs::absolute(out_dir);
-  fs::create_directories(target.parent_path());
-  const fs::path staging = target.string() + ".tmp-" + std::to_string(::getpid());
-  fs::remove_all(staging);
-  fs::create_directories(staging);
-  try {
+  StagedOutput out(out_dir);
+  const fs::path& staging = out.dir();
+  {
     std::string provenance = "from pds_diagnose --model " + model_path;
     for (const auto& o : overlays) provenance += " --overlay " + o;
     const std::string overlay = leaderOverlayYaml(result, provenance);
@@ -40,12 +36,8 @@ void writeDiagnosisReport(const DiagnosisResult& result, const std::vector<Diagn
     }
     const std::string html = diagnosisHtml(result, flights, before_after ? "comparison/report.html" : "", plots_html);
     writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });
-    publishDirectoryAtomically(staging, target);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(staging, ec);
-    throw;
   }
+  out.publish();
 }
 
 }  // namespace pds::analysis

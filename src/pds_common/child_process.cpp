@@ -1,5 +1,6 @@
 #include "pds_common/child_process.hpp"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -7,7 +8,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
+
+#include "pds_common/interruption.hpp"
 
 namespace pds {
 
@@ -19,22 +23,26 @@ int runProgram(const std::vector<std::string>& args) {
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("cannot fork to run " + args[0] + ": " + std::strerror(errno));
   if (pid == 0) {
+    ::signal(SIGINT, SIG_IGN);  // Python then installs no KeyboardInterrupt handler
     ::execv(argv[0], argv.data());
     std::fprintf(stderr, "cannot run %s: %s\n", argv[0], std::strerror(errno));
     std::_Exit(127);
   }
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error("waitpid failed for " + args[0]);
+  bool stopped = false;
+  for (;;) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) throw std::runtime_error("waitpid failed for " + args[0] + ": " + std::strerror(errno));
+    if (interruptRequested() && !stopped) {
+      ::kill(pid, SIGTERM);
+      stopped = true;
+    }
+    const timespec pause{0, 20 * 1000 * 1000};
+    ::nanosleep(&pause, nullptr);
+  }
+  throwIfInterrupted();
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
-
-std::filesystem::path makeStagingDirectory(const std::filesystem::path& out_dir) {
-  const std::filesystem::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : std::filesystem::path(".");
-  std::filesystem::create_directories(parent);
-  std::string tmpl = (parent / (out_dir.filename().string() + ".tmp-XXXXXX")).string();
-  if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a staging directory beside " + out_dir.string());
-  return tmpl;
 }
 
 }  // namespace pds

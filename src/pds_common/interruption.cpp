@@ -1,5 +1,7 @@
 #include "pds_common/interruption.hpp"
 
+#include "pds_common/staged_output.hpp"
+
 #include <signal.h>
 #include <unistd.h>
 
@@ -47,10 +49,17 @@ void throwIfInterrupted() {
 }
 
 int reportInterrupted(const char* tool, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool kept = fs::is_regular_file(fs::path(out_dir) / kOutputStamp, ec) || fs::is_regular_file(out_dir, ec);
+  return reportInterrupted(tool, kept, out_dir);
+}
+
+int reportInterrupted(const char* tool, bool kept, const std::string& where) {
   std::cerr << tool << ": interrupted: "
-            << (std::filesystem::exists(out_dir) ? "kept previous output in " + out_dir : std::string("no output written"))
-            << "\n";
-  return 128 + interruptSignal();
+            << (kept ? "kept previous output in " + where : std::string("no output written")) << " (the unfinished one "
+            << "was removed)\n";
+  return 128 + (interruptSignal() ? interruptSignal() : SIGINT);
 }
 
 }  // namespace pds

@@ -19,8 +19,10 @@ void installInterruptHandler(const char* tool);
 bool interruptRequested();
 int interruptSignal();  // the signal that requested it (0: none)
 void throwIfInterrupted();
-// Says on stderr whether `out_dir` still holds a previous output, and returns the exit status of
-// a tool stopped by the requested signal (128 + signal).
+// Says on stderr whether `out_dir` still holds a previous output (a folder with the pds stamp, or
+// a file), and returns the exit status of a tool stopped by the requested signal (128 + signal).
 int reportInterrupted(const char* tool, const std::string& out_dir);
+// The same, for outputs of another shape: `kept` says whether a previous output stays at `where`.
+int reportInterrupted(const char* tool, bool kept, const std::string& where);
 
 }  // namespace pds

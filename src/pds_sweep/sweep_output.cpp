@@ -11,14 +11,12 @@
 
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/child_process.hpp"
+#include "pds_common/staged_output.hpp"
 #include "pds_sweep/sweep_summary.hpp"
 
 namespace pds::sweep {
 
 namespace fs = std::filesystem;
-
-namespace {
-}  // namespace
 
 void writeSweepOutputs(const fs::path& out_arg, const Study& study, const dynamics::Scenario& scenario,
                        const std::vector<RunResult>& results, const OutputOptions& o) {
@@ -30,8 +28,9 @@ void writeSweepOutputs(const fs::path& out_arg, const Study& study, const dynami
       throw std::runtime_error("the report needs " + o.python + " with matplotlib (Debian: apt-get install "
                                "python3-matplotlib), and " + o.python + " is not there; or pass --no-report");
   }
-  const fs::path staging = pds::makeStagingDirectory(out_dir);
-  try {
+  StagedOutput out(out_dir);
+  const fs::path& staging = out.dir();
+  {
     const ResultTable table = buildTable(study, results);
     writeFileAtomically(staging / "results.csv", [&](std::ostream& s) { writeCsv(table, s); });
     nlohmann::json summary = sweepSummary(study, scenario, results);
@@ -46,12 +45,8 @@ void writeSweepOutputs(const fs::path& out_arg, const Study& study, const dynami
                                  std::to_string(rc) + "); it needs " + o.python + " with matplotlib");
       if (!fs::exists(staging / "report.html")) throw std::runtime_error("the plot script did not write report.html");
     }
-    publishDirectoryAtomically(staging, out_dir);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(staging, ec);
-    throw;
   }
+  out.publish();
 }
 
 }  // namespace pds::sweep
