@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output directory (created if missing; other files in it are left alone, and "
                                    "NAME's files are replaced only when pds wrote them)")->required();
   app.add_option("--overlay", overlays, "scenario overlay YAML applied on top, in order (e.g. an effects overlay)");
-  app.add_option("--name", name, "file stem of the outputs (default: the scenario name)");
+  auto* name_opt = app.add_option("--name", name, "file stem of the outputs (default: the scenario name)");
   std::uint64_t noise_seed = 0;
   double noise_scale = 1.0;
   auto* noise_opt = app.add_option("--noise-seed", noise_seed,
@@ -41,11 +41,11 @@ int main(int argc, char** argv) {
   try {
     dynamics::Scenario sc = dynamics::loadScenario(scenario_path);
     for (const auto& o : overlays) dynamics::applyScenarioOverlay(sc, o);
-    if (name.empty()) {
+    if (*name_opt) {
+      checkFileStem(name, "", "--name");
+    } else {
       name = sc.name;
       checkFileStem(name, scenario_path, "key name");
-    } else {
-      checkFileStem(name, "", "--name");
     }
     std::vector<std::string> files{name + ".csv", name + ".yaml", name + "_parafoil.csv", name + "_summary.json"};
     if (*noise_opt) files.push_back(name + "_truth.yaml");

@@ -69,10 +69,12 @@ void checkOutputFolder(const fs::path& target, const std::string& option) {
                                "empty folder, or move those files away first (nothing was changed)");
 }
 
+std::string outputStampText() {
+  return "# written by " + programName() + ": pds replaces this folder when it writes its output here again\n";
+}
+
 void stampOutputFolder(const fs::path& dir) {
-  writeFileAtomically(dir / kOutputStamp, [](std::ostream& o) {
-    o << "# written by " << programName() << ": pds replaces this folder when it writes its output here again\n";
-  });
+  writeFileAtomically(dir / kOutputStamp, [](std::ostream& o) { o << outputStampText(); });
 }
 
 fs::path makeStagingDirectory(const fs::path& target) {

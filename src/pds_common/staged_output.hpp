@@ -17,7 +17,8 @@ inline constexpr const char* kOutputStamp = ".pds-output";
 // there: a file (or anything but a folder), or a non-empty folder without the stamp. Creates nothing.
 void checkOutputFolder(const std::filesystem::path& target, const std::string& option = "--out");
 
-// Writes the stamp (naming this program) into `dir`.
+// The stamp's text (naming this program), and writing it into `dir`.
+std::string outputStampText();
 void stampOutputFolder(const std::filesystem::path& dir);
 
 // A fresh, uniquely named directory TARGET.tmp-XXXXXX beside `target` (its parents created).

@@ -8,6 +8,8 @@
 
 #include "pds_analysis/simulated_record.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/interruption.hpp"
+#include "pds_common/staged_output.hpp"
 #include "pds_replay/record_bag_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
 
@@ -16,10 +18,14 @@ namespace pds::rosio {
 namespace fs = std::filesystem;
 
 namespace {
-int guarded(const char* tool, const std::function<void()>& body) {
+// `out` is what a Ctrl-C keeps when it stops the tool: the previous output, if there is one.
+int guarded(const char* tool, const std::string& out, const std::function<bool()>& kept,
+            const std::function<void()>& body) {
   try {
     body();
     return 0;
+  } catch (const Interrupted&) {
+    return reportInterrupted(tool, kept(), out);
   } catch (const InputError& e) {
     std::cerr << tool << ": error: " << e.what() << "\n";
     return 2;
@@ -47,8 +53,10 @@ int recordToBagMain(int argc, char** argv) {
   app.add_option("--namespace", ns, "topic namespace (default /flight)");
   app.add_option("--world-frame", world, "world frame of the odometry (default world)");
   CLI11_PARSE(app, argc, argv);
-  return guarded("pds_record_to_bag", [&] {
+  installInterruptHandler("pds_record_to_bag");
+  return guarded("pds_record_to_bag", bag, [&] { return fs::is_regular_file(bag); }, [&] {
     const replay::DropRecord r = replay::readDropRecord(record);
+    checkBagOutput(bag);
     writeRecordBag(r, bag, ns, world);
     std::cout << "wrote " << bag << ": " << r.size() << " samples of '" << r.meta.name << "' under " << ns << "\n";
   });
@@ -61,23 +69,36 @@ int bagToRecordMain(int argc, char** argv) {
   std::string bag, out, name, ns;
   app.add_option("bag", bag, "bag to read")->required();
   app.add_option("--out", out, "output directory (created if missing)")->required();
-  app.add_option("--name", name, "file stem (default: the record's name)");
+  auto* name_opt = app.add_option("--name", name, "file stem (default: the record's name)");
   app.add_option("--namespace", ns, "topic namespace (default: the first of /flight and /pds the bag holds)");
   CLI11_PARSE(app, argc, argv);
-  return guarded("pds_bag_to_record", [&] {
+  installInterruptHandler("pds_bag_to_record");
+  auto kept = [&] { return !name.empty() && fs::exists(fs::path(out) / ("." + name + kOutputStamp)); };
+  return guarded("pds_bag_to_record", (fs::path(out) / name).string() + ".*", kept, [&] {
     const BagDrop drop = readBagDrop(bag, ns);
     replay::DropRecord r = recordFromStates(drop.states, drop.meta);
-    if (name.empty()) name = r.meta.name;
-    fs::create_directories(out);
-    replay::writeDropRecord(r, out, name, {"converted by pds_bag_to_record from " + bag + " (" + drop.state_topic + ")"});
-    std::cout << "wrote " << (fs::path(out) / name).string() << ".csv/.yaml: " << r.size() << " samples";
-    if (holdsParafoilStates(drop.states)) {
+    if (!*name_opt) {
+      name = r.meta.name;
+      checkFileStem(name, bag, "the record's name (" + drop.state_topic.substr(0, drop.state_topic.rfind('/')) +
+                                   "/record_meta)");
+    } else {
+      checkFileStem(name, "", "--name");
+    }
+    const bool parafoil = holdsParafoilStates(drop.states);
+    std::vector<std::string> files{name + ".csv", name + ".yaml"};
+    if (parafoil) files.push_back(name + "_parafoil.csv");
+    // Staged and moved into --out together; other files there are left alone.
+    StagedFileSet staged(out, name, files);
+    replay::writeDropRecord(r, staged.dir(), name,
+                            {"converted by pds_bag_to_record from " + bag + " (" + drop.state_topic + ")"});
+    if (parafoil) {
       dynamics::SimulationResult result;
       for (const auto& s : drop.states) result.samples.push_back(snapshotFromMsg(s));
-      analysis::writeParafoilStates(result, fs::path(out) / (name + "_parafoil.csv"));
-      std::cout << ", " << name << "_parafoil.csv";
+      analysis::writeParafoilStates(result, staged.dir() / (name + "_parafoil.csv"));
     }
-    std::cout << "\n";
+    staged.publish();
+    std::cout << "wrote " << (fs::path(out) / name).string() << ".csv/.yaml: " << r.size() << " samples"
+              << (parafoil ? ", " + name + "_parafoil.csv" : "") << "\n";
   });
 }
 

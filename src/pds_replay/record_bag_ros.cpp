@@ -4,12 +4,14 @@
 #include <rosbag/view.h>
 
 #include <algorithm>
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 
 #include "pds/DropRecordMeta.h"
 #include "pds_common/input_error.hpp"
 #include "pds_common/input_file.hpp"
+#include "pds_common/interruption.hpp"
 #include "pds_replay/bag_file_check.hpp"
 #include "pds_replay/replay_samples_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
@@ -96,6 +98,7 @@ void writeRecordBag(const replay::DropRecord& record, const std::filesystem::pat
     rosbag::Bag bag(tmp.string(), rosbag::bagmode::Write);
     bag.write(ns + "/record_meta", bagTime(record.time_s.front()), toMsg(record.meta));
     for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (i % 1024 == 0) throwIfInterrupted();
       const ros::Time t = bagTime(record.time_s[i]);
       bag.write(ns + "/state", t, samples.state(i));
       bag.write(ns + "/derived", t, samples.derived(i));
@@ -108,6 +111,19 @@ void writeRecordBag(const replay::DropRecord& record, const std::filesystem::pat
     throw;
   }
   std::filesystem::rename(tmp, path);
+}
+
+void checkBagOutput(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(path, ec);
+  if (!fs::exists(st)) return;
+  std::string head(13, '\0');
+  if (fs::is_regular_file(st)) std::ifstream(path, std::ios::binary).read(head.data(), 13);
+  if (!fs::is_regular_file(st) || head != "#ROSBAG V2.0\n")
+    throw InputError("bag " + path.string(), "",
+                     std::string(fs::is_directory(st) ? "is a folder" : "exists and is not a bag") +
+                         ": pds_record_to_bag replaces only a bag; give a new path (nothing was changed)");
 }
 
 }  // namespace pds::rosio

@@ -26,8 +26,12 @@ BagDrop readBagDrop(const std::filesystem::path& bag, const std::string& ns = ""
 // The record the bag's states imply (see conversions_ros.hpp recordFromStates).
 replay::DropRecord recordFromBag(const std::filesystem::path& bag, const std::string& ns = "");
 
+// Throws pds::InputError when `bag` exists and is not a bag (a user's file, a folder): only a
+// bag is replaced.
+void checkBagOutput(const std::filesystem::path& bag);
+
 // Writes a record as a bag under namespace ns, with the study's reduction of it. Atomic: a
-// temporary bag beside `bag`, renamed when complete.
+// temporary bag beside `bag`, renamed when complete; pds::Interrupted (after a Ctrl-C) removes it.
 void writeRecordBag(const replay::DropRecord& record, const std::filesystem::path& bag, const std::string& ns,
                     const std::string& world_frame);
 

@@ -1,17 +1,11 @@
 // pds_sweep: sensitivity studies of a deployment scenario (grids or Monte Carlo), on every local
 // core and, under mpirun, across machines.
 #include <CLI/CLI.hpp>
-#include <csignal>
+
+#include "pds_common/interruption.hpp"
 
 #include "pds_sweep/cluster.hpp"
 #include "pds_sweep/sweep_driver.hpp"
-
-namespace {
-extern "C" void onSignal(int sig) {
-  pds::sweep::requestStop();
-  std::signal(sig, SIG_DFL);  // a second Ctrl-C ends at once
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   pds::sweep::Cluster cluster(argc, argv);
@@ -39,7 +33,6 @@ int main(int argc, char** argv) {
     const int rc = cluster.rank() == 0 ? app.exit(e) : (e.get_exit_code() ? 2 : 0);
     return rc ? 2 : 0;
   }
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  pds::installInterruptHandler("pds_sweep");  // the runs in progress finish; a second Ctrl-C ends at once
   return pds::sweep::runSweep(cluster, o);
 }

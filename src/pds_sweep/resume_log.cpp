@@ -1,11 +1,17 @@
 #include "pds_sweep/resume_log.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "pds_common/staged_output.hpp"
 
 namespace pds::sweep {
 
@@ -71,9 +77,28 @@ fs::path partialDir(const fs::path& out_dir) {
   return p.string() + ".partial";
 }
 
-ResumeLog::ResumeLog(const fs::path& out_dir, const std::string& fingerprint, long run_count)
+ResumeLog::ResumeLog(const fs::path& out_dir, const std::string& fingerprint, long run_count, bool fresh)
     : dir_(partialDir(out_dir)), file_(dir_ / "runs.jsonl") {
+  checkOutputFolder(dir_, "--out (its resume folder)");
   fs::create_directories(dir_);
+  const fs::path stamp = dir_ / kOutputStamp;
+  lock_fd_ = ::open(stamp.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0) throw std::runtime_error("cannot open " + stamp.string() + ": " + std::strerror(errno));
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    if (err == EWOULDBLOCK)
+      throw std::runtime_error("another pds_sweep is running on --out " + out_dir.string() + " (it holds the lock on " +
+                               stamp.string() + "): wait for it to finish, or give another --out");
+    throw std::runtime_error("cannot lock " + stamp.string() + ": " + std::strerror(err));
+  }
+  if (fs::file_size(stamp) == 0) {  // written in place: a rename would take the lock's file away
+    const std::string text = outputStampText();
+    if (::write(lock_fd_, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
+      throw std::runtime_error("cannot write " + stamp.string() + ": " + std::strerror(errno));
+  }
+  if (fresh) fs::remove(file_);
   const nlohmann::json header = {{"format", kLogFormat}, {"fingerprint", fingerprint}, {"runs", run_count}};
   std::uintmax_t good_bytes = 0;
   if (fs::exists(file_)) {
@@ -123,6 +148,7 @@ ResumeLog::ResumeLog(const fs::path& out_dir, const std::string& fingerprint, lo
 
 ResumeLog::~ResumeLog() {
   if (out_) std::fclose(out_);
+  if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
 void ResumeLog::append(const RunResult& r) {
@@ -137,6 +163,8 @@ void ResumeLog::discard() {
   out_ = nullptr;
   std::error_code ec;
   fs::remove_all(dir_, ec);
+  if (lock_fd_ >= 0) ::close(lock_fd_);
+  lock_fd_ = -1;
 }
 
 }  // namespace pds::sweep

@@ -1,7 +1,8 @@
 // The record of finished runs that lets an interrupted sweep resume: OUT.partial/runs.jsonl, one
 // JSON line per finished run, flushed as each finishes. Its first line names the study by a
 // fingerprint, so that a log is never resumed by another study or scenario. A last line cut short
-// by the interruption is dropped (that run is done again).
+// by the interruption is dropped (that run is done again). OUT.partial carries the pds stamp, and
+// the sweep holds a lock on it (flock) while it runs: a second sweep on the same --out is refused.
 #pragma once
 
 #include <cstdio>
@@ -22,9 +23,11 @@ std::filesystem::path partialDir(const std::filesystem::path& out_dir);
 
 class ResumeLog {
  public:
-  // Opens OUT.partial/runs.jsonl, creating it, or reading the runs it has. Throws
-  // std::runtime_error when it belongs to another study or is damaged before its last line.
-  ResumeLog(const std::filesystem::path& out_dir, const std::string& fingerprint, long run_count);
+  // Locks OUT.partial, then opens OUT.partial/runs.jsonl, creating it (afresh with `fresh`), or
+  // reading the runs it has. Throws pds::InputError when OUT.partial is not pds's, and
+  // std::runtime_error when another sweep holds it or the log belongs to another study or is
+  // damaged before its last line.
+  ResumeLog(const std::filesystem::path& out_dir, const std::string& fingerprint, long run_count, bool fresh = false);
   ~ResumeLog();
   ResumeLog(const ResumeLog&) = delete;
   ResumeLog& operator=(const ResumeLog&) = delete;
@@ -38,6 +41,7 @@ class ResumeLog {
  private:
   std::filesystem::path dir_, file_;
   std::FILE* out_ = nullptr;
+  int lock_fd_ = -1;
   std::map<long, RunResult> finished_;
 };
 

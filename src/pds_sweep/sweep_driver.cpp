@@ -14,6 +14,8 @@
 #include <thread>
 
 #include "pds_common/input_error.hpp"
+#include "pds_common/interruption.hpp"
+#include "pds_common/staged_output.hpp"
 #include "pds_sweep/progress.hpp"
 #include "pds_sweep/resume_log.hpp"
 #include "pds_sweep/sweep_output.hpp"
@@ -83,7 +85,9 @@ class Sweep {
   void say(const std::string& s) const {
     if (root() && !o_.quiet) std::fprintf(stderr, "pds_sweep: %s\n", s.c_str());
   }
-  bool localStop() const { return g_stop != 0 || (o_.stop_after > 0 && done_here_ >= o_.stop_after); }
+  bool localStop() const {
+    return g_stop != 0 || interruptRequested() || (o_.stop_after > 0 && done_here_ >= o_.stop_after);
+  }
   std::vector<long> todoOnRoot();
   void runRound(const std::vector<long>& mine, Progress& progress);
   int finish();
@@ -98,12 +102,9 @@ class Sweep {
 };
 
 std::vector<long> Sweep::todoOnRoot() {
-  if (o_.fresh) {
-    std::error_code ec;
-    fs::remove_all(partialDir(o_.out), ec);
-  }
-  const bool resuming = fs::exists(partialDir(o_.out) / "runs.jsonl");
-  log_ = std::make_unique<ResumeLog>(o_.out, sweepFingerprint(in_->study, in_->scenario), total_);
+  checkOutputFolder(o_.out);  // before any run: a folder that is not pds's is refused now, not at the end
+  const bool resuming = !o_.fresh && fs::exists(partialDir(o_.out) / "runs.jsonl");
+  log_ = std::make_unique<ResumeLog>(o_.out, sweepFingerprint(in_->study, in_->scenario), total_, o_.fresh);
   std::vector<long> todo;
   for (long i = 0; i < total_; ++i)
     if (!log_->finished().count(i)) todo.push_back(i);
@@ -151,7 +152,7 @@ int Sweep::run() {
   if (root()) {
     try {
       todo = todoOnRoot();
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) {  // a refused --out (InputError), a foreign or locked log
       root_error = e.what();
     }
   }
@@ -211,7 +212,14 @@ int Sweep::finish() {
 #ifdef PDS_SWEEP_HAVE_HDF5
   out.extra_table_writer = [](const ResultTable& t, const fs::path& dir) { writeHdf5Table(t, dir / "results.h5"); };
 #endif
-  writeSweepOutputs(o_.out, in_->study, in_->scenario, results, out);
+  try {
+    writeSweepOutputs(o_.out, in_->study, in_->scenario, results, out);
+  } catch (const Interrupted&) {  // while plotting: the staging is gone, the finished runs are kept
+    reportInterrupted("pds_sweep", o_.out);
+    std::fprintf(stderr, "pds_sweep: the %ld finished runs are kept in %s; run the same command again to write the "
+                         "report\n", total_, partialDir(o_.out).c_str());
+    return kExitInterrupted;
+  }
   log_->discard();
   std::map<std::string, long> counts;
   for (const RunResult& r : results) ++counts[outcome(r)];

@@ -179,11 +179,14 @@ Outcome runTool(const fs::path& exe, const std::vector<std::string>& args, const
   return o;
 }
 
-// What a refused run left in its working directory: anything but an empty `out` directory.
+// Every tool's --out is a folder that already holds a user's file: a refusal leaves it as it was.
+const std::string kUserFile = "notes.txt", kUserText = "a user's notes: no tool may touch them\n";
+
+// What a refused run left in its working directory: anything but `out` with the user's file.
 std::vector<std::string> leftovers(const fs::path& work) {
   std::vector<std::string> found;
   for (const auto& e : fs::recursive_directory_iterator(work))
-    if (!(e.path() == work / "out" && e.is_directory() && fs::is_empty(e.path()))) found.push_back(e.path().string());
+    if (e.path() != work / "out" && e.path() != work / "out" / kUserFile) found.push_back(e.path().string());
   return found;
 }
 
@@ -265,7 +268,8 @@ TEST_P(ToolOnBadInput, IsRefusedWithAClearMessageAndNoOutput) {
   ASSERT_TRUE(fs::exists(exe)) << exe;
   TempDir tmp(c.id);
   const fs::path work = tmp.path() / "work", logs = tmp.path() / "logs", inputs = tmp.path() / "inputs";
-  for (const auto& d : {work, logs, inputs}) fs::create_directories(d);
+  for (const auto& d : {work, logs, inputs, work / "out"}) fs::create_directories(d);
+  std::ofstream(work / "out" / kUserFile) << kUserText;
   std::string input = c.input;
   if (c.kind == "aero_table") {
     input = (inputs / "scenario.yaml").string();
@@ -286,6 +290,7 @@ TEST_P(ToolOnBadInput, IsRefusedWithAClearMessageAndNoOutput) {
     EXPECT_EQ(o.out.find(crash), std::string::npos) << crash;
   }
   EXPECT_EQ(leftovers(work), std::vector<std::string>{}) << "output left behind";
+  EXPECT_EQ(slurp(work / "out" / kUserFile), kUserText) << "the user's file in --out changed";
 }
 
 std::string runName(const ::testing::TestParamInfo<Run>& info) {
