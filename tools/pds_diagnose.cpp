@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
   analysis::DiagnosisOptions opt;
   app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml)")->required()->check(CLI::ExistingFile);
   app.add_option("--flight", flights, "drop record (NAME.csv, NAME.yaml or the stem); repeat for more flights")->required();
-  app.add_option("--out", out_dir, "output directory (replaced atomically when complete)")->required();
+  app.add_option("--out", out_dir, "output directory: new, empty or an earlier pds output (replaced atomically when complete); a file or a "
+                 "folder with other files is refused")->required();
   app.add_option("--overlay", overlays, "scenario overlay applied to the model first (e.g. an earlier round's overlay.yaml)");
   app.add_option("--effects", only, "only these effect ids (default: every registered effect)");
   std::string domain = "trajectory";

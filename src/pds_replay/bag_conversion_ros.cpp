@@ -68,7 +68,8 @@ int bagToRecordMain(int argc, char** argv) {
                "OUT/NAME_parafoil.csv, in the format pds_sim writes."};
   std::string bag, out, name, ns;
   app.add_option("bag", bag, "bag to read")->required();
-  app.add_option("--out", out, "output directory (created if missing)")->required();
+  app.add_option("--out", out, "output directory (created if missing; other files in it are left alone, and NAME's files "
+                                   "are replaced only when pds wrote them)")->required();
   auto* name_opt = app.add_option("--name", name, "file stem (default: the record's name)");
   app.add_option("--namespace", ns, "topic namespace (default: the first of /flight and /pds the bag holds)");
   CLI11_PARSE(app, argc, argv);

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
                "run again. Across machines: mpirun -np N pds_sweep ... (same results, same order)."};
   app.add_option("--model", o.model, "scenario YAML (format pds-scenario/1), e.g. config/v132.yaml")->required();
   app.add_option("--study", o.study, "study YAML (format pds-study/1), e.g. config/studies/pitch_grid.yaml")->required();
-  app.add_option("--out", o.out, "output directory (replaced when the sweep is complete)")->required();
+  app.add_option("--out", o.out, "output directory: new, empty or an earlier pds output (replaced atomically when complete); a file or a "
+                 "folder with other files is refused")->required();
   app.add_option("--threads", o.threads, "threads per rank (default: the cores of the machine shared by its ranks)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--fresh", o.fresh, "discard OUT.partial and start again instead of resuming");
