@@ -7,6 +7,8 @@
 #include <iostream>
 #include <optional>
 
+#include "pds_common/input_error.hpp"
+#include "pds_replay/record_bag_ros.hpp"
 #include "pds_ros/params_ros.hpp"
 
 namespace pds::rosio {
@@ -36,6 +38,11 @@ BagRecorder::BagRecorder(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) 
   bag_path_ = stringParam(pnh, "bag", "");
   if (bag_path_.empty()) throw ParameterError(pnh.resolveName("bag"), "expected the path of the bag to write");
   partial_path_ = bag_path_.string() + ".partial";
+  try {
+    checkBagOutput(bag_path_);  // the finished bag replaces only a bag, never a user's file
+  } catch (const InputError& e) {
+    throw ParameterError(pnh.resolveName("bag"), e.what());
+  }
   include_ = regexParam(pnh, "regex", kDefaultRegex);
   exclude_ = regexParam(pnh, "exclude", kDefaultExclude);
   for (const std::string& t : stringListParam(pnh, "complete_when")) complete_when_.push_back(nh_.resolveName(t));
