@@ -258,12 +258,15 @@ TEST_F(OutputSafety, CtrlCWhilePlottingLeavesNoStagingAndNoTraceback) {
 }
 
 TEST_F(OutputSafety, CtrlCWhilePdsSimWritesKeepsThePreviousFilesWhole) {
-  const fs::path out = dir() / "sim";
-  const std::vector<std::string> args{(kSource / "config/v132.yaml").string(), "--out", out.string(), "--name", "drop"};
+  const fs::path out = dir() / "sim", scenario = dir() / "long.yaml";
+  // A ten-minute drop: its files are tens of MB, so the staging is there long enough to be seen.
+  std::ofstream(scenario) << "format: pds-scenario/1\nbase: " << (kSource / "config/v132.yaml").string()
+                          << "\nduration_s: 600\n";
+  const std::vector<std::string> args{scenario.string(), "--out", out.string(), "--name", "drop"};
   ASSERT_EQ(run("pds_sim", args).status, 0);
   std::ofstream(out / "notes.txt") << kUserText;
   const auto before = filesUnder(out);
-  // Interrupted while its staging is being written (the 120 s drop's record is tens of MB).
+  // Interrupted while its staging is being written.
   const ToolRun r = interruptWhen("pds_sim", with(args, {"--noise-seed", "5"}), [&] { return hasEntryLike(out, ".tmp-"); });
   EXPECT_EQ(r.status, 130) << r.output;
   EXPECT_NE(r.output.find("interrupted: kept previous output in " + (out / "drop").string()), std::string::npos)
