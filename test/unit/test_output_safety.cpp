@@ -1,7 +1,7 @@
 // Outputs and inputs you can trust (issue 14): the tools as real processes. A --out folder holding
 // a user's file, or a --out that is a file, is refused and left byte for byte; a tool's own earlier
-// output is replaced; file stems cannot leave --out; a Ctrl-C leaves no staging and says what was
-// kept; two sweeps on one --out: the second is refused.
+// output is replaced; file stems cannot leave --out; a Ctrl-C (or SIGTERM) leaves no staging and
+// says what was kept; two sweeps on one --out: the second is refused.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -45,9 +45,9 @@ class OutputSafety : public ::testing::Test {
   ToolRun run(const std::string& tool, const std::vector<std::string>& args, const std::string& tag = "run") {
     return runTool(tool, args, dir() / (tag + ".log"));
   }
-  // Starts `tool`, waits (bounded) until `ready()` holds, sends SIGINT and waits for the end.
+  // Starts `tool`, waits (bounded) until `ready()` holds, sends `sig` and waits for the end.
   ToolRun interruptWhen(const std::string& tool, const std::vector<std::string>& args,
-                        const std::function<bool()>& ready) {
+                        const std::function<bool()>& ready, int sig = SIGINT) {
     const fs::path log = dir() / "interrupted.log";
     const pid_t pid = pds::test::startTool(tool, args, log);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -64,7 +64,7 @@ class OutputSafety : public ::testing::Test {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    EXPECT_EQ(::kill(pid, SIGINT), 0);
+    EXPECT_EQ(::kill(pid, sig), 0);
     return pds::test::waitTool(pid, log);
   }
   static bool hasEntryLike(const fs::path& d, const std::string& part) {
@@ -275,11 +275,11 @@ TEST_F(OutputSafety, CtrlCWhilePdsSimWritesKeepsThePreviousFilesWhole) {
   EXPECT_EQ(leftovers(dir()), std::vector<std::string>{});
 }
 
-TEST_F(OutputSafety, CtrlCWhilePdsRecordToBagWritesRemovesThePartialBag) {
+TEST_F(OutputSafety, SigtermWhilePdsRecordToBagWritesRemovesThePartialBag) {
   const fs::path bag = dir() / "flight.bag";
   const ToolRun r = interruptWhen("pds_record_to_bag", {(kSource / "data/synthetic/p3d5_like_flight").string(), bag.string()},
-                                  [&] { return fs::exists(bag.string() + ".partial"); });
-  EXPECT_EQ(r.status, 130) << r.output;
+                                  [&] { return fs::exists(bag.string() + ".partial"); }, SIGTERM);
+  EXPECT_EQ(r.status, 128 + SIGTERM) << r.output;
   EXPECT_NE(r.output.find("interrupted: no output written"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(bag));
   EXPECT_EQ(leftovers(dir()), std::vector<std::string>{});
