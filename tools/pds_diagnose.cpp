@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
     }
     checkOutputFolder(out_dir);  // before the candidates' simulations, after every input's own check
     const analysis::DiagnosisResult result = analysis::diagnose(prepared, opt);
-    throwIfInterrupted();  // a Ctrl-C once the report is being written lets it finish
+    throwIfInterrupted();  // one while the report is written drops it too (StagedOutput::publish)
     std::optional<analysis::ComparisonRun> before_after;
     if (!no_plots && result.verdict == "effect_found") {
       const analysis::CandidateVerdict& leader = result.ranking.front();

@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
                                                              (run.result.effects.empty() ? "" : " and effects"),
                                                          opt.compare, model, "the fit (overlay.yaml)");
     }
-    throwIfInterrupted();  // a Ctrl-C once the outputs are being written lets them finish
+    throwIfInterrupted();  // one while the outputs are written drops them too (StagedOutput::publish)
     analysis::writeAeroFitOutputs(run, out_dir, std::string(PDS_SCRIPTS_DIR) + "/plot_fit.py", no_plots ? "" : python,
                                   opt.progress);
     int fitted = 0, unvisited = 0;
