@@ -13,6 +13,7 @@
 #include "pds_analysis/diagnosis_report.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/staged_output.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/interruption.hpp"
 
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
   analysis::DiagnosisOptions opt;
   app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml)")->required()->check(CLI::ExistingFile);
   app.add_option("--flight", flights, "drop record (NAME.csv, NAME.yaml or the stem); repeat for more flights")->required();
-  app.add_option("--out", out_dir, "output directory (replaced atomically when complete)")->required();
+  app.add_option("--out", out_dir, "output directory: new, empty or an earlier pds output (replaced atomically when complete); a file or a "
+                 "folder with other files is refused")->required();
   app.add_option("--overlay", overlays, "scenario overlay applied to the model first (e.g. an earlier round's overlay.yaml)");
   app.add_option("--effects", only, "only these effect ids (default: every registered effect)");
   int max_rounds = 4;
@@ -80,8 +82,9 @@ int main(int argc, char** argv) {
       std::cerr << "pds_diagnose: reading flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
       records.push_back(replay::readDropRecord(flights[i]));
     }
+    checkOutputFolder(out_dir);  // before the candidates' simulations, after every input's own check
     const analysis::DiagnosisRounds rounds = analysis::diagnoseInRounds(base, records, opt, max_rounds);
-    throwIfInterrupted();  // a Ctrl-C once the report is being written lets it finish
+    throwIfInterrupted();  // one while the report is written drops it too (StagedOutput::publish)
     std::optional<analysis::ComparisonRun> before_after;
     std::string found_label;
     for (const analysis::CandidateVerdict& v : rounds.found) found_label += " + " + v.candidate.label;

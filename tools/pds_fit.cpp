@@ -8,6 +8,7 @@
 #include "pds_analysis/run_summary.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/staged_output.hpp"
 #include "pds_common/interruption.hpp"
 
 using namespace pds;
@@ -28,7 +29,8 @@ int main(int argc, char** argv) {
   analysis::AeroFitOptions opt;
   app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml); its table is the prior")->required()->check(CLI::ExistingFile);
   app.add_option("--flight", flights, "drop record (NAME.csv, NAME.yaml or the stem); repeat for a joint fit")->required();
-  app.add_option("--out", out_dir, "output directory (replaced atomically when complete)")->required();
+  app.add_option("--out", out_dir, "output directory: new, empty or an earlier pds output (replaced atomically when complete); a file or a "
+                 "folder with other files is refused")->required();
   app.add_option("--bounds", bounds_file, "bounds YAML (pds-fit-bounds/1); default: every entry, prior -+ max(30%, 0.05)")
       ->check(CLI::ExistingFile);
   app.add_option("--coefficients", coefficients, "fit only these entries (e.g. CL@10deg CD@10deg)");
@@ -68,6 +70,7 @@ int main(int argc, char** argv) {
       prepared.push_back(analysis::prepareFitFlight(base, replay::readDropRecord(flights[i]), opt.compare));
       run.flight_names.push_back(prepared.back().target.name);
     }
+    checkOutputFolder(out_dir);  // before the fit's simulations, after every input's own check
     run.result = analysis::fitAeroTable(prepared, base.aero, bounds, opt);
     run.model_source = model;
     run.bounds_source = bounds_file.empty() ? "default: relative 0.3, absolute_min 0.05" : bounds_file;
@@ -88,7 +91,7 @@ int main(int argc, char** argv) {
                                                              (run.result.effects.empty() ? "" : " and effects"),
                                                          opt.compare, model, "the fit (overlay.yaml)");
     }
-    throwIfInterrupted();  // a Ctrl-C once the outputs are being written lets them finish
+    throwIfInterrupted();  // one while the outputs are written drops them too (StagedOutput::publish)
     analysis::writeAeroFitOutputs(run, out_dir, std::string(PDS_SCRIPTS_DIR) + "/plot_fit.py", no_plots ? "" : python,
                                   opt.progress);
     int fitted = 0, unvisited = 0;

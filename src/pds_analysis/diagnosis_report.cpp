@@ -1,25 +1,22 @@
 #include "pds_analysis/diagnosis_report.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 
 #include "pds_analysis/diagnosis_output.hpp"
 #include "pds_aero/aero_table.hpp"
 #include "pds_common/atomic_file.hpp"
+#include "pds_common/staged_output.hpp"
 
 namespace pds::analysis {
 
 namespace fs = std::filesystem;
 
 void writeDiagnosisReport(const DiagnosisRounds& rounds, const DiagnosisOptions& options, const std::string& model_path,
-                          const std::vector<std::string>& overlays, const fs::path& out_dir, const ComparisonRun* before_after, const std::string& python) {
-  const fs::path target = fs::absolute(out_dir);
-  fs::create_directories(target.parent_path());
-  const fs::path staging = target.string() + ".tmp-" + std::to_string(::getpid());
-  fs::remove_all(staging);
-  fs::create_directories(staging);
-  try {
+                          const std::vector<std::string>& overlays, const fs::path& out_dir, const ComparisonRun* before_after,
+                          const std::string& python) {
+  StagedOutput out(out_dir);
+  const fs::path& staging = out.dir();
+  {
     std::string provenance = "from pds_diagnose --model " + model_path;
     for (const auto& o : overlays) provenance += " --overlay " + o;
     const std::string overlay = foundOverlayYaml(rounds, provenance);
@@ -38,12 +35,8 @@ void writeDiagnosisReport(const DiagnosisRounds& rounds, const DiagnosisOptions&
     }
     const std::string html = diagnosisHtml(rounds, before_after ? "comparison/report.html" : "", plots_html);
     writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });
-    publishDirectoryAtomically(staging, target);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(staging, ec);
-    throw;
   }
+  out.publish();
 }
 
 }  // namespace pds::analysis

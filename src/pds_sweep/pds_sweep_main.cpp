@@ -1,17 +1,11 @@
 // pds_sweep: sensitivity studies of a deployment scenario (grids or Monte Carlo), on every local
 // core and, under mpirun, across machines.
 #include <CLI/CLI.hpp>
-#include <csignal>
+
+#include "pds_common/interruption.hpp"
 
 #include "pds_sweep/cluster.hpp"
 #include "pds_sweep/sweep_driver.hpp"
-
-namespace {
-extern "C" void onSignal(int sig) {
-  pds::sweep::requestStop();
-  std::signal(sig, SIG_DFL);  // a second Ctrl-C ends at once
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   pds::sweep::Cluster cluster(argc, argv);
@@ -23,7 +17,8 @@ int main(int argc, char** argv) {
                "run again. Across machines: mpirun -np N pds_sweep ... (same results, same order)."};
   app.add_option("--model", o.model, "scenario YAML (format pds-scenario/1), e.g. config/v132.yaml")->required();
   app.add_option("--study", o.study, "study YAML (format pds-study/1), e.g. config/studies/pitch_grid.yaml")->required();
-  app.add_option("--out", o.out, "output directory (replaced when the sweep is complete)")->required();
+  app.add_option("--out", o.out, "output directory: new, empty or an earlier pds output (replaced atomically when complete); a file or a "
+                 "folder with other files is refused")->required();
   app.add_option("--threads", o.threads, "threads per rank (default: the cores of the machine shared by its ranks)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--fresh", o.fresh, "discard OUT.partial and start again instead of resuming");
@@ -39,7 +34,6 @@ int main(int argc, char** argv) {
     const int rc = cluster.rank() == 0 ? app.exit(e) : (e.get_exit_code() ? 2 : 0);
     return rc ? 2 : 0;
   }
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  pds::installInterruptHandler("pds_sweep");  // the runs in progress finish; a second Ctrl-C ends at once
   return pds::sweep::runSweep(cluster, o);
 }
