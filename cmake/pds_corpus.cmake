@@ -5,3 +5,6 @@ if(TARGET test_bad_input_corpus)
   target_compile_definitions(test_bad_input_corpus PRIVATE
     PDS_TOOL_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
 endif()
+if(TARGET test_input_files)
+  add_dependencies(test_input_files pds_compare)
+endif()

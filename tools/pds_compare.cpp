@@ -10,6 +10,8 @@
 #include "pds_analysis/comparison_output.hpp"
 #include "pds_analysis/record_scenario.hpp"
 #include "pds_analysis/run_summary.hpp"
+#include "pds_common/cli_checks.hpp"
+#include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 
 namespace fs = std::filesystem;
@@ -120,12 +122,13 @@ int main(int argc, char** argv) {
   app.add_option("--overlay", a.overlays, "scenario overlay applied to the model; the report shows before and after");
   app.add_option("--weights", a.weights_file, "YAML with weights: {channel: w} and optionally scales: {channel: SI}");
   app.add_option("--weight", a.weights, "one weight, channel=value (after --weights); repeatable");
-  app.add_option("--alpha-bin-deg", o.alpha_bin_deg, "width of the parafoil-alpha bins")->check(CLI::PositiveNumber);
-  app.add_option("--window-s", o.window_s, "length of the largest-residual windows")->check(CLI::PositiveNumber);
-  app.add_option("--top-windows", o.top_windows, "how many largest-residual windows")->check(CLI::NonNegativeNumber);
-  app.add_option("--early-stage-s", o.early_stage_s, "the coefficient view's early part of each stage")->check(CLI::PositiveNumber);
+  app.add_option("--alpha-bin-deg", o.alpha_bin_deg, "width of the parafoil-alpha bins")->check(cli::finiteIn(0.01, 90, "deg"));
+  app.add_option("--window-s", o.window_s, "length of the largest-residual windows")->check(cli::finiteIn(0, 1e6, "s", true));
+  app.add_option("--top-windows", o.top_windows, "how many largest-residual windows (0: none)")->check(cli::countIn(0, 1000));
+  app.add_option("--early-stage-s", o.early_stage_s, "the coefficient view's early part of each stage")
+      ->check(cli::finiteIn(0, 1e6, "s", true));
   app.add_option("--min-area-m2", o.coefficient_min_area_m2, "C_L and C_D are compared only where S' is at least this")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::finiteIn(0, 1e5, "m^2"));
   app.add_option("--python", a.python, "python with matplotlib that draws the plots");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -156,7 +159,7 @@ int main(int argc, char** argv) {
               << "): " << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "pds_compare: error: " << e.what() << "\n";
+    std::cerr << "pds_compare: error: " << errorText(e) << "\n";
     return 1;
   }
 }

@@ -10,7 +10,10 @@
 #include "pds_analysis/before_after.hpp"
 #include "pds_analysis/diagnosis_output.hpp"
 #include "pds_analysis/diagnosis_report.hpp"
+#include "pds_dynamics/effect_registry.hpp"
 #include "pds_common/atomic_file.hpp"
+#include "pds_common/cli_checks.hpp"
+#include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/interruption.hpp"
@@ -34,7 +37,8 @@ int main(int argc, char** argv) {
   app.add_option("--flight", flights, "drop record (NAME.csv, NAME.yaml or the stem); repeat for more flights")->required();
   app.add_option("--out", out_dir, "output directory (replaced atomically when complete)")->required();
   app.add_option("--overlay", overlays, "scenario overlay applied to the model first (e.g. an earlier round's overlay.yaml)");
-  app.add_option("--effects", only, "only these effect ids (default: every registered effect)");
+  app.add_option("--effects", only, "only these effect ids (default: every registered effect)")
+      ->check(CLI::IsMember(dynamics::EffectRegistry::instance().ids()));
   std::string domain = "trajectory";
   app.add_option("--domain", domain,
                  "where model and flight meet: trajectory (simulate each drop, compare the channels) or "
@@ -47,10 +51,11 @@ int main(int argc, char** argv) {
                "with the table (slower: one joint fit per candidate)");
   app.add_option("--refit-coefficients", opt.refit_coefficients,
                  "with --refit-aero: only these table entries (e.g. CL@10deg CD@10deg; default: every visited one)");
-  app.add_option("--threads", opt.threads, "worker threads, one candidate each (0: all cores)");
+  app.add_option("--threads", opt.threads, "worker threads, one candidate each (0: all cores)")
+      ->capture_default_str()->check(cli::countIn(0, cli::kMaxThreads));
   app.add_option("--max-iterations", opt.lm.max_iterations,
                  "iteration limit of each candidate's fit (its held-out fits: at most 8)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(cli::countIn(1, cli::kMaxIterations));
   app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
   app.add_option("--python", python, "python with matplotlib for the leader's before/after plots")->capture_default_str();
   app.add_flag("--no-plots", no_plots, "skip the before/after comparison and its plots");
@@ -69,6 +74,7 @@ int main(int argc, char** argv) {
     if (!weights.empty()) analysis::loadWeights(opt.compare, weights);
     dynamics::Scenario base = dynamics::loadScenario(model);
     for (const auto& o : overlays) dynamics::applyScenarioOverlay(base, o);
+    replay::refuseRepeatedRecords(flights, "--flight");
     std::vector<analysis::DiagnosisFlight> prepared;
     for (std::size_t i = 0; i < flights.size(); ++i) {
       throwIfInterrupted();
@@ -117,7 +123,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     if (interruptRequested()) return interrupted();
-    std::cerr << "pds_diagnose: error: " << e.what() << "\n";
+    std::cerr << "pds_diagnose: error: " << errorText(e) << "\n";
     return 1;
   }
 }

@@ -6,6 +6,8 @@
 
 #include "pds_analysis/aero_fit_output.hpp"
 #include "pds_analysis/run_summary.hpp"
+#include "pds_common/cli_checks.hpp"
+#include "pds_common/error_text.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
@@ -37,11 +39,15 @@ int main(int argc, char** argv) {
                  "lm: sensitivities (CVODES forward sensitivities, one run per flight per Jacobian) | fd (finite "
                  "differences, one run per flight per coefficient)")
       ->capture_default_str();
-  app.add_option("--starts", opt.starts, "lm: number of starts (the prior, then random within bounds)")->capture_default_str();
-  app.add_option("--budget", opt.budget, "random: simulations (one per flight per trial)")->capture_default_str();
+  app.add_option("--starts", opt.starts, "lm: number of starts (the prior, then random within bounds)")
+      ->capture_default_str()->check(cli::countIn(1, cli::kMaxIterations));
+  app.add_option("--budget", opt.budget, "random: simulations (one per flight per trial)")
+      ->capture_default_str()->check(cli::countIn(1, 1000000000));
   app.add_option("--seed", opt.seed, "random search and multi-start seed")->capture_default_str();
-  app.add_option("--max-iterations", opt.lm.max_iterations, "lm: iteration limit")->capture_default_str();
-  app.add_option("--threads", opt.lm.threads, "lm: Jacobian threads (0: all cores)")->capture_default_str();
+  app.add_option("--max-iterations", opt.lm.max_iterations, "lm: iteration limit (at least 1)")
+      ->capture_default_str()->check(cli::countIn(1, cli::kMaxIterations));
+  app.add_option("--threads", opt.lm.threads, "lm: Jacobian threads (0: all cores)")
+      ->capture_default_str()->check(cli::countIn(0, cli::kMaxThreads));
   app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
   app.add_option("--python", python, "python with matplotlib for the plots")->capture_default_str();
   app.add_flag("--no-plots", no_plots, "skip the PNG plots");
@@ -60,6 +66,7 @@ int main(int argc, char** argv) {
     analysis::FitBounds bounds = bounds_file.empty() ? analysis::relativeFitBounds(base.aero, relative, absolute_min)
                                                      : analysis::loadFitBounds(bounds_file, base.aero);
     if (!coefficients.empty()) analysis::restrictFitBounds(bounds, base.aero, coefficients);
+    replay::refuseRepeatedRecords(flights, "--flight");
     std::vector<analysis::FitFlight> prepared;
     analysis::AeroFitRun run;
     for (std::size_t i = 0; i < flights.size(); ++i) {
@@ -111,7 +118,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     if (interruptRequested()) return interrupted();  // e.g. the plot script got the Ctrl-C too
-    std::cerr << "pds_fit: error: " << e.what() << "\n";
+    std::cerr << "pds_fit: error: " << errorText(e) << "\n";
     return 1;
   }
 }

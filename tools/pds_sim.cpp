@@ -9,6 +9,8 @@
 #include "pds_analysis/simulated_record.hpp"
 #include "pds_analysis/synthetic_truth.hpp"
 #include "pds_common/atomic_file.hpp"
+#include "pds_common/cli_checks.hpp"
+#include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 
 namespace fs = std::filesystem;
@@ -32,7 +34,7 @@ int main(int argc, char** argv) {
                                    "write a synthetic flight: add sensor noise (seeded) to the record, and keep the truth "
                                    "(effects, parameters, noise) in OUT/NAME_truth.yaml");
   app.add_option("--noise-scale", noise_scale, "multiplies every sensor noise level (default 1)")
-      ->check(CLI::NonNegativeNumber)->needs(noise_opt);
+      ->check(cli::finiteIn(0, 1e6))->needs(noise_opt);
   CLI11_PARSE(app, argc, argv);
   try {
     dynamics::Scenario sc = dynamics::loadScenario(scenario_path);
@@ -66,7 +68,7 @@ int main(int argc, char** argv) {
     std::cerr << "pds_sim: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "pds_sim: error: " << e.what() << "\n";
+    std::cerr << "pds_sim: error: " << errorText(e) << "\n";
     return 1;
   }
 }

@@ -368,7 +368,6 @@ const char* fitMethodName(FitMethod m) {
 
 FitFlight prepareFitFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o) {
   FitFlight f;
-  const std::string name = record.meta.name;
   f.target = prepareFlight(std::move(record), o);
   std::size_t usable = 0;
   for (std::size_t c = 0; c < kChannelCount; ++c) {
@@ -377,7 +376,7 @@ FitFlight prepareFitFlight(const dynamics::Scenario& base, replay::DropRecord re
       if (f.target.t_rel_s[i] > 0.0 && std::isfinite(f.target.compared[c][i])) ++usable;
   }
   if (usable == 0)
-    throw InputError(f.target.name.empty() ? name : f.target.name, "release_time_s",
+    throw InputError(f.target.record.yaml_path.string(), "key release_time_s",
                      "the record has no usable sample after release (t = " + fmt(f.target.release_time_s) +
                          " s): model and flight do not overlap in time, nothing to fit");
   dynamics::Scenario scenario = scenarioForRecord(base, f.target.record, f.target.reduction);

@@ -4,10 +4,14 @@
 #include <cmath>
 #include <numeric>
 
+#include "pds_common/input_error.hpp"
+#include "pds_common/physical_bounds.hpp"
+
 namespace pds::analysis {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMaxAlphaBins = 1e5;  // per flight; each bin holds a row per channel in the report
 
 std::size_t bucketCount(const FlightTarget& t) { return t.stage_count + 1; }
 
@@ -217,8 +221,15 @@ ComparisonReport compareInDetail(const FlightTarget& t, const ModelTrack& m, con
   double lo = INFINITY, hi = -INFINITY;
   for (double a : alpha)
     if (std::isfinite(a)) lo = std::min(lo, a), hi = std::max(hi, a);
-  if (std::isfinite(lo) && bin_width > 0.0)
+  if (std::isfinite(lo) && bin_width > 0.0) {
+    const double bins = std::floor(hi / bin_width) - std::floor(lo / bin_width) + 1.0;
+    if (!(bins <= kMaxAlphaBins))
+      throw InputError("--alpha-bin-deg", "",
+                       "bins of " + shortNumber(o.alpha_bin_deg) + " deg over the flight's parafoil alpha (" +
+                           shortNumber(lo * 180.0 / M_PI) + " to " + shortNumber(hi * 180.0 / M_PI) + " deg) make " +
+                           shortNumber(bins) + " bins, more than " + shortNumber(kMaxAlphaBins) + ": give wider bins");
     for (double e = std::floor(lo / bin_width) * bin_width; e <= hi; e += bin_width) r.alpha_bin_lo_rad.push_back(e);
+  }
 
   for (const ChannelInfo& info : channelInfos())
     r.channels.push_back(channelComparison(t, m, r.residuals, r.alpha_bin_lo_rad, bin_width, info));

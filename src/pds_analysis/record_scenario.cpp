@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "pds_common/input_error.hpp"
+#include "pds_common/physical_bounds.hpp"
 
 namespace pds::analysis {
 
@@ -84,6 +85,20 @@ dynamics::AtmosphereSpec densityTable(const replay::DropRecord& rec) {
   }
   return a;
 }
+
+// A density table is held at its end values beyond its altitudes; a flight outside it would fly
+// through a made-up atmosphere, so the table must cover every altitude of the record.
+void requireTableCovers(const replay::DropRecord& rec) {
+  const auto& alt = rec.meta.atmosphere_table.alt_m;
+  double lo = INFINITY, hi = -INFINITY;
+  for (double a : rec.alt_m)
+    if (std::isfinite(a)) lo = std::min(lo, a), hi = std::max(hi, a);
+  if (alt.empty() || !std::isfinite(lo) || (lo >= alt.front() && hi <= alt.back())) return;
+  throw InputError(rec.yaml_path.string(), "key atmosphere.table.alt_m",
+                   "the density table covers " + shortNumber(alt.front()) + " to " + shortNumber(alt.back()) +
+                       " m but the flight (" + rec.csv_path.string() + ") goes from " + shortNumber(lo) + " to " +
+                       shortNumber(hi) + " m: extend the table over the whole flight");
+}
 }  // namespace
 
 dynamics::InitialConditions initialConditionsAt(const replay::DropRecord& rec, double t_s) {
@@ -140,7 +155,13 @@ dynamics::Scenario scenarioForRecord(const dynamics::Scenario& base, const repla
     note("the record has no body-rate columns: the drop starts with zero body rates");
   s.duration_s = rec.time_s.back() - m.release_time_s;
   if (!(s.duration_s > 0.0))
-    throw InputError(rec.yaml_path.string(), "key release_time_s", "release_time_s is the record's last sample");
+    throw InputError(rec.yaml_path.string(), "key release_time_s",
+                     "release_time_s (" + shortNumber(m.release_time_s) + " s) is the record's last sample: nothing after "
+                     "release to simulate");
+  if (const std::string why = sampleCountProblem(s.duration_s, s.output_rate_hz); !why.empty())
+    throw InputError(rec.csv_path.string(), "",
+                     "the record runs " + shortNumber(s.duration_s) + " s after release_time_s, too long to simulate at " +
+                         "the model's output rate: " + why);
   s.gravity_mps2 = m.gravity_mps2;
 
   s.vehicle.mass_kg = m.vehicle_mass_kg;
@@ -175,6 +196,7 @@ dynamics::Scenario scenarioForRecord(const dynamics::Scenario& base, const repla
     s.atmosphere.model = dynamics::AtmosphereSpec::Model::kTable;
     s.atmosphere.alt_m = m.atmosphere_table.alt_m;
     s.atmosphere.rho_kgpm3 = m.atmosphere_table.rho_kgpm3;
+    requireTableCovers(rec);
     note("density: the record metadata's atmosphere table");
   } else if (m.atmosphere_model == "us1976") {
     s.atmosphere = dynamics::AtmosphereSpec{};

@@ -9,7 +9,21 @@ std::string whyNotAnInputFile(const std::filesystem::path& path) {
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
   if (status.type() == std::filesystem::file_type::not_found) return "does not exist";
   if (ec) return "cannot be accessed (" + ec.message() + ")";
-  if (!std::filesystem::is_regular_file(status)) return "is not a regular file";
+  switch (status.type()) {
+    case std::filesystem::file_type::regular:
+      return "";
+    case std::filesystem::file_type::directory:
+      return "is a directory, not a file";
+    case std::filesystem::file_type::fifo:
+      return "is not a regular file (a FIFO)";
+    case std::filesystem::file_type::character:
+    case std::filesystem::file_type::block:
+      return "is not a regular file (a device)";
+    case std::filesystem::file_type::socket:
+      return "is not a regular file (a socket)";
+    default:
+      return "is not a regular file";
+  }
   return "";
 }
 

@@ -7,7 +7,8 @@
 
 namespace pds {
 
-// "" when `path` is a regular file; else why not: "does not exist", "is not a regular file" or
+// "" when `path` is a regular file; else why not: "does not exist", "is a directory, not a file",
+// "is not a regular file (a FIFO)" (or a device, a socket) or
 // "cannot be accessed (<system message>)", to follow the file's name in an InputError.
 std::string whyNotAnInputFile(const std::filesystem::path& path);
 

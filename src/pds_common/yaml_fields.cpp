@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pds_common/number_range.hpp"
+#include "pds_common/quoted_text.hpp"
+
 namespace pds {
 
 std::string YamlFields::join(const std::string& parent, const std::string& key) {
@@ -33,14 +36,29 @@ YAML::Node YamlFields::loadText(const std::string& text) const {
 
 double YamlFields::number(const YAML::Node& node, const std::string& path) const {
   if (!node.IsScalar()) fail(path, "expected a number");
+  // yaml-cpp reads 1e-400 as 0 and refuses 1e400 as no number: both are numbers a double cannot hold.
+  if (isOutOfDoubleRange(node.Scalar())) fail(path, outOfDoubleRangeMessage(node.Scalar()));
   double v = 0.0;
   try {
     v = node.as<double>();
   } catch (const YAML::Exception&) {
-    fail(path, "expected a number, got '" + node.Scalar() + "'");
+    fail(path, "expected a number, got " + quoteInput(node.Scalar()));
   }
-  if (!std::isfinite(v)) fail(path, "expected a finite number, got '" + node.Scalar() + "'");
+  if (!std::isfinite(v)) fail(path, "expected a finite number, got " + quoteInput(node.Scalar()));
   return v;
+}
+
+double YamlFields::inRange(const YAML::Node& parent, const std::string& key, const std::string& parent_path,
+                           const PhysicalRange& range) const {
+  const double v = number(parent, key, parent_path);
+  if (const std::string why = rangeProblem(range, v); !why.empty()) fail(join(parent_path, key), why);
+  return v;
+}
+
+std::optional<double> YamlFields::optionalInRange(const YAML::Node& parent, const std::string& key,
+                                                  const std::string& parent_path, const PhysicalRange& range) const {
+  if (!parent.IsMap() || !parent[key]) return std::nullopt;
+  return inRange(parent, key, parent_path, range);
 }
 
 const YAML::Node YamlFields::require(const YAML::Node& parent, const std::string& key,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pds_common/input_error.hpp"
+#include "pds_common/physical_bounds.hpp"
 
 namespace pds {
 
@@ -27,6 +28,11 @@ class YamlFields {
                                        const std::string& parent_path) const;
   double positive(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;
   double nonNegative(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;
+  // A number within `range` (physical_bounds.hpp); outside it is refused with the range and unit.
+  double inRange(const YAML::Node& parent, const std::string& key, const std::string& parent_path,
+                 const PhysicalRange& range) const;
+  std::optional<double> optionalInRange(const YAML::Node& parent, const std::string& key,
+                                        const std::string& parent_path, const PhysicalRange& range) const;
   std::string text(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;
   std::vector<double> numbers(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;
   const YAML::Node require(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;

@@ -53,16 +53,27 @@ YAML::Node loadMerged(const fs::path& path, int depth) {
   return deepMerge(f, base, node, "");
 }
 
-double deg(const YamlFields& f, const YAML::Node& n, const std::string& key, const std::string& path, double fallback_rad) {
-  const auto v = f.optionalNumber(n, key, path);
-  return v ? *v * kDegToRad : fallback_rad;
-}
-
 void readOptional(const YamlFields& f, const YAML::Node& n, const std::string& key, const std::string& path, double& dst) {
   if (const auto v = f.optionalNumber(n, key, path)) dst = *v;
 }
 void readPositive(const YamlFields& f, const YAML::Node& n, const std::string& key, const std::string& path, double& dst) {
   if (n[key]) dst = f.positive(n, key, path);
+}
+// A physical input within its range (physical_bounds.hpp); `positive`: and > 0 (for ranges from 0).
+void readBounded(const YamlFields& f, const YAML::Node& n, const std::string& key, const std::string& path,
+                 const PhysicalRange& range, double& dst, bool positive = false) {
+  if (!n[key]) return;
+  dst = positive ? f.positive(n, key, path) : f.number(n, key, path);
+  if (const std::string why = rangeProblem(range, dst); !why.empty()) f.fail(YamlFields::join(path, key), why);
+}
+void readBoundedDeg(const YamlFields& f, const YAML::Node& n, const std::string& key, const std::string& path,
+                    const PhysicalRange& range, double& dst_rad) {
+  if (const auto v = f.optionalInRange(n, key, path, range)) dst_rad = *v * kDegToRad;
+}
+void checkEach(const YamlFields& f, const std::string& path, const std::vector<double>& v, const PhysicalRange& range) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (const std::string why = rangeProblem(range, v[i]); !why.empty())
+      f.fail(path + "[" + std::to_string(i) + "]", why);
 }
 
 Eigen::Vector3d vec3(const YamlFields& f, const YAML::Node& n, const std::string& key, const std::string& path) {
@@ -73,25 +84,26 @@ Eigen::Vector3d vec3(const YamlFields& f, const YAML::Node& n, const std::string
 
 void parseVehicle(const YamlFields& f, const YAML::Node& n, VehicleParams& v) {
   f.onlyKeys(n, {"mass_kg", "inertia_kgm2", "drag_area_m2", "confluence_to_cg_m", "hanging_angle_deg"}, "vehicle");
-  readPositive(f, n, "mass_kg", "vehicle", v.mass_kg);
+  readBounded(f, n, "mass_kg", "vehicle", bounds::kVehicleMass_kg, v.mass_kg, true);
   if (n["inertia_kgm2"]) {
     v.inertia_kgm2 = vec3(f, n, "inertia_kgm2", "vehicle");
     if ((v.inertia_kgm2.array() <= 0.0).any()) f.fail("vehicle.inertia_kgm2", "expected three positive moments of inertia");
+    checkEach(f, "vehicle.inertia_kgm2", {v.inertia_kgm2.x(), v.inertia_kgm2.y(), v.inertia_kgm2.z()}, bounds::kInertia_kgm2);
   }
-  if (n["drag_area_m2"]) v.drag_area_m2 = f.nonNegative(n, "drag_area_m2", "vehicle");
-  readPositive(f, n, "confluence_to_cg_m", "vehicle", v.confluence_to_cg_m);
-  v.hanging_angle_rad = deg(f, n, "hanging_angle_deg", "vehicle", v.hanging_angle_rad);
+  readBounded(f, n, "drag_area_m2", "vehicle", bounds::kDragArea_m2, v.drag_area_m2);
+  readBounded(f, n, "confluence_to_cg_m", "vehicle", bounds::kLength_m, v.confluence_to_cg_m);
+  readBoundedDeg(f, n, "hanging_angle_deg", "vehicle", bounds::kMountingAngle_deg, v.hanging_angle_rad);
 }
 
 void parseParafoil(const YamlFields& f, const YAML::Node& n, ParafoilParams& p) {
   f.onlyKeys(n, {"mass_kg", "final_area_m2", "span_m", "chord_m", "line_length_m", "rigging_angle_deg",
                  "enclosed_volume_per_area_m"}, "parafoil");
-  readPositive(f, n, "mass_kg", "parafoil", p.structural_mass_kg);
-  readPositive(f, n, "final_area_m2", "parafoil", p.final_area_m2);
-  readPositive(f, n, "span_m", "parafoil", p.span_m);
-  readPositive(f, n, "chord_m", "parafoil", p.chord_m);
-  readPositive(f, n, "line_length_m", "parafoil", p.line_length_m);
-  p.rigging_angle_rad = deg(f, n, "rigging_angle_deg", "parafoil", p.rigging_angle_rad);
+  readBounded(f, n, "mass_kg", "parafoil", bounds::kParafoilMass_kg, p.structural_mass_kg, true);
+  readBounded(f, n, "final_area_m2", "parafoil", bounds::kArea_m2, p.final_area_m2, true);
+  readBounded(f, n, "span_m", "parafoil", bounds::kLength_m, p.span_m);
+  readBounded(f, n, "chord_m", "parafoil", bounds::kLength_m, p.chord_m);
+  readBounded(f, n, "line_length_m", "parafoil", bounds::kLength_m, p.line_length_m);
+  readBoundedDeg(f, n, "rigging_angle_deg", "parafoil", bounds::kMountingAngle_deg, p.rigging_angle_rad);
   if (n["enclosed_volume_per_area_m"]) p.enclosed_volume_per_area_m = f.nonNegative(n, "enclosed_volume_per_area_m", "parafoil");
 }
 
@@ -128,8 +140,8 @@ void checkProfile(const YamlFields& f, const std::string& path, const std::vecto
 
 void parseWind(const YamlFields& f, const YAML::Node& n, WindProfile& w) {
   f.onlyKeys(n, {"steady_n_mps", "steady_e_mps", "profile"}, "wind");
-  readOptional(f, n, "steady_n_mps", "wind", w.steady_n_mps);
-  readOptional(f, n, "steady_e_mps", "wind", w.steady_e_mps);
+  readBounded(f, n, "steady_n_mps", "wind", bounds::kSpeed_mps, w.steady_n_mps);
+  readBounded(f, n, "steady_e_mps", "wind", bounds::kSpeed_mps, w.steady_e_mps);
   if (n["profile"]) {
     const YAML::Node p = f.requireMap(n, "profile", "wind");
     f.onlyKeys(p, {"alt_m", "n_mps", "e_mps"}, "wind.profile");
@@ -137,6 +149,9 @@ void parseWind(const YamlFields& f, const YAML::Node& n, WindProfile& w) {
     w.n_mps = f.numbers(p, "n_mps", "wind.profile");
     w.e_mps = f.numbers(p, "e_mps", "wind.profile");
     checkProfile(f, "wind.profile", w.alt_m, {&w.n_mps, &w.e_mps}, {"n_mps", "e_mps"});
+    checkEach(f, "wind.profile.alt_m", w.alt_m, bounds::kAltitude_m);
+    checkEach(f, "wind.profile.n_mps", w.n_mps, bounds::kSpeed_mps);
+    checkEach(f, "wind.profile.e_mps", w.e_mps, bounds::kSpeed_mps);
   }
 }
 
@@ -151,6 +166,8 @@ void parseAtmosphere(const YamlFields& f, const YAML::Node& n, AtmosphereSpec& a
     a.alt_m = f.numbers(t, "alt_m", "atmosphere.table");
     a.rho_kgpm3 = f.numbers(t, "rho_kgpm3", "atmosphere.table");
     checkProfile(f, "atmosphere.table", a.alt_m, {&a.rho_kgpm3}, {"rho_kgpm3"});
+    checkEach(f, "atmosphere.table.alt_m", a.alt_m, bounds::kAltitude_m);
+    checkEach(f, "atmosphere.table.rho_kgpm3", a.rho_kgpm3, bounds::kDensity_kgpm3);
     for (std::size_t i = 0; i < a.rho_kgpm3.size(); ++i)
       if (!(a.rho_kgpm3[i] > 0.0)) f.fail("atmosphere.table.rho_kgpm3[" + std::to_string(i) + "]", "expected a positive density");
   } else {
@@ -179,7 +196,9 @@ void parseStaging(const YamlFields& f, const YAML::Node& n, staging::StageSchedu
     for (std::size_t i = 0; i < st.size(); ++i) {
       const std::string p = "staging.stages[" + std::to_string(i) + "]";
       f.onlyKeys(st[i], {"start_s", "area_m2", "inflate_s", "trigger"}, p);
-      staging::Stage stage{f.number(st[i], "start_s", p), f.positive(st[i], "area_m2", p), f.nonNegative(st[i], "inflate_s", p)};
+      staging::Stage stage{f.inRange(st[i], "start_s", p, bounds::kTime_s), f.positive(st[i], "area_m2", p),
+                           f.inRange(st[i], "inflate_s", p, bounds::kInflation_s)};
+      if (const std::string why = rangeProblem(bounds::kArea_m2, stage.area_m2); !why.empty()) f.fail(p + ".area_m2", why);
       staging::Trigger trig;
       if (st[i]["trigger"]) {
         const YAML::Node t = f.requireMap(st[i], "trigger", p);
@@ -211,14 +230,21 @@ void parseInitial(const YamlFields& f, const YAML::Node& n, InitialConditions& i
   const std::string p = "initial";
   f.onlyKeys(n, {"alt_m", "vel_ned_mps", "roll_deg", "pitch_deg", "yaw_deg", "body_rates_dps", "rel_yaw_deg",
                  "rel_pitch_deg"}, p);
-  readPositive(f, n, "alt_m", p, ic.alt_m);
-  if (n["vel_ned_mps"]) ic.vel_ned_mps = vec3(f, n, "vel_ned_mps", p);
-  ic.roll_rad = deg(f, n, "roll_deg", p, ic.roll_rad);
-  ic.pitch_rad = deg(f, n, "pitch_deg", p, ic.pitch_rad);
-  ic.yaw_rad = deg(f, n, "yaw_deg", p, ic.yaw_rad);
-  if (n["body_rates_dps"]) ic.body_rates_radps = vec3(f, n, "body_rates_dps", p) * kDegToRad;
-  ic.rel_yaw_rad = deg(f, n, "rel_yaw_deg", p, ic.rel_yaw_rad);
-  ic.rel_pitch_rad = deg(f, n, "rel_pitch_deg", p, ic.rel_pitch_rad);
+  readBounded(f, n, "alt_m", p, bounds::kAltitude_m, ic.alt_m, true);
+  if (n["vel_ned_mps"]) {
+    ic.vel_ned_mps = vec3(f, n, "vel_ned_mps", p);
+    checkEach(f, "initial.vel_ned_mps", {ic.vel_ned_mps.x(), ic.vel_ned_mps.y(), ic.vel_ned_mps.z()}, bounds::kSpeed_mps);
+  }
+  readBoundedDeg(f, n, "roll_deg", p, bounds::kEulerAngle_deg, ic.roll_rad);
+  readBoundedDeg(f, n, "pitch_deg", p, bounds::kEulerAngle_deg, ic.pitch_rad);
+  readBoundedDeg(f, n, "yaw_deg", p, bounds::kEulerAngle_deg, ic.yaw_rad);
+  if (n["body_rates_dps"]) {
+    const Eigen::Vector3d rates_dps = vec3(f, n, "body_rates_dps", p);
+    checkEach(f, "initial.body_rates_dps", {rates_dps.x(), rates_dps.y(), rates_dps.z()}, bounds::kBodyRate_dps);
+    ic.body_rates_radps = rates_dps * kDegToRad;
+  }
+  readBoundedDeg(f, n, "rel_yaw_deg", p, bounds::kEulerAngle_deg, ic.rel_yaw_rad);
+  readBoundedDeg(f, n, "rel_pitch_deg", p, bounds::kEulerAngle_deg, ic.rel_pitch_rad);
 }
 
 void parseIntegrator(const YamlFields& f, const YAML::Node& n, IntegratorSettings& s) {
@@ -279,11 +305,14 @@ void parseInto(const YamlFields& f, const YAML::Node& root, Scenario& s) {
     if (format != kFormat) f.fail("format", std::string("expected '") + kFormat + "', got '" + format + "'");
   }
   if (root["name"]) s.name = f.text(root, "name", "");
-  readOptional(f, root, "release_time_s", "", s.release_time_s);
-  readPositive(f, root, "duration_s", "", s.duration_s);
-  readPositive(f, root, "output_rate_hz", "", s.output_rate_hz);
-  readPositive(f, root, "gravity_mps2", "", s.gravity_mps2);
-  if (root["trim_split_alpha_deg"]) s.trim_split_alpha_rad = f.number(root, "trim_split_alpha_deg", "") * kDegToRad;
+  readBounded(f, root, "release_time_s", "", bounds::kTime_s, s.release_time_s);
+  readBounded(f, root, "duration_s", "", bounds::kDuration_s, s.duration_s);
+  readBounded(f, root, "output_rate_hz", "", bounds::kOutputRate_hz, s.output_rate_hz);
+  readBounded(f, root, "gravity_mps2", "", bounds::kGravity_mps2, s.gravity_mps2);
+  readBoundedDeg(f, root, "trim_split_alpha_deg", "", bounds::kMountingAngle_deg, s.trim_split_alpha_rad);
+  if (root["duration_s"] || root["output_rate_hz"])
+    if (const std::string why = sampleCountProblem(s.duration_s, s.output_rate_hz); !why.empty())
+      f.fail(root["duration_s"] ? "duration_s" : "output_rate_hz", why);
   if (root["vehicle"]) parseVehicle(f, f.requireMap(root, "vehicle", ""), s.vehicle);
   if (root["parafoil"]) parseParafoil(f, f.requireMap(root, "parafoil", ""), s.parafoil);
   if (root["canopy_derivatives"]) parseDerivatives(f, f.requireMap(root, "canopy_derivatives", ""), s.derivatives);
@@ -313,6 +342,7 @@ void validateScenario(const Scenario& s) {
   createEffects(s.effects, s.source);  // unknown effects or parameters are refused at load
   if (s.schedule.stages.back().area_m2 > s.parafoil.final_area_m2 * (1.0 + 1e-9))
     f.fail("staging.stages", "the last stage's area exceeds parafoil.final_area_m2");
+  if (const std::string why = sampleCountProblem(s.duration_s, s.output_rate_hz); !why.empty()) f.fail("duration_s", why);
   if (s.schedule.stages.front().start_s < s.release_time_s)
     f.fail("staging.stages[0].start_s", "stage 1 starts before release_time_s");
 }

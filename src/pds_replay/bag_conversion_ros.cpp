@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "pds_analysis/simulated_record.hpp"
+#include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_replay/record_bag_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
@@ -24,7 +25,7 @@ int guarded(const char* tool, const std::function<void()>& body) {
     std::cerr << tool << ": error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << tool << ": error: " << e.what() << "\n";
+    std::cerr << tool << ": error: " << errorText(e) << "\n";
     return 1;
   }
 }

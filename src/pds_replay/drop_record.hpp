@@ -67,6 +67,11 @@ struct DropRecord {
 // Throws pds::InputError naming the file and the line (CSV) or key (YAML) and what was expected.
 DropRecord readDropRecord(const std::filesystem::path& path);
 
+// Refuses the same record given twice in `paths` (by any of its names: stem, NAME.csv, NAME.yaml,
+// another relative path or a link), which would count one flight twice; `option` names the
+// command-line option in the message.
+void refuseRepeatedRecords(const std::vector<std::string>& paths, const std::string& option);
+
 // Reads only the metadata YAML. Throws pds::InputError as above.
 DropRecordMeta readDropRecordMeta(const std::filesystem::path& yaml_path);
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <string_view>
 
+#include "pds_common/physical_bounds.hpp"
 #include "pds_replay/drop_record.hpp"
 
 namespace pds::replay::detail {
@@ -13,28 +14,29 @@ struct ColumnSpec {
   std::string_view name;
   Column DropRecord::*member;
   bool required;
+  const PhysicalRange* range;  // a value outside it is refused (physical_bounds.hpp)
 };
 
 inline constexpr std::string_view kTimeColumn = "time_s";
 
 inline constexpr std::array<ColumnSpec, 17> kColumns{{
-    {"time_s", &DropRecord::time_s, true},
-    {"alt_m", &DropRecord::alt_m, true},
-    {"vel_n_mps", &DropRecord::vel_n_mps, true},
-    {"vel_e_mps", &DropRecord::vel_e_mps, true},
-    {"vel_d_mps", &DropRecord::vel_d_mps, true},
-    {"roll_deg", &DropRecord::roll_deg, true},
-    {"pitch_deg", &DropRecord::pitch_deg, true},
-    {"yaw_deg", &DropRecord::yaw_deg, true},
-    {"wind_n_mps", &DropRecord::wind_n_mps, false},
-    {"wind_e_mps", &DropRecord::wind_e_mps, false},
-    {"ax_mps2", &DropRecord::ax_mps2, false},
-    {"ay_mps2", &DropRecord::ay_mps2, false},
-    {"az_mps2", &DropRecord::az_mps2, false},
-    {"p_dps", &DropRecord::p_dps, false},
-    {"q_dps", &DropRecord::q_dps, false},
-    {"r_dps", &DropRecord::r_dps, false},
-    {"rho_kgpm3", &DropRecord::rho_kgpm3, false},
+    {"time_s", &DropRecord::time_s, true, &bounds::kTime_s},
+    {"alt_m", &DropRecord::alt_m, true, &bounds::kAltitude_m},
+    {"vel_n_mps", &DropRecord::vel_n_mps, true, &bounds::kSpeed_mps},
+    {"vel_e_mps", &DropRecord::vel_e_mps, true, &bounds::kSpeed_mps},
+    {"vel_d_mps", &DropRecord::vel_d_mps, true, &bounds::kSpeed_mps},
+    {"roll_deg", &DropRecord::roll_deg, true, &bounds::kRecordedAngle_deg},
+    {"pitch_deg", &DropRecord::pitch_deg, true, &bounds::kRecordedAngle_deg},
+    {"yaw_deg", &DropRecord::yaw_deg, true, &bounds::kRecordedAngle_deg},
+    {"wind_n_mps", &DropRecord::wind_n_mps, false, &bounds::kSpeed_mps},
+    {"wind_e_mps", &DropRecord::wind_e_mps, false, &bounds::kSpeed_mps},
+    {"ax_mps2", &DropRecord::ax_mps2, false, &bounds::kAcceleration_mps2},
+    {"ay_mps2", &DropRecord::ay_mps2, false, &bounds::kAcceleration_mps2},
+    {"az_mps2", &DropRecord::az_mps2, false, &bounds::kAcceleration_mps2},
+    {"p_dps", &DropRecord::p_dps, false, &bounds::kBodyRate_dps},
+    {"q_dps", &DropRecord::q_dps, false, &bounds::kBodyRate_dps},
+    {"r_dps", &DropRecord::r_dps, false, &bounds::kBodyRate_dps},
+    {"rho_kgpm3", &DropRecord::rho_kgpm3, false, &bounds::kDensity_kgpm3},
 }};
 
 inline constexpr std::string_view kFormatTag = "pds-drop-record/1";

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <limits>
 #include <optional>
@@ -10,6 +11,8 @@
 #include <vector>
 
 #include "pds_common/input_error.hpp"
+#include "pds_common/number_range.hpp"
+#include "pds_common/quoted_text.hpp"
 #include "pds_replay/drop_record_columns.hpp"
 #include "pds_replay/number_text.hpp"
 
@@ -18,6 +21,7 @@ namespace {
 
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 constexpr int kNotAKnownColumn = -1;
+constexpr std::size_t kProgressRows = 250000;  // a progress line on stderr per this many rows
 
 std::string lineWhere(std::size_t line_number) { return "line " + std::to_string(line_number); }
 
@@ -101,7 +105,7 @@ Header parseHeader(const std::string& file, std::size_t line_number, std::string
   }
   if (!missing.empty())
     throw InputError(file, lineWhere(line_number),
-                     "missing required column(s) " + missing + " in the header '" + std::string(line) + "'");
+                     "missing required column(s) " + missing + " in the header " + quoteInput(line));
   return header;
 }
 
@@ -144,7 +148,9 @@ class RowReader {
       return std::numeric_limits<double>::quiet_NaN();  // "not measured at this sample"
     }
     const auto value = parseFiniteNumber(text);
-    if (!value) fail(line_number, spec, field, "expected a finite number, found '" + std::string(text) + "'");
+    if (!value && isOutOfDoubleRange(text)) fail(line_number, spec, field, outOfDoubleRangeMessage(text));
+    if (!value) fail(line_number, spec, field, "expected a finite number, found " + quoteInput(text));
+    if (const std::string why = rangeProblem(*spec.range, *value); !why.empty()) fail(line_number, spec, field, why);
     return *value;
   }
 
@@ -158,9 +164,10 @@ class RowReader {
     const double t_s = record_.time_s.back();
     if (record_.time_s.size() > 1 && !(t_s > record_.time_s[record_.time_s.size() - 2]))
       throw InputError(file_, lineWhere(line_number),
-                       "time_s must strictly increase, got " + std::string(text) + " after " + previous_time_text_ +
+                       "time_s must strictly increase, got " +
+                           (text.size() <= kQuotedPrefix ? std::string(text) : quoteInput(text)) + " after " + previous_time_text_ +
                            " (line " + std::to_string(previous_time_line_) + ")");
-    previous_time_text_ = std::string(text);
+    previous_time_text_ = text.size() <= kQuotedPrefix ? std::string(text) : quoteInput(text);
     previous_time_line_ = line_number;
   }
 
@@ -183,6 +190,9 @@ void readDropRecordCsv(const std::filesystem::path& csv_path, DropRecord& record
 
   std::optional<Header> header;
   std::optional<RowReader> rows;
+  // A long record takes a while to read (and far longer to compare): say how far the reading is.
+  const bool show_progress = lines.size() > kProgressRows;
+  std::size_t rows_read = 0;
   std::size_t pending_blank_line = 0;  // a blank line after the header, an error unless only blanks follow
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::size_t line_number = i + 1;
@@ -202,6 +212,8 @@ void readDropRecordCsv(const std::filesystem::path& csv_path, DropRecord& record
                        "empty line inside the data (expected " + std::to_string(header->field_count) +
                            " comma-separated fields); only the end of the file may be blank");
     rows->read(line_number, line);
+    if (show_progress && ++rows_read % kProgressRows == 0)
+      std::cerr << file << ": " << rows_read << " of about " << lines.size() << " rows read" << std::endl;
   }
   if (!header) throw InputError(file, "", "no header line: the file holds only comments or blank lines");
   if (record.time_s.empty())

@@ -2,6 +2,7 @@
 // refusal names the file, the key path (e.g. stages[2].area_m2), what was expected and what was found.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -9,6 +10,9 @@
 #include <utility>
 
 #include "pds_common/input_error.hpp"
+#include "pds_common/number_range.hpp"
+#include "pds_common/physical_bounds.hpp"
+#include "pds_common/quoted_text.hpp"
 #include "pds_replay/drop_record.hpp"
 #include "pds_replay/drop_record_columns.hpp"
 #include "pds_replay/number_text.hpp"
@@ -16,7 +20,6 @@
 namespace pds::replay {
 namespace {
 
-constexpr double kMaxMountingAngle_deg = 90.0;  // rigging and hanging angles are tilts, below a right angle
 constexpr std::size_t kInertiaComponents = 3;
 constexpr std::size_t kMinAtmosphereTableRows = 2;  // linear interpolation needs two points
 constexpr const char* kModelUs1976 = "us1976";
@@ -28,7 +31,7 @@ std::string describe(const YAML::Node& node) {
     case YAML::NodeType::Null:
       return "an empty value";
     case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
+      return quoteInput(node.Scalar());
     case YAML::NodeType::Sequence:
       return "a list of " + std::to_string(node.size()) + " item(s)";
     case YAML::NodeType::Map:
@@ -60,12 +63,15 @@ class MetaReader {
            std::string("expected a mapping starting with 'format: ") + std::string(detail::kFormatTag) + "', found " +
                describe(root));
     checkKeysUnique(root, "");
-    DropRecordMeta meta;
     readFormat(root);
+    // The spec lists every key; an unknown one is a typo (gravty_mps2) that would fall back to a default.
+    onlyKeys(root, {"format", "name", "description", "release_time_s", "gravity_mps2", "vehicle", "parafoil", "stages",
+                    "atmosphere"}, "");
+    DropRecordMeta meta;
     meta.name = optionalText(root, "", "name");
     meta.description = optionalText(root, "", "description");
-    meta.release_time_s = number(require(root, "", "release_time_s"), "release_time_s");
-    if (const auto g = optional(root, "gravity_mps2")) meta.gravity_mps2 = positive(g, "gravity_mps2");
+    meta.release_time_s = bounded(require(root, "", "release_time_s"), "release_time_s", bounds::kTime_s);
+    if (const auto g = optional(root, "gravity_mps2")) meta.gravity_mps2 = bounded(g, "gravity_mps2", bounds::kGravity_mps2);
     readVehicle(require(root, "", "vehicle"), meta);
     readParafoil(require(root, "", "parafoil"), meta);
     readStages(require(root, "", "stages"), meta);
@@ -103,10 +109,35 @@ class MetaReader {
     }
   }
 
+  void onlyKeys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& path) const {
+    for (const auto& entry : map) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(join(path, key), entry.first, "unknown key (expected one of: " + list + ")");
+    }
+  }
+
   double number(const YAML::Node& node, const std::string& path) const {
     const auto value = node.IsScalar() ? detail::parseFiniteNumber(node.Scalar()) : std::nullopt;
+    if (!value && node.IsScalar() && isOutOfDoubleRange(node.Scalar()))
+      fail(path, node, outOfDoubleRangeMessage(node.Scalar()));
     if (!value) fail(path, node, "expected a finite number, found " + describe(node));
     return *value;
+  }
+
+  // A number within its physical range (physical_bounds.hpp).
+  double bounded(const YAML::Node& node, const std::string& path, const PhysicalRange& range) const {
+    const double value = number(node, path);
+    if (const std::string why = rangeProblem(range, value); !why.empty()) fail(path, node, why);
+    return value;
+  }
+
+  double positiveBounded(const YAML::Node& node, const std::string& path, const PhysicalRange& range) const {
+    const double value = positive(node, path);
+    if (const std::string why = rangeProblem(range, value); !why.empty()) fail(path, node, why);
+    return value;
   }
 
   double positive(const YAML::Node& node, const std::string& path) const {
@@ -123,7 +154,7 @@ class MetaReader {
 
   double mountingAngle(const YAML::Node& node, const std::string& path) const {
     const double value = number(node, path);
-    if (!(std::abs(value) < kMaxMountingAngle_deg))
+    if (!(value > bounds::kMountingAngle_deg.lo && value < bounds::kMountingAngle_deg.hi))
       fail(path, node, "expected an angle in degrees between -90 and 90, found " + describe(node));
     return value;
   }
@@ -144,26 +175,33 @@ class MetaReader {
   void readVehicle(const YAML::Node& vehicle, DropRecordMeta& meta) const {
     const std::string at = "vehicle";
     requireMap(vehicle, at);
-    meta.vehicle_mass_kg = positive(require(vehicle, at, "mass_kg"), join(at, "mass_kg"));
+    onlyKeys(vehicle, {"mass_kg", "inertia_kgm2", "drag_area_m2", "confluence_to_cg_m"}, at);
+    meta.vehicle_mass_kg = positiveBounded(require(vehicle, at, "mass_kg"), join(at, "mass_kg"), bounds::kVehicleMass_kg);
     const std::string inertia_key = join(at, "inertia_kgm2");
     const YAML::Node inertia = require(vehicle, at, "inertia_kgm2");
     if (!inertia.IsSequence() || inertia.size() != kInertiaComponents)
       fail(inertia_key, inertia, "expected a list of 3 numbers [Ixx, Iyy, Izz], found " + describe(inertia));
     for (std::size_t i = 0; i < kInertiaComponents; ++i)
-      meta.vehicle_inertia_kgm2[i] = positive(inertia[i], indexed(inertia_key, i));
-    meta.vehicle_drag_area_m2 = positive(require(vehicle, at, "drag_area_m2"), join(at, "drag_area_m2"));
-    meta.confluence_to_cg_m = positive(require(vehicle, at, "confluence_to_cg_m"), join(at, "confluence_to_cg_m"));
+      meta.vehicle_inertia_kgm2[i] = positiveBounded(inertia[i], indexed(inertia_key, i), bounds::kInertia_kgm2);
+    meta.vehicle_drag_area_m2 =
+        positiveBounded(require(vehicle, at, "drag_area_m2"), join(at, "drag_area_m2"), bounds::kDragArea_m2);
+    meta.confluence_to_cg_m =
+        positiveBounded(require(vehicle, at, "confluence_to_cg_m"), join(at, "confluence_to_cg_m"), bounds::kLength_m);
   }
 
   void readParafoil(const YAML::Node& parafoil, DropRecordMeta& meta) const {
     const std::string at = "parafoil";
     requireMap(parafoil, at);
-    const auto positiveKey = [&](const char* key) { return positive(require(parafoil, at, key), join(at, key)); };
-    meta.parafoil_mass_kg = positiveKey("mass_kg");
-    meta.final_area_m2 = positiveKey("final_area_m2");
-    meta.span_m = positiveKey("span_m");
-    meta.chord_m = positiveKey("chord_m");
-    meta.line_length_m = positiveKey("line_length_m");
+    onlyKeys(parafoil, {"mass_kg", "final_area_m2", "span_m", "chord_m", "line_length_m", "rigging_angle_deg",
+                        "hanging_angle_deg"}, at);
+    const auto positiveKey = [&](const char* key, const PhysicalRange& range) {
+      return positiveBounded(require(parafoil, at, key), join(at, key), range);
+    };
+    meta.parafoil_mass_kg = positiveKey("mass_kg", bounds::kParafoilMass_kg);
+    meta.final_area_m2 = positiveKey("final_area_m2", bounds::kArea_m2);
+    meta.span_m = positiveKey("span_m", bounds::kLength_m);
+    meta.chord_m = positiveKey("chord_m", bounds::kLength_m);
+    meta.line_length_m = positiveKey("line_length_m", bounds::kLength_m);
     meta.rigging_angle_deg = mountingAngle(require(parafoil, at, "rigging_angle_deg"), join(at, "rigging_angle_deg"));
     meta.hanging_angle_deg = mountingAngle(require(parafoil, at, "hanging_angle_deg"), join(at, "hanging_angle_deg"));
   }
@@ -175,10 +213,13 @@ class MetaReader {
       const std::string at = indexed("stages", i);
       const YAML::Node stage = stages[i];
       requireMap(stage, at);
+      onlyKeys(stage, {"start_s", "area_m2", "inflate_s"}, at);
       staging::Stage s;
-      s.start_s = number(require(stage, at, "start_s"), join(at, "start_s"));
-      s.area_m2 = positive(require(stage, at, "area_m2"), join(at, "area_m2"));
+      s.start_s = bounded(require(stage, at, "start_s"), join(at, "start_s"), bounds::kTime_s);
+      s.area_m2 = positiveBounded(require(stage, at, "area_m2"), join(at, "area_m2"), bounds::kArea_m2);
       s.inflate_s = nonNegative(require(stage, at, "inflate_s"), join(at, "inflate_s"));
+      if (const std::string why = rangeProblem(bounds::kInflation_s, s.inflate_s); !why.empty())
+        fail(join(at, "inflate_s"), stage["inflate_s"], why);
       if (!meta.stages.empty() && !(s.start_s > meta.stages.back().start_s))
         fail(join(at, "start_s"), stage["start_s"],
              "stage starts must strictly increase: expected a start after " +
@@ -191,6 +232,7 @@ class MetaReader {
   void readAtmosphere(const YAML::Node& atmosphere, DropRecordMeta& meta) const {
     const std::string at = "atmosphere";
     requireMap(atmosphere, at);
+    onlyKeys(atmosphere, {"model", "table"}, at);
     const YAML::Node model = require(atmosphere, at, "model");
     const YAML::Node table = optional(atmosphere, "table");
     if (model.IsScalar() && model.Scalar() == kModelUs1976) {
@@ -203,6 +245,7 @@ class MetaReader {
     meta.atmosphere_model = kModelTable;
     const std::string table_at = join(at, "table");
     requireMap(require(atmosphere, at, "table"), table_at);
+    onlyKeys(table, {"alt_m", "rho_kgpm3"}, table_at);
     meta.atmosphere_table.alt_m = numberList(table["alt_m"], join(table_at, "alt_m"), table);
     meta.atmosphere_table.rho_kgpm3 = numberList(table["rho_kgpm3"], join(table_at, "rho_kgpm3"), table);
     const auto& alt = meta.atmosphere_table.alt_m;
@@ -219,6 +262,10 @@ class MetaReader {
       if (!(rho[i] > 0.0))
         fail(indexed(join(table_at, "rho_kgpm3"), i), table["rho_kgpm3"][i],
              "expected a density > 0, found " + describe(table["rho_kgpm3"][i]));
+      if (const std::string why = rangeProblem(bounds::kAltitude_m, alt[i]); !why.empty())
+        fail(indexed(join(table_at, "alt_m"), i), table["alt_m"][i], why);
+      if (const std::string why = rangeProblem(bounds::kDensity_kgpm3, rho[i]); !why.empty())
+        fail(indexed(join(table_at, "rho_kgpm3"), i), table["rho_kgpm3"][i], why);
     }
   }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "pds_common/input_error.hpp"
+#include "pds_common/input_file.hpp"
 #include "pds_replay/drop_record.hpp"
 #include "pds_replay/drop_record_columns.hpp"
 #include "pds_replay/drop_record_csv.hpp"
@@ -27,10 +28,21 @@ RecordPaths resolvePaths(const std::filesystem::path& path) {
 }
 
 void requirePartner(const std::filesystem::path& file, const std::filesystem::path& partner, const char* role) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw InputError(file.string(), "",
-                     std::string("file not found: a drop record needs ") + role + " beside " + partner.string());
+  const std::string why = whyNotAnInputFile(file);
+  if (why.empty()) return;
+  throw InputError(file.string(), "",
+                   (why == "does not exist" ? std::string("file not found") : why) + ": a drop record needs " + role +
+                       " beside " + partner.string());
+}
+
+// A record named by something that is there but is no file (a directory, a FIFO, /dev/zero) is
+// refused as what it is, not as a missing NAME.csv/NAME.yaml (unless those are there: a stem may
+// also be a directory's name).
+void refuseNonFile(const std::filesystem::path& path, const RecordPaths& paths) {
+  const std::string why = whyNotAnInputFile(path);
+  if (why.empty() || why == "does not exist") return;
+  if (path != paths.csv && path != paths.yaml && whyNotAnInputFile(paths.yaml).empty()) return;
+  throw InputError(path.string(), "", why + ": a drop record is NAME.csv and NAME.yaml (give either or the stem NAME)");
 }
 
 }  // namespace
@@ -42,8 +54,26 @@ std::vector<std::string> DropRecord::missingOptionalColumns() const {
   return missing;
 }
 
+void refuseRepeatedRecords(const std::vector<std::string>& paths, const std::string& option) {
+  std::vector<std::filesystem::path> seen;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    std::error_code ec;
+    const std::filesystem::path yaml = resolvePaths(paths[i]).yaml;
+    std::filesystem::path canonical = std::filesystem::weakly_canonical(yaml, ec);
+    if (ec) canonical = std::filesystem::absolute(yaml).lexically_normal();
+    for (std::size_t j = 0; j < seen.size(); ++j)
+      if (seen[j] == canonical)
+        throw InputError(paths[i], option,
+                         "the same drop record as " + option + " " + paths[j] + " (" + std::to_string(j + 1) +
+                             " and " + std::to_string(i + 1) + " of " + std::to_string(paths.size()) +
+                             "): give each flight once");
+    seen.push_back(canonical);
+  }
+}
+
 DropRecord readDropRecord(const std::filesystem::path& path) {
   const RecordPaths paths = resolvePaths(path);
+  refuseNonFile(path, paths);
   requirePartner(paths.yaml, paths.csv, "its metadata NAME.yaml");
   requirePartner(paths.csv, paths.yaml, "its time series NAME.csv");
   DropRecord record;

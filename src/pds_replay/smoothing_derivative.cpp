@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "pds_common/slow_progress.hpp"
+
 namespace pds::replay {
 namespace {
 
@@ -125,7 +127,9 @@ void smoothAndDifferentiate(const std::vector<double>& t_s, const std::vector<do
   const double last_s = valid_t.back();
   std::vector<double> u, cached_u, w0, w1;
   bool cached_ok = false;
+  SlowProgress progress("smoothing and differentiating samples", y.size());
   for (std::size_t i = 0; i < y.size(); ++i) {
+    progress.update(i);
     if (!std::isfinite(y[i])) continue;
     const double t = t_s[i];
     double lo_s = t - half_s;

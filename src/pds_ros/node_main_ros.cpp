@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_ros/params_ros.hpp"
 
@@ -26,7 +27,7 @@ int runNode(const char* node_name, const std::function<int()>& body) {
   } catch (const InputError& e) {
     return fail(node_name, e.what(), 2);
   } catch (const std::exception& e) {
-    return fail(node_name, e.what(), 1);
+    return fail(node_name, errorText(e).c_str(), 1);
   }
 }
 

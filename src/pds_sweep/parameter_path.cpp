@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pds_common/physical_bounds.hpp"
 #include "pds_dynamics/effect_registry.hpp"
 
 namespace pds::sweep {
@@ -14,47 +15,50 @@ namespace {
 using dynamics::Scenario;
 constexpr double kDegToRad = M_PI / 180.0;
 
-// A plain number of the scenario: where it lives, its YAML unit's factor to SI, whether it must be > 0.
+// A plain number of the scenario: where it lives, its YAML unit's factor to SI, whether it must be > 0,
+// and its physical range in the YAML unit (as the scenario loader checks it; none: any number).
 struct ScalarField {
   const char* path;
   double& (*ref)(Scenario&);
   double to_si;
   bool positive;
+  const PhysicalRange* range;
 };
 
-#define PDS_FIELD(path, expr, to_si, positive) {path, [](Scenario& s) -> double& { return expr; }, to_si, positive}
+#define PDS_FIELD(path, expr, to_si, positive, range) \
+  {path, [](Scenario& s) -> double& { return expr; }, to_si, positive, range}
 const ScalarField kScalars[] = {
-    PDS_FIELD("initial.pitch_deg", s.initial.pitch_rad, kDegToRad, false),
-    PDS_FIELD("initial.roll_deg", s.initial.roll_rad, kDegToRad, false),
-    PDS_FIELD("initial.yaw_deg", s.initial.yaw_rad, kDegToRad, false),
-    PDS_FIELD("initial.rel_pitch_deg", s.initial.rel_pitch_rad, kDegToRad, false),
-    PDS_FIELD("initial.rel_yaw_deg", s.initial.rel_yaw_rad, kDegToRad, false),
-    PDS_FIELD("initial.alt_m", s.initial.alt_m, 1.0, true),
-    PDS_FIELD("initial.vertical_speed_mps", s.initial.vel_ned_mps.z(), 1.0, false),
-    PDS_FIELD("vehicle.mass_kg", s.vehicle.mass_kg, 1.0, true),
-    PDS_FIELD("vehicle.drag_area_m2", s.vehicle.drag_area_m2, 1.0, false),
-    PDS_FIELD("vehicle.confluence_to_cg_m", s.vehicle.confluence_to_cg_m, 1.0, true),
-    PDS_FIELD("vehicle.hanging_angle_deg", s.vehicle.hanging_angle_rad, kDegToRad, false),
-    PDS_FIELD("parafoil.mass_kg", s.parafoil.structural_mass_kg, 1.0, true),
-    PDS_FIELD("parafoil.final_area_m2", s.parafoil.final_area_m2, 1.0, true),
-    PDS_FIELD("parafoil.span_m", s.parafoil.span_m, 1.0, true),
-    PDS_FIELD("parafoil.chord_m", s.parafoil.chord_m, 1.0, true),
-    PDS_FIELD("parafoil.line_length_m", s.parafoil.line_length_m, 1.0, true),
-    PDS_FIELD("parafoil.rigging_angle_deg", s.parafoil.rigging_angle_rad, kDegToRad, false),
-    PDS_FIELD("parafoil.enclosed_volume_per_area_m", s.parafoil.enclosed_volume_per_area_m, 1.0, false),
-    PDS_FIELD("canopy_derivatives.CY_beta", s.derivatives.CY_beta, 1.0, false),
-    PDS_FIELD("canopy_derivatives.Cl_beta", s.derivatives.Cl_beta, 1.0, false),
-    PDS_FIELD("canopy_derivatives.Cl_p", s.derivatives.Cl_p, 1.0, false),
-    PDS_FIELD("canopy_derivatives.Cn_beta", s.derivatives.Cn_beta, 1.0, false),
-    PDS_FIELD("canopy_derivatives.Cn_r", s.derivatives.Cn_r, 1.0, false),
-    PDS_FIELD("canopy_derivatives.Cm_q", s.derivatives.Cm_q, 1.0, false),
-    PDS_FIELD("joint.pitch_stiffness_nm_per_rad", s.joint.pitch_stiffness_nm_per_rad, 1.0, false),
-    PDS_FIELD("joint.pitch_damping_nms_per_rad", s.joint.pitch_damping_nms_per_rad, 1.0, false),
-    PDS_FIELD("joint.yaw_stiffness_nm_per_rad", s.joint.yaw_stiffness_nm_per_rad, 1.0, false),
-    PDS_FIELD("joint.yaw_damping_nms_per_rad", s.joint.yaw_damping_nms_per_rad, 1.0, false),
-    PDS_FIELD("wind.steady_n_mps", s.wind.steady_n_mps, 1.0, false),
-    PDS_FIELD("wind.steady_e_mps", s.wind.steady_e_mps, 1.0, false),
-    PDS_FIELD("staging.initial_area_m2", s.schedule.initial_area_m2, 1.0, false),
+    PDS_FIELD("initial.pitch_deg", s.initial.pitch_rad, kDegToRad, false, &bounds::kEulerAngle_deg),
+    PDS_FIELD("initial.roll_deg", s.initial.roll_rad, kDegToRad, false, &bounds::kEulerAngle_deg),
+    PDS_FIELD("initial.yaw_deg", s.initial.yaw_rad, kDegToRad, false, &bounds::kEulerAngle_deg),
+    PDS_FIELD("initial.rel_pitch_deg", s.initial.rel_pitch_rad, kDegToRad, false, &bounds::kEulerAngle_deg),
+    PDS_FIELD("initial.rel_yaw_deg", s.initial.rel_yaw_rad, kDegToRad, false, &bounds::kEulerAngle_deg),
+    PDS_FIELD("initial.alt_m", s.initial.alt_m, 1.0, true, &bounds::kAltitude_m),
+    PDS_FIELD("initial.vertical_speed_mps", s.initial.vel_ned_mps.z(), 1.0, false, &bounds::kSpeed_mps),
+    PDS_FIELD("vehicle.mass_kg", s.vehicle.mass_kg, 1.0, true, &bounds::kVehicleMass_kg),
+    PDS_FIELD("vehicle.drag_area_m2", s.vehicle.drag_area_m2, 1.0, false, &bounds::kDragArea_m2),
+    PDS_FIELD("vehicle.confluence_to_cg_m", s.vehicle.confluence_to_cg_m, 1.0, true, &bounds::kLength_m),
+    PDS_FIELD("vehicle.hanging_angle_deg", s.vehicle.hanging_angle_rad, kDegToRad, false, &bounds::kMountingAngle_deg),
+    PDS_FIELD("parafoil.mass_kg", s.parafoil.structural_mass_kg, 1.0, true, &bounds::kParafoilMass_kg),
+    PDS_FIELD("parafoil.final_area_m2", s.parafoil.final_area_m2, 1.0, true, &bounds::kArea_m2),
+    PDS_FIELD("parafoil.span_m", s.parafoil.span_m, 1.0, true, &bounds::kLength_m),
+    PDS_FIELD("parafoil.chord_m", s.parafoil.chord_m, 1.0, true, &bounds::kLength_m),
+    PDS_FIELD("parafoil.line_length_m", s.parafoil.line_length_m, 1.0, true, &bounds::kLength_m),
+    PDS_FIELD("parafoil.rigging_angle_deg", s.parafoil.rigging_angle_rad, kDegToRad, false, &bounds::kMountingAngle_deg),
+    PDS_FIELD("parafoil.enclosed_volume_per_area_m", s.parafoil.enclosed_volume_per_area_m, 1.0, false, nullptr),
+    PDS_FIELD("canopy_derivatives.CY_beta", s.derivatives.CY_beta, 1.0, false, nullptr),
+    PDS_FIELD("canopy_derivatives.Cl_beta", s.derivatives.Cl_beta, 1.0, false, nullptr),
+    PDS_FIELD("canopy_derivatives.Cl_p", s.derivatives.Cl_p, 1.0, false, nullptr),
+    PDS_FIELD("canopy_derivatives.Cn_beta", s.derivatives.Cn_beta, 1.0, false, nullptr),
+    PDS_FIELD("canopy_derivatives.Cn_r", s.derivatives.Cn_r, 1.0, false, nullptr),
+    PDS_FIELD("canopy_derivatives.Cm_q", s.derivatives.Cm_q, 1.0, false, nullptr),
+    PDS_FIELD("joint.pitch_stiffness_nm_per_rad", s.joint.pitch_stiffness_nm_per_rad, 1.0, false, nullptr),
+    PDS_FIELD("joint.pitch_damping_nms_per_rad", s.joint.pitch_damping_nms_per_rad, 1.0, false, nullptr),
+    PDS_FIELD("joint.yaw_stiffness_nm_per_rad", s.joint.yaw_stiffness_nm_per_rad, 1.0, false, nullptr),
+    PDS_FIELD("joint.yaw_damping_nms_per_rad", s.joint.yaw_damping_nms_per_rad, 1.0, false, nullptr),
+    PDS_FIELD("wind.steady_n_mps", s.wind.steady_n_mps, 1.0, false, &bounds::kSpeed_mps),
+    PDS_FIELD("wind.steady_e_mps", s.wind.steady_e_mps, 1.0, false, &bounds::kSpeed_mps),
+    PDS_FIELD("staging.initial_area_m2", s.schedule.initial_area_m2, 1.0, false, &bounds::kArea_m2),
 };
 #undef PDS_FIELD
 
@@ -85,11 +89,13 @@ ParameterPath ParameterPath::parse(const std::string& text, const Scenario& scen
       p.kind_ = Kind::kScalar;
       p.index_ = i;
       p.positive_ = kScalars[i].positive;
+      if (const PhysicalRange* r = kScalars[i].range) p.lower_ = r->lo, p.upper_ = r->hi;
       return p;
     }
   if (text == "initial.horizontal_speed_mps") {
     p.kind_ = Kind::kHorizontalSpeed;
     p.lower_ = 0.0;
+    p.upper_ = bounds::kSpeed_mps.hi;
     return p;
   }
   p.stage_count_ = scenario.schedule.stages.size();
@@ -109,7 +115,11 @@ ParameterPath ParameterPath::parse(const std::string& text, const Scenario& scen
              " stages, staging.stages[0] to staging.stages[" + std::to_string(p.stage_count_ - 1) + "]");
     const std::string field = m[2].str();
     p.kind_ = field == "start_s" ? Kind::kStageStart : field == "inflate_s" ? Kind::kStageInflate : Kind::kStageArea;
-    if (p.kind_ == Kind::kStageInflate) p.lower_ = 0.0;
+    const PhysicalRange& r = p.kind_ == Kind::kStageStart    ? bounds::kTime_s
+                             : p.kind_ == Kind::kStageInflate ? bounds::kInflation_s
+                                                              : bounds::kArea_m2;
+    p.lower_ = r.lo;
+    p.upper_ = r.hi;
     if (p.kind_ == Kind::kStageArea) p.positive_ = true;
     return p;
   }

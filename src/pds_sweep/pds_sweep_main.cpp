@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 
+#include "pds_common/cli_checks.hpp"
 #include "pds_sweep/cluster.hpp"
 #include "pds_sweep/sweep_driver.hpp"
 
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
   app.add_option("--study", o.study, "study YAML (format pds-study/1), e.g. config/studies/pitch_grid.yaml")->required();
   app.add_option("--out", o.out, "output directory (replaced when the sweep is complete)")->required();
   app.add_option("--threads", o.threads, "threads per rank (default: the cores of the machine shared by its ranks)")
-      ->check(CLI::PositiveNumber);
+      ->check(pds::cli::countIn(1, pds::cli::kMaxThreads));
   app.add_flag("--fresh", o.fresh, "discard OUT.partial and start again instead of resuming");
   app.add_flag("--no-report", [&](std::int64_t) { o.report = false; }, "write the table and summary only, no plots");
   app.add_flag("--quiet", o.quiet, "no progress lines");

@@ -157,8 +157,13 @@ Study parseStudy(const std::string& text, const std::string& source, const dynam
   s.source = source;
   s.text = text;
   s.name = root["name"] ? f.text(root, "name", "") : std::filesystem::path(source).stem().string();
-  if (root["duration_s"]) s.duration_s = f.positive(root, "duration_s", "");
-  if (root["output_rate_hz"]) s.output_rate_hz = f.positive(root, "output_rate_hz", "");
+  if (root["duration_s"]) s.duration_s = f.inRange(root, "duration_s", "", bounds::kDuration_s);
+  if (root["output_rate_hz"]) s.output_rate_hz = f.inRange(root, "output_rate_hz", "", bounds::kOutputRate_hz);
+  if (s.duration_s || s.output_rate_hz)  // the runs simulate the scenario with these overrides
+    if (const std::string why = sampleCountProblem(s.duration_s.value_or(sc.duration_s),
+                                                   s.output_rate_hz.value_or(sc.output_rate_hz));
+        !why.empty())
+      f.fail(s.duration_s ? "duration_s" : "output_rate_hz", why);
 
   if (root["grid"] && root["monte_carlo"])
     f.fail("monte_carlo", "a study is either a grid or a Monte Carlo study, not both: split it in two");

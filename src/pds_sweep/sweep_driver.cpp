@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_sweep/progress.hpp"
 #include "pds_sweep/resume_log.hpp"
@@ -152,7 +153,7 @@ int Sweep::run() {
     try {
       todo = todoOnRoot();
     } catch (const std::exception& e) {
-      root_error = e.what();
+      root_error = errorText(e);
     }
   }
   std::vector<long> failed{root_error.empty() ? 0L : 1L};
@@ -238,7 +239,7 @@ int runSweep(Cluster& cluster, const SweepOptions& options) {
   try {
     return Sweep(cluster, options).run();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pds_sweep: error (rank %d): %s\n", cluster.rank(), e.what());
+    std::fprintf(stderr, "pds_sweep: error (rank %d): %s\n", cluster.rank(), errorText(e).c_str());
     if (cluster.size() > 1) cluster.abort(1);
     return 1;
   }

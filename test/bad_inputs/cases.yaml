@@ -489,3 +489,233 @@ cases:
     wrong: "an empty file"
     where: whole file
     message: ["expected a map (weights: {...}, scales: {...})"]
+  # ---- Sizes, not only signs (issue 14): physical inputs bounded at load, the sample count bounded ----
+  - case: scenario_duration_huge
+    kind: scenario
+    input: scenario/duration_huge.yaml
+    wrong: "duration_s: 1.0e30 (the sample count overflows)"
+    message: ["key duration_s", "expected 0.001 to 1e+06 s", "got 1e+30"]
+  - case: scenario_output_rate_tiny
+    kind: scenario
+    input: scenario/output_rate_tiny.yaml
+    wrong: "output_rate_hz: 1.0e-9 (less than one sample)"
+    message: ["key output_rate_hz", "expected 0.001 to 100000 Hz", "got 1e-09"]
+  - case: scenario_too_many_samples
+    kind: scenario
+    input: scenario/too_many_samples.yaml
+    wrong: "1e5 s at 1 kHz: 1e8 output samples"
+    message: ["key duration_s", "gives 1e+08 output samples", "expected 1 to 1e+07"]
+  - case: scenario_mass_huge
+    kind: scenario
+    input: scenario/mass_huge.yaml
+    wrong: "a vehicle of 1e30 kg"
+    message: ["key vehicle.mass_kg", "expected 1 to 1e+06 kg", "got 1e+30"]
+  - case: scenario_chord_huge
+    kind: scenario
+    input: scenario/chord_huge.yaml
+    wrong: "a chord of 1e300 m"
+    message: ["key parafoil.chord_m", "expected 0.01 to 1000 m", "got 1e+300"]
+  - case: scenario_altitude_huge
+    kind: scenario
+    input: scenario/altitude_huge.yaml
+    wrong: "a release altitude of 1e308 m"
+    message: ["key initial.alt_m", "expected -500 to 100000 m", "got 1e+308"]
+  - case: scenario_gravity_huge
+    kind: scenario
+    input: scenario/gravity_huge.yaml
+    wrong: "gravity of 1e10 m/s^2"
+    message: ["key gravity_mps2", "expected 1 to 30 m/s^2", "got 1e+10"]
+  - case: scenario_rigging_huge
+    kind: scenario
+    input: scenario/rigging_huge.yaml
+    wrong: "a rigging angle of 1e6 deg"
+    message: ["key parafoil.rigging_angle_deg", "expected -90 to 90 deg", "got 1e+06"]
+  - case: scenario_number_underflow
+    kind: scenario
+    input: scenario/number_underflow.yaml
+    wrong: "1e-400, too small for a double"
+    message: ["key initial.pitch_deg", "number out of range", "'1e-400'"]
+  - case: study_duration_huge
+    kind: study
+    input: study/duration_huge.yaml
+    wrong: "duration_s: 1.0e30"
+    message: ["key duration_s", "expected 0.001 to 1e+06 s", "got 1e+30"]
+  - case: study_output_rate_tiny
+    kind: study
+    input: study/output_rate_tiny.yaml
+    wrong: "output_rate_hz: 1.0e-9"
+    message: ["key output_rate_hz", "expected 0.001 to 100000 Hz", "got 1e-09"]
+  - case: study_too_many_samples
+    kind: study
+    input: study/too_many_samples.yaml
+    wrong: "1e5 s at 1 kHz: 1e8 output samples per run"
+    message: ["key duration_s", "gives 1e+08 output samples", "expected 1 to 1e+07"]
+  - case: study_mass_huge
+    kind: study
+    input: study/mass_huge.yaml
+    wrong: "a grid value of 1e30 kg"
+    message: ["key grid.vehicle.mass_kg.values[1]", "must lie in [1, 1000000]", "got 1e+30"]
+  - case: yaml_key_typo
+    kind: record_yaml
+    input: record/yaml_key_typo
+    names: record/yaml_key_typo.yaml
+    wrong: "gravty_mps2, a typo that fell back to the default gravity"
+    message: ["key gravty_mps2", "unknown key", "gravity_mps2", "line 4"]
+  - case: yaml_stage_key_typo
+    kind: record_yaml
+    input: record/yaml_stage_key_typo
+    names: record/yaml_stage_key_typo.yaml
+    wrong: "inflate: for inflate_s in a stage"
+    message: ["key stages[1].inflate", "unknown key", "inflate_s"]
+  - case: yaml_mass_huge
+    kind: record_yaml
+    input: record/yaml_mass_huge
+    names: record/yaml_mass_huge.yaml
+    wrong: "a vehicle of 1e30 kg"
+    message: ["key vehicle.mass_kg", "expected 1 to 1e+06 kg", "got 1e+30", "line 5"]
+  - case: yaml_chord_huge
+    kind: record_yaml
+    input: record/yaml_chord_huge
+    names: record/yaml_chord_huge.yaml
+    wrong: "a chord of 1e300 m"
+    message: ["key parafoil.chord_m", "expected 0.01 to 1000 m", "got 1e+300"]
+  - case: yaml_gravity_huge
+    kind: record_yaml
+    input: record/yaml_gravity_huge
+    names: record/yaml_gravity_huge.yaml
+    wrong: "gravity of 1e10 m/s^2"
+    message: ["key gravity_mps2", "expected 1 to 30 m/s^2", "got 1e+10"]
+  - case: yaml_rigging_huge
+    kind: record_yaml
+    input: record/yaml_rigging_huge
+    names: record/yaml_rigging_huge.yaml
+    wrong: "a rigging angle of 1e6 deg (it used to settle at 168.9 deg)"
+    message: ["key parafoil.rigging_angle_deg", "between -90 and 90", "'1.0e6'"]
+  - case: yaml_number_underflow
+    kind: record_yaml
+    input: record/yaml_number_underflow
+    names: record/yaml_number_underflow.yaml
+    wrong: "1e-400, too small for a double"
+    message: ["key parafoil.span_m", "number out of range", "'1e-400'"]
+  - case: csv_number_underflow
+    kind: record_csv
+    input: record/csv_number_underflow
+    names: record/csv_number_underflow.csv
+    wrong: "1e-400 in a field, too small for a double"
+    message: ["line 4", "vel_n_mps", "number out of range", "'1e-400'"]
+  - case: csv_altitude_huge
+    kind: record_csv
+    input: record/csv_altitude_huge
+    names: record/csv_altitude_huge.csv
+    wrong: "an altitude of 1e308 m"
+    message: ["line 5", "alt_m", "expected -500 to 100000 m", "got 1e+308"]
+  - case: csv_nul_byte
+    kind: record_csv
+    input: record/csv_nul_byte
+    names: record/csv_nul_byte.csv
+    wrong: "a NUL byte inside a field (it used to cut the message)"
+    message: ["line 4", "vel_n_mps", "'10\\x001'"]
+  # ---- Records the reader takes whose fault shows when a flight is simulated from them ----
+  - case: flight_table_not_covering
+    kind: record_flight
+    input: record/flight_table_not_covering
+    names: record/flight_table_not_covering.yaml
+    wrong: "a density table of 0 to 1000 m for a flight near 3000 m (it was held at its end value)"
+    message: ["key atmosphere.table.alt_m", "covers 0 to 1000 m", "goes from 2997.6 to 3000 m"]
+  - case: flight_huge_gap
+    kind: record_flight
+    input: record/flight_huge_gap
+    names: record/flight_huge_gap.csv
+    wrong: "one gap of 10^6 s between samples (it ended in std::bad_alloc)"
+    where: whole file
+    message: ["runs 1e+06 s after release_time_s", "expected 1 to 1e+07"]
+  - case: flight_release_before_record
+    kind: record_flight
+    input: record/flight_release_before_record
+    names: record/flight_release_before_record.yaml
+    wrong: "release_time_s before the first sample"
+    message: ["key release_time_s", "outside the record's time range"]
+  - case: flight_release_at_last_sample
+    kind: record_flight
+    input: record/flight_release_at_last_sample
+    names: record/flight_release_at_last_sample.yaml
+    wrong: "release_time_s at the last sample"
+    message: ["key release_time_s", "0.06 s"]
+  # ---- Command lines: NaN and inf never pass, counts are bounded, names are checked ----
+  - case: cli_alpha_bin_nan
+    kind: cli
+    tool: pds_compare
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--alpha-bin-deg", "nan"]
+    names: "--alpha-bin-deg"
+    wrong: "--alpha-bin-deg nan"
+    message: ["expected a finite number from 0.01 to 90 deg", "'nan'"]
+  - case: cli_alpha_bin_tiny
+    kind: cli
+    tool: pds_compare
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--alpha-bin-deg", "1e-300"]
+    names: "--alpha-bin-deg"
+    wrong: "--alpha-bin-deg 1e-300 (it took 2 GB and ended in std::bad_alloc)"
+    message: ["expected a number from 0.01 to 90 deg", "'1e-300'"]
+  - case: cli_window_inf
+    kind: cli
+    tool: pds_compare
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--window-s", "inf"]
+    names: "--window-s"
+    wrong: "--window-s inf"
+    message: ["expected a finite number above 0 to 1e+06 s", "'inf'"]
+  - case: cli_noise_scale_nan
+    kind: cli
+    tool: pds_sim
+    args: ["{model}", "--out", "{out}", "--noise-seed", "1", "--noise-scale", "nan"]
+    names: "--noise-scale"
+    wrong: "--noise-scale nan (it wrote a record of nothing but time_s)"
+    message: ["expected a finite number from 0 to 1e+06", "'nan'"]
+  - case: cli_fit_threads_negative
+    kind: cli
+    tool: pds_fit
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--no-plots", "--threads", "-5"]
+    names: "--threads"
+    wrong: "--threads -5"
+    message: ["expected a whole number from 0 to 4096", "'-5'"]
+  - case: cli_diagnose_threads_negative
+    kind: cli
+    tool: pds_diagnose
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--no-plots", "--threads", "-5"]
+    names: "--threads"
+    wrong: "--threads -5"
+    message: ["expected a whole number from 0 to 4096", "'-5'"]
+  - case: cli_fit_max_iterations_negative
+    kind: cli
+    tool: pds_fit
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--no-plots", "--max-iterations", "-3"]
+    names: "--max-iterations"
+    wrong: "--max-iterations -3"
+    message: ["expected a whole number from 1 to 1000000", "'-3'"]
+  - case: cli_diagnose_max_iterations_negative
+    kind: cli
+    tool: pds_diagnose
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--no-plots", "--max-iterations", "-3"]
+    names: "--max-iterations"
+    wrong: "--max-iterations -3"
+    message: ["expected a whole number from 1 to 1000000", "'-3'"]
+  - case: cli_unknown_effect
+    kind: cli
+    tool: pds_diagnose
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--no-plots", "--effects", "no_such_effect"]
+    names: "--effects"
+    wrong: "--effects no_such_effect (it ran 0 candidates and said unexplained)"
+    message: ["no_such_effect", "inflation_lag"]
+  - case: cli_fit_same_flight_twice
+    kind: cli
+    tool: pds_fit
+    args: ["--model", "{model}", "--flight", "{flight}", "--flight", "{flight}.csv", "--out", "{out}", "--no-plots"]
+    names: "--flight"
+    wrong: "the same flight given twice, as its stem and as NAME.csv"
+    message: ["the same drop record as --flight", "give each flight once"]
+  - case: cli_diagnose_same_flight_twice
+    kind: cli
+    tool: pds_diagnose
+    args: ["--model", "{model}", "--flight", "{flight}.yaml", "--flight", "{flight}", "--out", "{out}", "--no-plots"]
+    names: "--flight"
+    wrong: "the same flight given twice, as NAME.yaml and as its stem"
+    message: ["the same drop record as --flight", "give each flight once"]

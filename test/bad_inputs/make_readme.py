@@ -9,12 +9,14 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOOLS = {  # the tools test_bad_input_corpus.cpp runs on each kind
     "record_csv": "pds_compare, pds_fit, pds_diagnose (`--flight`), pds_record_to_bag",
     "record_yaml": "pds_compare, pds_fit, pds_diagnose (`--flight`), pds_record_to_bag",
+    "record_flight": "pds_compare, pds_fit, pds_diagnose (`--flight`): faults seen when the flight is simulated",
     "scenario": "pds_sim, pds_compare, pds_fit, pds_diagnose, pds_sweep (`--model`)",
     "aero_table": "as scenario, through a scenario whose `aero.table` is the file",
     "overlay": "pds_sim, pds_compare, pds_diagnose (`--overlay`)",
     "study": "pds_sweep (`--study`)",
     "fit_bounds": "pds_fit (`--bounds`)",
     "weights": "pds_compare, pds_fit, pds_diagnose (`--weights`)",
+    "cli": "the case's own tool and arguments (`tool`, `args`); `names` is the option",
 }
 
 with open(os.path.join(HERE, "cases.yaml")) as f:
@@ -29,7 +31,10 @@ out = ["# Bad-input corpus", "",
        "file and holding every fragment, no crash or sanitizer text, nothing left in the directory.",
        "The drop-record cases `csv_*`/`yaml_*` without a folder are `test/bad_records/` (checked against",
        "the reader alone by `test_drop_record.cpp`); stage indices in keys are 0-based, CSV lines count",
-       "every line from 1.", "",
+       "every line from 1. Kind `cli` cases are bad command lines: `{model}`, `{flight}`, `{study}` and",
+       "`{out}` in their arguments stand for config/v132.yaml, data/synthetic/p3d5_like_flight, a small",
+       "study and the output directory. Inputs too large to commit (a 10 MB field, a 2-million-row record)",
+       "and a directory, FIFO or device given as a record are `test/unit/test_input_files.cpp`.", "",
        "| kind | tools that read it |", "|---|---|"]
 for kind, tools in TOOLS.items():
     n = sum(1 for c in cases if c["kind"] == kind)
@@ -39,6 +44,8 @@ out += ["", f"{len(cases)} cases.", "",
 for c in cases:
     frags = ", ".join(f"`{m}`" for m in c["message"])
     where = " (whole file)" if c.get("where") == "whole file" else ""
-    out.append(f"| `{c['case']}` | {c['kind']} | {c['wrong']} | `{c.get('names', c['input'])}`{where} | {frags} |")
+    named = c.get("names", c.get("input"))
+    wrong = c["wrong"] if c["kind"] != "cli" else f"{c['wrong']} ({c['tool']})"
+    out.append(f"| `{c['case']}` | {c['kind']} | {wrong} | `{named}`{where} | {frags} |")
 with open(os.path.join(HERE, "README.md"), "w") as f:
     f.write("\n".join(out) + "\n")

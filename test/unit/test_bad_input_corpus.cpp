@@ -43,7 +43,13 @@ struct Case {
   std::string id, kind, input, names, wrong;
   bool whole_file = false;
   std::vector<std::string> fragments;
+  // kind cli: a bad command line, run as `tool args...` with {model}, {flight}, {study} and {out}
+  // replaced wherever they occur; `names` is the option the message must name.
+  std::string tool;
+  std::vector<std::string> args;
 };
+
+constexpr const char* kCliKind = "cli";
 
 std::string absolute(const std::string& relative) { return (kCorpus / relative).lexically_normal().string(); }
 
@@ -54,8 +60,14 @@ std::vector<Case> loadCases() {
     Case c;
     c.id = n["case"].as<std::string>();
     c.kind = n["kind"].as<std::string>();
-    c.input = absolute(n["input"].as<std::string>());
-    c.names = n["names"] ? absolute(n["names"].as<std::string>()) : c.input;
+    if (c.kind == kCliKind) {
+      c.names = n["names"].as<std::string>();
+      c.tool = n["tool"].as<std::string>();
+      for (const YAML::Node& a : n["args"]) c.args.push_back(a.as<std::string>());
+    } else {
+      c.input = absolute(n["input"].as<std::string>());
+      c.names = n["names"] ? absolute(n["names"].as<std::string>()) : c.input;
+    }
     c.wrong = n["wrong"].as<std::string>();
     c.whole_file = n["where"] && n["where"].as<std::string>() == "whole file";
     for (const YAML::Node& f : n["message"]) c.fragments.push_back(f.as<std::string>());
@@ -100,6 +112,9 @@ const std::map<std::string, std::vector<Reader>>& readers() {
   static const std::map<std::string, std::vector<Reader>> all{
       {"record_csv", record},
       {"record_yaml", record},
+      // A record the reader takes whose fault shows when a model is built from it (not by pds_record_to_bag).
+      {"record_flight", std::vector<Reader>(record.begin(), record.begin() + 3)},
+      {kCliKind, {{"", nullptr}}},  // the tool and arguments are the case's own
       {"scenario", scenario},
       {"aero_table", scenario},  // through a scenario whose aero.table is the bad file
       {"overlay",
@@ -202,6 +217,11 @@ TEST(BadInputCorpus, CoversEveryKindWithEnoughCases) {
     EXPECT_FALSE(c.fragments.empty()) << c.id;
     bool names_place = false;
     for (const auto& f : c.fragments) names_place |= f.rfind("line ", 0) == 0 || f.rfind("key ", 0) == 0;
+    if (c.kind == kCliKind) {
+      EXPECT_EQ(c.names.rfind("--", 0), 0u) << c.id << ": a command-line case names its option";
+      EXPECT_TRUE(fs::exists(kToolDir / c.tool)) << c.id << ": " << c.tool;
+      continue;
+    }
     EXPECT_TRUE(names_place || c.whole_file) << c.id << ": no 'line N' or 'key K' fragment";
     // The file the message names exists, unless the case is exactly that it is missing.
     if (c.fragments != std::vector<std::string>{"file not found"}) {
@@ -261,7 +281,8 @@ class ToolOnBadInput : public ::testing::TestWithParam<Run> {};
 TEST_P(ToolOnBadInput, IsRefusedWithAClearMessageAndNoOutput) {
   const Case& c = cases()[GetParam().case_index];
   const Reader& reader = readers().at(c.kind)[GetParam().reader_index];
-  const fs::path exe = kToolDir / reader.tool;
+  const std::string tool = c.kind == kCliKind ? c.tool : reader.tool;
+  const fs::path exe = kToolDir / tool;
   ASSERT_TRUE(fs::exists(exe)) << exe;
   TempDir tmp(c.id);
   const fs::path work = tmp.path() / "work", logs = tmp.path() / "logs", inputs = tmp.path() / "inputs";
@@ -271,8 +292,20 @@ TEST_P(ToolOnBadInput, IsRefusedWithAClearMessageAndNoOutput) {
     input = (inputs / "scenario.yaml").string();
     std::ofstream(input) << "base: " << kModel << "\naero:\n  table: " << c.input << "\n";
   }
-  const Outcome o = runTool(exe, reader.args(input, (work / "out").string()), work, logs);
-  const std::string what = c.id + " (" + c.wrong + ") through " + reader.tool;
+  const std::string out = (work / "out").string();
+  std::vector<std::string> args;
+  if (c.kind == kCliKind) {
+    const std::map<std::string, std::string> fill{{"{model}", kModel}, {"{flight}", kFlight}, {"{study}", kStudy}, {"{out}", out}};
+    for (std::string a : c.args) {
+      for (const auto& [from, to] : fill)
+        for (auto at = a.find(from); at != std::string::npos; at = a.find(from, at + to.size())) a.replace(at, from.size(), to);
+      args.push_back(a);
+    }
+  } else {
+    args = reader.args(input, out);
+  }
+  const Outcome o = runTool(exe, args, work, logs);
+  const std::string what = c.id + " (" + c.wrong + ") through " + tool;
   SCOPED_TRACE(what + "\nstdout:\n" + o.out + "\nstderr:\n" + o.err);
   EXPECT_FALSE(o.timed_out) << "still running after " << kTimeout.count() << " s";
   ASSERT_TRUE(o.exited) << "ended by signal " << o.code;
@@ -290,7 +323,7 @@ TEST_P(ToolOnBadInput, IsRefusedWithAClearMessageAndNoOutput) {
 
 std::string runName(const ::testing::TestParamInfo<Run>& info) {
   const Case& c = cases()[info.param.case_index];
-  std::string name = c.id + "_" + readers().at(c.kind)[info.param.reader_index].tool;
+  std::string name = c.id + "_" + (c.kind == kCliKind ? c.tool : readers().at(c.kind)[info.param.reader_index].tool);
   for (char& ch : name)
     if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
   return name;

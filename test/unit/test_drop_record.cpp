@@ -409,8 +409,9 @@ DropRecord syntheticRecord() {
     const double x = static_cast<double>(i);
     r.time_s.push_back(1e-7 + x / 49.999);
     for (Column* c : {&r.alt_m, &r.vel_n_mps, &r.vel_e_mps, &r.vel_d_mps, &r.roll_deg, &r.pitch_deg, &r.yaw_deg,
-                      &r.wind_n_mps, &r.ax_mps2, &r.p_dps, &r.rho_kgpm3})
+                      &r.wind_n_mps, &r.ax_mps2, &r.p_dps})
       c->push_back(std::sin(x * 1.234567 + static_cast<double>(c - &r.alt_m)) * 1e3 / (x + 1.0) + 1e-12 * x);
+    r.rho_kgpm3.push_back(1.0 + 0.5 * std::sin(x * 1.234567) / (x + 1.0) + 1e-12 * x);  // a density within its range
   }
   r.vel_e_mps[3] = kNaN;
   r.wind_n_mps[0] = kNaN;
