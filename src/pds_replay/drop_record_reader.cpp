@@ -1,6 +1,7 @@
 // readDropRecord: finds the two halves of a record (NAME.csv, NAME.yaml) from either name or the
 // stem, and reads both.
 #include <filesystem>
+#include <new>
 #include <string>
 
 #include "pds_common/input_error.hpp"
@@ -80,7 +81,15 @@ DropRecord readDropRecord(const std::filesystem::path& path) {
   record.csv_path = paths.csv;
   record.yaml_path = paths.yaml;
   record.meta = readDropRecordMeta(paths.yaml);
-  detail::readDropRecordCsv(paths.csv, record);
+  try {
+    detail::readDropRecordCsv(paths.csv, record);
+  } catch (const std::bad_alloc&) {
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(paths.csv, ec);
+    throw InputError(paths.csv.string(), "",
+                     "out of memory reading the record" + (ec ? std::string() : " (" + std::to_string(bytes) + " bytes)") +
+                         ": it is too large for this machine");
+  }
   return record;
 }
 

@@ -2,7 +2,10 @@
 // given as a drop record, a 10 MB field and a 2-million-row record (generated here). Each tool
 // runs as a real process; each must say what is wrong, briefly, naming the file.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -71,17 +74,50 @@ TEST(InputFiles, ATenMegabyteFieldIsQuotedShort) {
   EXPECT_LT(r.output.size(), 4000u) << "the field was echoed";
 }
 
-TEST(InputFiles, ATwoMillionRowRecordShowsProgressWhileRead) {
-  TempDir tmp("long_record");
+// Two million rows, 1 kHz; the time goes back on the last row, so the record is refused once read.
+std::string twoMillionRows() {
   std::string csv = "time_s,alt_m,vel_n_mps,vel_e_mps,vel_d_mps,roll_deg,pitch_deg,yaw_deg\n";
   constexpr int kRows = 2'000'000;
   csv.reserve(kRows * 40);
   for (int i = 0; i < kRows; ++i) csv += std::to_string(i * 0.001) + ",3000,10,0,40,0,5,0\n";
-  csv += "1.0,3000,10,0,40,0,5,0\n";  // time goes back on the last row: refused once read
-  const fs::path rec = writeRecord(tmp.path(), csv);
+  return csv + "1.0,3000,10,0,40,0,5,0\n";
+}
+
+TEST(InputFiles, ATwoMillionRowRecordShowsProgressWhileRead) {
+  TempDir tmp("long_record");
+  const fs::path rec = writeRecord(tmp.path(), twoMillionRows());
   const auto r = compare(rec.string(), tmp.path());
   expectRefused(r, rec.string() + ".csv", "time_s must strictly increase");
   EXPECT_NE(r.output.find("rows read"), std::string::npos) << r.output.substr(0, 2000);
 }
 
 }  // namespace
+
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)  // they reserve more address space than the limit
+TEST(InputFiles, ARecordTooLargeForTheMemoryIsRefusedNamingIt) {
+  TempDir tmp("no_memory");
+  const fs::path rec = writeRecord(tmp.path(), twoMillionRows());
+  const fs::path log = tmp.path() / "log";
+  // Room for the program and the file's text, not for its 8 columns of 2 million doubles (128 MB).
+  const rlim_t bytes = static_cast<rlim_t>(fs::file_size(rec.string() + ".csv")) + (64u << 20);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const rlimit limit{bytes, bytes};
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0 || ::setrlimit(RLIMIT_AS, &limit) != 0) std::_Exit(126);
+    ::dup2(fd, STDOUT_FILENO);
+    ::dup2(fd, STDERR_FILENO);
+    const std::string exe = pds::test::toolPath("pds_compare").string(), out = (tmp.path() / "out").string();
+    const std::string flight = rec.string();
+    ::execl(exe.c_str(), exe.c_str(), "--model", kModel.c_str(), "--flight", flight.c_str(), "--out", out.c_str(),
+            static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  const pds::test::ToolRun r = pds::test::waitTool(pid, log);
+  SCOPED_TRACE(r.output);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(rec.string() + ".csv"), std::string::npos);
+  EXPECT_NE(r.output.find("out of memory reading the record"), std::string::npos);
+  EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos);
+}
+#endif
