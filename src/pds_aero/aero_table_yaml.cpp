@@ -5,6 +5,7 @@
 
 #include "pds_aero/aero_table.hpp"
 #include "pds_common/atomic_file.hpp"
+#include "pds_common/quoted_text.hpp"
 #include "pds_common/yaml_fields.hpp"
 
 namespace pds::aero {
@@ -37,13 +38,13 @@ AeroTable parseRoot(const YamlFields& f, const YAML::Node& root) {
   if (!root.IsMap()) f.fail("", "expected a mapping with keys format, CL, CD, CM");
   f.onlyKeys(root, {"format", "name", "description", "out_of_range", "CL", "CD", "CM"}, "");
   const std::string format = f.text(root, "format", "");
-  if (format != kFormat) f.fail("format", std::string("expected '") + kFormat + "', got '" + format + "'");
+  if (format != kFormat) f.fail("format", std::string("expected '") + kFormat + "', got " + quoteInput(format));
   OutOfRangePolicy policy = OutOfRangePolicy::kHold;
   const std::string oor = f.text(root, "out_of_range", "");
   if (oor == "error")
     policy = OutOfRangePolicy::kError;
   else if (oor != "hold")
-    f.fail("out_of_range", "expected 'hold' (end values, lookups counted) or 'error', got '" + oor + "'");
+    f.fail("out_of_range", "expected 'hold' (end values, lookups counted) or 'error', got " + quoteInput(oor));
   const std::string name = root["name"] ? f.text(root, "name", "") : std::string("unnamed");
   // Parsed one after the other so the first problem in file order is the one reported.
   PiecewiseLinearTable cl = parseCoefficient(f, root, "CL");

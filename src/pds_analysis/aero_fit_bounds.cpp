@@ -6,6 +6,7 @@
 
 #include "pds_analysis/aero_fit.hpp"
 #include "pds_analysis/fit_effects.hpp"
+#include "pds_common/quoted_text.hpp"
 #include "pds_common/yaml_fields.hpp"
 
 namespace pds::analysis {
@@ -44,7 +45,7 @@ FitBounds parseFitBounds(const std::string& yaml_text, const std::string& source
   if (!root.IsMap()) f.fail("", "expected a mapping with keys format, default, coefficients and/or effects");
   f.onlyKeys(root, {"format", "default", "coefficients", "effects"}, "");
   const std::string format = f.text(root, "format", "");
-  if (format != kBoundsFormat) f.fail("format", std::string("expected '") + kBoundsFormat + "', got '" + format + "'");
+  if (format != kBoundsFormat) f.fail("format", std::string("expected '") + kBoundsFormat + "', got " + quoteInput(format));
   if (!root["default"] && !root["coefficients"] && !root["effects"])
     f.fail("", "expected a 'default', 'coefficients' or 'effects' key: nothing to fit");
   const std::vector<aero::TableEntry> entries = prior.entries();

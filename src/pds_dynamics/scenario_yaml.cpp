@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "pds_common/input_file.hpp"
+#include "pds_common/quoted_text.hpp"
 #include "pds_common/yaml_fields.hpp"
 #include "pds_dynamics/effect_registry.hpp"
 #include "pds_dynamics/scenario.hpp"
@@ -171,7 +172,7 @@ void parseAtmosphere(const YamlFields& f, const YAML::Node& n, AtmosphereSpec& a
     for (std::size_t i = 0; i < a.rho_kgpm3.size(); ++i)
       if (!(a.rho_kgpm3[i] > 0.0)) f.fail("atmosphere.table.rho_kgpm3[" + std::to_string(i) + "]", "expected a positive density");
   } else {
-    f.fail("atmosphere.model", "expected 'us1976' or 'table', got '" + model + "'");
+    f.fail("atmosphere.model", "expected 'us1976' or 'table', got " + quoteInput(model));
   }
 }
 
@@ -185,7 +186,7 @@ void parseStaging(const YamlFields& f, const YAML::Node& n, staging::StageSchedu
     else if (rule == "sum_of_times")
       s.combined_inflation = staging::CombinedInflation::kSumOfTimes;
     else
-      f.fail("staging.combine_inflation", "expected 'fill_distance' or 'sum_of_times', got '" + rule + "'");
+      f.fail("staging.combine_inflation", "expected 'fill_distance' or 'sum_of_times', got " + quoteInput(rule));
   }
   if (n["stages"]) {
     const YAML::Node st = n["stages"];
@@ -257,7 +258,7 @@ void parseIntegrator(const YamlFields& f, const YAML::Node& n, IntegratorSetting
     else if (m == "bdf")
       s.method = IntegratorSettings::Method::kBdf;
     else
-      f.fail("integrator.method", "expected 'adams' or 'bdf', got '" + m + "'");
+      f.fail("integrator.method", "expected 'adams' or 'bdf', got " + quoteInput(m));
   }
   readPositive(f, n, "rel_tol", p, s.rel_tol);
   readPositive(f, n, "abs_tol", p, s.abs_tol);
@@ -302,7 +303,7 @@ void parseInto(const YamlFields& f, const YAML::Node& root, Scenario& s) {
                     "initial", "integrator", "effects", "trim_split_alpha_deg"}, "");
   if (root["format"]) {
     const std::string format = f.text(root, "format", "");
-    if (format != kFormat) f.fail("format", std::string("expected '") + kFormat + "', got '" + format + "'");
+    if (format != kFormat) f.fail("format", std::string("expected '") + kFormat + "', got " + quoteInput(format));
   }
   if (root["name"]) s.name = f.text(root, "name", "");
   readBounded(f, root, "release_time_s", "", bounds::kTime_s, s.release_time_s);

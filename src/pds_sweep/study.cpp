@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pds_common/quoted_text.hpp"
 #include "pds_common/yaml_fields.hpp"
 
 namespace pds::sweep {
@@ -38,7 +39,7 @@ std::uint64_t seedValue(const YamlFields& f, const YAML::Node& mc, const std::st
   char* end = nullptr;
   const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
   if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE || *end != '\0')
-    f.fail(path + ".seed", "expected a whole number from 0 to 18446744073709551615, got '" + text + "'");
+    f.fail(path + ".seed", "expected a whole number from 0 to 18446744073709551615, got " + quoteInput(text));
   return v;
 }
 
@@ -109,7 +110,7 @@ Dispersion parseDispersion(const YamlFields& f, const std::string& name, const Y
     dist = {Distribution::Kind::kLognormal, f.number(spec, "mu", key), positiveSigma("sigma")};
     checkValue(f, d.path, std::exp(dist.a), key + ".mu");
   } else {
-    f.fail(key + ".distribution", "expected normal, uniform or lognormal, got '" + kind + "'");
+    f.fail(key + ".distribution", "expected normal, uniform or lognormal, got " + quoteInput(kind));
   }
   return d;
 }
@@ -152,7 +153,7 @@ Study parseStudy(const std::string& text, const std::string& source, const dynam
   f.onlyKeys(root, {"format", "name", "description", "duration_s", "output_rate_hz", "grid", "monte_carlo",
                     "compare_combined", "record"}, "");
   const std::string format = f.text(root, "format", "");
-  if (format != kFormat) f.fail("format", std::string("expected '") + kFormat + "', got '" + format + "'");
+  if (format != kFormat) f.fail("format", std::string("expected '") + kFormat + "', got " + quoteInput(format));
   Study s;
   s.source = source;
   s.text = text;
