@@ -10,6 +10,7 @@
 #include "pds_analysis/aero_fit.hpp"
 #include "pds_analysis/noise_floor.hpp"
 #include "pds_analysis/record_scenario.hpp"
+#include "pds_common/error_text.hpp"
 #include "pds_common/interruption.hpp"
 
 namespace pds::analysis {
@@ -312,7 +313,7 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
     }
   } catch (const std::exception& e) {
     v.failed = true;
-    v.failure = e.what();
+    v.failure = errorText(e);
     v.cost_after = cost_before;
     return v;
   }

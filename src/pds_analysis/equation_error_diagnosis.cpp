@@ -10,6 +10,7 @@
 #include "pds_analysis/diagnosis.hpp"
 #include "pds_analysis/equation_error.hpp"
 #include "pds_analysis/simulated_record.hpp"
+#include "pds_common/error_text.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_dynamics/effect_registry.hpp"
 
@@ -317,7 +318,7 @@ CandidateVerdict judge(const Context& cx, const EffectCandidate& cand, double co
     scoreCandidate(v, subset, opt);
   } catch (const std::exception& e) {  // pds::Interrupted is not one: Ctrl-C still unwinds
     v.failed = true;
-    v.failure = e.what();
+    v.failure = errorText(e);
     v.cost_after = cost_before;
   }
   return v;

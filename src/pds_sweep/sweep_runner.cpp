@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_dynamics/simulator.hpp"
 
@@ -118,7 +119,7 @@ RunResult executeRun(const dynamics::Scenario& base, const Study& study, const R
     r.ended_by = "invalid";
   } catch (const std::exception& e) {  // e.g. an aero table with policy 'error' left its range
     r.status = RunStatus::kDiverged;
-    r.reason = e.what();
+    r.reason = errorText(e);
     r.ended_by = "diverged";
   }
   return r;
