@@ -37,7 +37,7 @@ inline CLI::Validator finiteIn(double lo, double hi, const std::string& unit = "
         if (v < lo || v > hi || (above_lo && !(v > lo))) return "expected a number " + range + ", got " + pds::quoteInput(s);
         return "";
       },
-      "NUMBER " + range);
+      (above_lo ? "in (" : "in [") + detail::text(lo) + ", " + detail::text(hi) + "]" + (unit.empty() ? "" : " " + unit));
 }
 
 // A whole number in [lo, hi].
@@ -52,7 +52,7 @@ inline CLI::Validator countIn(long long lo, long long hi) {
           return "expected a whole number " + range + ", got " + pds::quoteInput(s);
         return "";
       },
-      "INT " + range);
+      "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
 // Worker threads: 0 means all cores.
