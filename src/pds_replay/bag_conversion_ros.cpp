@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "pds_analysis/simulated_record.hpp"
+#include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_common/staged_output.hpp"
@@ -30,7 +31,7 @@ int guarded(const char* tool, const std::string& out, const std::function<bool()
     std::cerr << tool << ": error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << tool << ": error: " << e.what() << "\n";
+    std::cerr << tool << ": error: " << errorText(e) << "\n";
     return 1;
   }
 }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pds_common/quoted_text.hpp"
 #include "pds_common/yaml_fields.hpp"
 
 namespace pds::sweep {
@@ -38,7 +39,7 @@ std::uint64_t seedValue(const YamlFields& f, const YAML::Node& mc, const std::st
   char* end = nullptr;
   const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
   if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE || *end != '\0')
-    f.fail(path + ".seed", "expected a whole number from 0 to 18446744073709551615, got '" + text + "'");
+    f.fail(path + ".seed", "expected a whole number from 0 to 18446744073709551615, got " + quoteInput(text));
   return v;
 }
 
@@ -109,7 +110,7 @@ Dispersion parseDispersion(const YamlFields& f, const std::string& name, const Y
     dist = {Distribution::Kind::kLognormal, f.number(spec, "mu", key), positiveSigma("sigma")};
     checkValue(f, d.path, std::exp(dist.a), key + ".mu");
   } else {
-    f.fail(key + ".distribution", "expected normal, uniform or lognormal, got '" + kind + "'");
+    f.fail(key + ".distribution", "expected normal, uniform or lognormal, got " + quoteInput(kind));
   }
   return d;
 }
@@ -152,13 +153,18 @@ Study parseStudy(const std::string& text, const std::string& source, const dynam
   f.onlyKeys(root, {"format", "name", "description", "duration_s", "output_rate_hz", "grid", "monte_carlo",
                     "compare_combined", "record"}, "");
   const std::string format = f.text(root, "format", "");
-  if (format != kFormat) f.fail("format", std::string("expected '") + kFormat + "', got '" + format + "'");
+  if (format != kFormat) f.fail("format", std::string("expected '") + kFormat + "', got " + quoteInput(format));
   Study s;
   s.source = source;
   s.text = text;
   s.name = root["name"] ? f.text(root, "name", "") : std::filesystem::path(source).stem().string();
-  if (root["duration_s"]) s.duration_s = f.positive(root, "duration_s", "");
-  if (root["output_rate_hz"]) s.output_rate_hz = f.positive(root, "output_rate_hz", "");
+  if (root["duration_s"]) s.duration_s = f.inRange(root, "duration_s", "", bounds::kDuration_s);
+  if (root["output_rate_hz"]) s.output_rate_hz = f.inRange(root, "output_rate_hz", "", bounds::kOutputRate_hz);
+  if (s.duration_s || s.output_rate_hz)  // the runs simulate the scenario with these overrides
+    if (const std::string why = sampleCountProblem(s.duration_s.value_or(sc.duration_s),
+                                                   s.output_rate_hz.value_or(sc.output_rate_hz));
+        !why.empty())
+      f.fail(s.duration_s ? "duration_s" : "output_rate_hz", why);
 
   if (root["grid"] && root["monte_carlo"])
     f.fail("monte_carlo", "a study is either a grid or a Monte Carlo study, not both: split it in two");

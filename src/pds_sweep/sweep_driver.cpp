@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_common/staged_output.hpp"
@@ -153,7 +154,7 @@ int Sweep::run() {
     try {
       todo = todoOnRoot();
     } catch (const std::exception& e) {  // a refused --out (InputError), a foreign or locked log
-      root_error = e.what();
+      root_error = errorText(e);
     }
   }
   std::vector<long> failed{root_error.empty() ? 0L : 1L};
@@ -246,7 +247,7 @@ int runSweep(Cluster& cluster, const SweepOptions& options) {
   try {
     return Sweep(cluster, options).run();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pds_sweep: error (rank %d): %s\n", cluster.rank(), e.what());
+    std::fprintf(stderr, "pds_sweep: error (rank %d): %s\n", cluster.rank(), errorText(e).c_str());
     if (cluster.size() > 1) cluster.abort(1);
     return 1;
   }
