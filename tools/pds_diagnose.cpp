@@ -82,14 +82,14 @@ int main(int argc, char** argv) {
     dynamics::Scenario base = dynamics::loadScenario(model);
     for (const auto& o : overlays) dynamics::applyScenarioOverlay(base, o);
     replay::refuseRepeatedRecords(flights, "--flight");
-    std::vector<replay::DropRecord> records;
+    std::vector<analysis::DiagnosisFlight> prepared;
     for (std::size_t i = 0; i < flights.size(); ++i) {
       throwIfInterrupted();
-      std::cerr << "pds_diagnose: reading flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
-      records.push_back(replay::readDropRecord(flights[i]));
+      std::cerr << "pds_diagnose: reading and reducing flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
+      prepared.push_back(analysis::prepareDiagnosisFlight(base, replay::readDropRecord(flights[i]), opt.compare));
     }
     checkOutputFolder(out_dir);  // before the candidates' simulations, after every input's own check
-    const analysis::DiagnosisRounds rounds = analysis::diagnoseInRounds(base, records, opt, max_rounds);
+    const analysis::DiagnosisRounds rounds = analysis::diagnoseInRounds(base, std::move(prepared), opt, max_rounds);
     throwIfInterrupted();  // one while the report is written drops it too (StagedOutput::publish)
     std::optional<analysis::ComparisonRun> before_after;
     std::string found_label;
@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     std::cout << "found:" << (rounds.found.empty() ? std::string(" nothing") : found_label.substr(2)) << " ("
               << (rounds.stop == analysis::RoundsStop::kRoundLimit ? "stopped at --max-rounds" : "nothing significant remains")
               << ")\n";
-    for (std::size_t i = 0; i < records.size(); ++i)
+    for (std::size_t i = 0; i < flights.size(); ++i)
       std::cout << "  flight " << rounds.rounds.front().flights[i].target.name << ": trajectory cost "
                 << rounds.rounds.front().flight_cost_start[i] << " -> " << rounds.flight_cost_final[i] << "\n";
     std::cout << rounds.simulations << " simulations in " << rounds.wall_s << " s" << " (domain " << rounds.last().domain << ")\n";

@@ -520,17 +520,22 @@ bool flightResiduals(const DiagnosisFlight& f, const std::vector<dynamics::Effec
 DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o) {
   DiagnosisFlight f;
   f.target = prepareFlight(std::move(record), o);
-  f.scenario = scenarioForRecord(base, f.target.record, f.target.reduction, &f.notes);
   residualLayout(f, o);
+  const WeightedResiduals noise = noiseFloor(f.target, o);
+  f.noise_cost = noise.cost;
+  for (std::size_t c = 0; c < kChannelCount; ++c) f.noise_channel_rms[c] = std::sqrt(noise.channel_nmse[c]) * o.scale[c];
+  return rebaseDiagnosisFlight(f, base, o);
+}
+
+DiagnosisFlight rebaseDiagnosisFlight(DiagnosisFlight f, const dynamics::Scenario& base, const CompareOptions& o) {
+  f.notes.clear();
+  f.scenario = scenarioForRecord(base, f.target.record, f.target.reduction, &f.notes);
   std::vector<double> r;
   if (!flightResiduals(f, {}, o, r))
     throw std::runtime_error("the base model diverges on flight " + f.target.name + ": nothing to diagnose against");
   if (r.size() != f.r_time_s.size())
     throw std::logic_error("diagnosis: residual layout of flight " + f.target.name + " does not match the comparison");
   f.cost_before = sumSquares(r);
-  const WeightedResiduals noise = noiseFloor(f.target, o);
-  f.noise_cost = noise.cost;
-  for (std::size_t c = 0; c < kChannelCount; ++c) f.noise_channel_rms[c] = std::sqrt(noise.channel_nmse[c]) * o.scale[c];
   return f;
 }
 

@@ -64,6 +64,9 @@ struct DiagnosisFlight {
 };
 
 DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o);
+// The same flight against another model (base + what a diagnosis round found): its scenario and
+// cost_before anew; the reduction, residual layout and noise floor do not depend on the model.
+DiagnosisFlight rebaseDiagnosisFlight(DiagnosisFlight flight, const dynamics::Scenario& base, const CompareOptions& o);
 
 struct ParameterEstimate {
   std::string name, unit;

@@ -21,13 +21,6 @@ dynamics::Scenario DiagnosisRounds::withFound(dynamics::Scenario base) const {
 }
 
 namespace {
-std::vector<DiagnosisFlight> prepareAll(const dynamics::Scenario& model, const std::vector<replay::DropRecord>& records,
-                                        const CompareOptions& o) {
-  std::vector<DiagnosisFlight> flights;
-  for (const replay::DropRecord& r : records) flights.push_back(prepareDiagnosisFlight(model, r, o));
-  return flights;
-}
-
 std::vector<double> trajectoryCosts(const std::vector<DiagnosisFlight>& flights) {
   std::vector<double> c;
   for (const DiagnosisFlight& f : flights) c.push_back(f.cost_before);
@@ -35,12 +28,11 @@ std::vector<double> trajectoryCosts(const std::vector<DiagnosisFlight>& flights)
 }
 }  // namespace
 
-DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, const std::vector<replay::DropRecord>& records,
+DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<DiagnosisFlight> flights,
                                  const DiagnosisOptions& opt, int max_rounds) {
   if (max_rounds < 1) throw std::invalid_argument("diagnoseInRounds: max_rounds must be at least 1");
   const auto t0 = std::chrono::steady_clock::now();
   DiagnosisRounds out;
-  std::vector<DiagnosisFlight> flights = prepareAll(base, records, opt.compare);
   for (int k = 1;; ++k) {
     if (opt.progress) opt.progress("round " + std::to_string(k) + (k == 1 ? " (the model as given)" : " (with what earlier rounds found)"));
     DiagnosisRound round;
@@ -60,7 +52,8 @@ DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, const std::vect
     }
     // Every round's flights are prepared against base + everything found so far: the next round's
     // start is the cost after this round's leader (and the final cost after the last one).
-    flights = prepareAll(out.withFound(base), records, opt.compare);
+    const dynamics::Scenario with = out.withFound(base);
+    for (DiagnosisFlight& f : flights) f = rebaseDiagnosisFlight(std::move(f), with, opt.compare);
     if (k == max_rounds) {
       out.stop = RoundsStop::kRoundLimit;
       break;

@@ -39,9 +39,9 @@ struct DiagnosisRounds {
   dynamics::Scenario withFound(dynamics::Scenario base) const;
 };
 
-// `records` are the flights as read; each round prepares them against base + everything found.
-// max_rounds >= 1 (1: a single diagnosis, as before rounds existed).
-DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, const std::vector<replay::DropRecord>& records,
+// `flights` are prepared against `base` (prepareDiagnosisFlight); each later round takes them
+// against base + everything found. max_rounds >= 1 (1: a single diagnosis of the model as given).
+DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<DiagnosisFlight> flights,
                                  const DiagnosisOptions& options, int max_rounds);
 
 }  // namespace pds::analysis

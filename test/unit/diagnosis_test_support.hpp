@@ -29,20 +29,14 @@ inline replay::DropRecord syntheticFlight(dynamics::Scenario truth, const std::v
   return rec;
 }
 
-// Both variants with the same hidden effects, as records.
-inline std::vector<replay::DropRecord> hiddenEffectRecords(const std::vector<dynamics::EffectSpec>& hidden) {
-  std::vector<replay::DropRecord> out;
-  std::uint64_t seed = 100;
-  for (const char* v : {"p3d5_like.yaml", "p3d3_like_pitch.yaml"}) out.push_back(syntheticFlight(configScenario(v), hidden, seed++));
-  return out;
-}
-
 // Both variants with the same hidden effects, prepared for the diagnosis against `base`.
 inline std::vector<analysis::DiagnosisFlight> hiddenEffectFlights(const std::vector<dynamics::EffectSpec>& hidden,
                                                                   const dynamics::Scenario& base,
                                                                   const analysis::CompareOptions& o) {
   std::vector<analysis::DiagnosisFlight> out;
-  for (replay::DropRecord& r : hiddenEffectRecords(hidden)) out.push_back(analysis::prepareDiagnosisFlight(base, std::move(r), o));
+  std::uint64_t seed = 100;
+  for (const char* v : {"p3d5_like.yaml", "p3d3_like_pitch.yaml"})
+    out.push_back(analysis::prepareDiagnosisFlight(base, syntheticFlight(configScenario(v), hidden, seed++), o));
   return out;
 }
 

@@ -81,7 +81,7 @@ TEST(Diagnosis, TwoHiddenEffectsAreFoundInRoundsAndTheErrorFallsOnEveryFlight) {
       test::effect("inflation_lag", {{"tau_s", 0.7}}), test::effect("pitch_damping", {{"delta_Cm_q", -3.0}})};
   const dynamics::Scenario base = test::configScenario("v132.yaml");
   const analysis::DiagnosisOptions opt;
-  const analysis::DiagnosisRounds r = analysis::diagnoseInRounds(base, test::hiddenEffectRecords(hidden), opt, 4);
+  const analysis::DiagnosisRounds r = analysis::diagnoseInRounds(base, test::hiddenEffectFlights(hidden, base, opt.compare), opt, 4);
   std::vector<std::string> found;
   for (const analysis::CandidateVerdict& v : r.found) found.push_back(v.candidate.effect);
   std::sort(found.begin(), found.end());
@@ -102,15 +102,15 @@ TEST(Diagnosis, RoundsStopAtTheLimitWithTheFinalCostAfterTheLastLeader) {
   const std::vector<dynamics::EffectSpec> hidden = {test::effect("inflation_lag", {{"tau_s", 0.7}})};
   analysis::DiagnosisOptions opt;
   opt.only_effects = {"inflation_lag", "pitch_damping"};
-  const analysis::DiagnosisRounds r =
-      analysis::diagnoseInRounds(test::configScenario("v132.yaml"), test::hiddenEffectRecords(hidden), opt, 1);
+  const dynamics::Scenario base = test::configScenario("v132.yaml");
+  const analysis::DiagnosisRounds r = analysis::diagnoseInRounds(base, test::hiddenEffectFlights(hidden, base, opt.compare), opt, 1);
   ASSERT_EQ(r.rounds.size(), 1u);
   ASSERT_EQ(r.found.size(), 1u);
   EXPECT_EQ(r.found[0].candidate.effect, "inflation_lag");
   EXPECT_EQ(r.stop, analysis::RoundsStop::kRoundLimit);
   for (std::size_t i = 0; i < r.flight_cost_final.size(); ++i)
     EXPECT_LT(r.flight_cost_final[i], 0.5 * r.rounds[0].flight_cost_start[i]) << "flight " << i;
-  const dynamics::Scenario with = r.withFound(test::configScenario("v132.yaml"));
+  const dynamics::Scenario with = r.withFound(base);
   ASSERT_EQ(with.effects.size(), 1u);
   EXPECT_EQ(with.effects[0].id, "inflation_lag");
 }
