@@ -108,6 +108,7 @@ if(CATKIN_ENABLE_TESTING)
   include(cmake/pds_rostests.cmake OPTIONAL)
   include(cmake/pds_node_faults.cmake OPTIONAL)
   include(cmake/pds_corpus.cmake OPTIONAL)
+  include(cmake/pds_foreign.cmake OPTIONAL)
 endif()
 
 include(cmake/pds_fuzz.cmake OPTIONAL)

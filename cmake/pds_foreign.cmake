@@ -1,0 +1,20 @@
+# The mismatch bench (issue 15, section 1): an independent planar truth model in test/foreign/ that
+# writes drop records, its generator pds_foreign_drop and its gtest. Test-side: built with the tests.
+# It links no src/pds_dynamics code: pds_common only for atomic file writes, pds_replay only in the
+# test (our reader on its records). CVODES, as pds_dynamics, so one SUNDIALS integrator per binary.
+add_library(pds_foreign STATIC EXCLUDE_FROM_ALL
+  ${PROJECT_SOURCE_DIR}/test/foreign/foreign_model.cpp
+  ${PROJECT_SOURCE_DIR}/test/foreign/foreign_record.cpp
+  ${PROJECT_SOURCE_DIR}/test/foreign/foreign_bench.cpp)
+target_include_directories(pds_foreign PUBLIC ${PROJECT_SOURCE_DIR}/test/foreign)
+target_link_libraries(pds_foreign PUBLIC pds_common yaml-cpp SUNDIALS::cvodes SUNDIALS::nvecserial)
+
+add_executable(pds_foreign_drop EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/foreign/pds_foreign_drop.cpp)
+target_link_libraries(pds_foreign_drop PRIVATE pds_foreign)
+set_target_properties(pds_foreign_drop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+add_dependencies(tests pds_foreign_drop)
+
+catkin_add_gtest(test_foreign_model ${PROJECT_SOURCE_DIR}/test/foreign/test_foreign_model.cpp
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_foreign_model pds_foreign pds_replay ${GTEST_MAIN_LIBRARIES})
+target_compile_definitions(test_foreign_model PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The mismatch bench (issue 15, section 1): generates the foreign-model bench (test/foreign/bench.yaml,
+# deterministic) and runs pds_diagnose on every case's LOW/HIGH pair, one case at a time, then writes
+# the table (case, expected, named, cost before/after per flight, hit rate, false alarms, coverage).
+# Usage: scripts/run_foreign_bench.sh [OUT_DIR]        (default: BUILD/foreign_bench)
+#   env: PDS_BUILD_DIR (default build), FOREIGN_BENCH_DOMAINS (default "trajectory"; add
+#        "equation_error" for --domain equation_error --refit-aero), FOREIGN_BENCH_CASES (ids; default all),
+#        FOREIGN_BENCH_KEEP=1 keeps a case's existing diagnosis instead of running it again.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${PDS_BUILD_DIR:-$root/build}
+bin=$build/devel/lib/pds
+out=${1:-$build/foreign_bench}
+domains=${FOREIGN_BENCH_DOMAINS:-trajectory}
+for tool in pds_foreign_drop pds_diagnose; do
+  [ -x "$bin/$tool" ] || { echo "run_foreign_bench: $bin/$tool not built (build with PDS_BUILD_TESTS=1)" >&2; exit 1; }
+done
+mkdir -p "$out"
+"$bin/pds_foreign_drop" --bench "$root/test/foreign/bench.yaml" --out "$out/records"
+for domain in $domains; do
+  mkdir -p "$out/$domain"
+  while IFS=$'\t' read -r id expect low high low_alpha high_alpha comparable; do
+    [ "$id" = case ] && continue
+    if [ -n "${FOREIGN_BENCH_CASES:-}" ] && ! [[ " $FOREIGN_BENCH_CASES " == *" $id "* ]]; then continue; fi
+    dir=$out/$domain/$id
+    if [ "${FOREIGN_BENCH_KEEP:-0}" = 1 ] && [ -f "$dir/diagnosis.json" ]; then continue; fi
+    args=(--model "$root/config/v132.yaml" --flight "$out/records/$low" --flight "$out/records/$high" --out "$dir" --no-plots)
+    [ "$domain" = equation_error ] && args+=(--domain equation_error --refit-aero)
+    echo "run_foreign_bench: $domain $id"
+    start=$(date +%s)
+    if ! "$bin/pds_diagnose" "${args[@]}" > "$dir.log" 2>&1; then
+      echo "run_foreign_bench: pds_diagnose failed on $id ($domain), see $dir.log" >&2
+    fi
+    echo "run_foreign_bench: $domain $id took $(( $(date +%s) - start )) s"
+  done < "$out/records/index.tsv"
+done
+python3 "$root/scripts/foreign_bench_table.py" "$out" $domains | tee "$out/table.md"
