@@ -5,7 +5,9 @@
 # Usage: scripts/run_foreign_bench.sh [OUT_DIR]        (default: BUILD/foreign_bench)
 #   env: PDS_BUILD_DIR (default build), FOREIGN_BENCH_DOMAINS (default "trajectory"; add
 #        "equation_error" for --domain equation_error --refit-aero), FOREIGN_BENCH_CASES (ids; default all),
-#        FOREIGN_BENCH_KEEP=1 keeps a case's existing diagnosis instead of running it again.
+#        FOREIGN_BENCH_KEEP=1 keeps a case's existing diagnosis and comparison instead of running them again.
+# Per case: OUT/DOMAIN/CASE/ (pds_diagnose), CASE.leader_overlay.yaml and CASE.compare/ (pds_compare of
+# the pair without and with the leader, for the cost per flight), logs beside them.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${PDS_BUILD_DIR:-$root/build}
@@ -23,7 +25,7 @@ for domain in $domains; do
     [ "$id" = case ] && continue
     if [ -n "${FOREIGN_BENCH_CASES:-}" ] && ! [[ " $FOREIGN_BENCH_CASES " == *" $id "* ]]; then continue; fi
     dir=$out/$domain/$id
-    if [ "${FOREIGN_BENCH_KEEP:-0}" = 1 ] && [ -f "$dir/diagnosis.json" ]; then continue; fi
+    if ! { [ "${FOREIGN_BENCH_KEEP:-0}" = 1 ] && [ -f "$dir/diagnosis.json" ]; }; then
     args=(--model "$root/config/v132.yaml" --flight "$out/records/$low" --flight "$out/records/$high" --out "$dir" --no-plots)
     [ "$domain" = equation_error ] && args+=(--domain equation_error --refit-aero)
     echo "run_foreign_bench: $domain $id"
@@ -32,6 +34,15 @@ for domain in $domains; do
       echo "run_foreign_bench: pds_diagnose failed on $id ($domain), see $dir.log" >&2
     fi
     echo "run_foreign_bench: $domain $id took $(( $(date +%s) - start )) s"
+    fi
+    # Per flight before/after: pds_compare with the leader's overlay (significant or not).
+    if [ -f "$dir/diagnosis.json" ] && ! { [ "${FOREIGN_BENCH_KEEP:-0}" = 1 ] && [ -f "$dir.compare/comparison.json" ]; }; then
+      if python3 "$root/scripts/foreign_bench_table.py" overlay "$dir/diagnosis.json" "$dir.leader_overlay.yaml"; then
+        "$bin/pds_compare" --model "$root/config/v132.yaml" --flight "$out/records/$low" --flight "$out/records/$high" \
+          --overlay "$dir.leader_overlay.yaml" --out "$dir.compare" > "$dir.compare.log" 2>&1 \
+          || echo "run_foreign_bench: pds_compare failed on $id ($domain), see $dir.compare.log" >&2
+      fi
+    fi
   done < "$out/records/index.tsv"
 done
-python3 "$root/scripts/foreign_bench_table.py" "$out" $domains | tee "$out/table.md"
+python3 "$root/scripts/foreign_bench_table.py" table "$out" $domains | tee "$out/table.md"

@@ -1,0 +1,56 @@
+// The default diagnosis on the mismatch bench (issue 15, section 1): pds_diagnose on every case's
+// LOW/HIGH pair, as a process. Slow (3-6 min on 2 cores), so it runs only with
+// PDS_FOREIGN_BENCH_DIAGNOSE=1 (scripts/run_foreign_bench.sh makes the full table).
+// Asserted: no effect found on the null case, and at least kHitFloor hits on the effect cases: the
+// count measured in doc/foreign_bench.md, a floor to raise as the diagnosis improves.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "../unit/temp_dir_support.hpp"
+#include "../unit/tool_process_support.hpp"
+#include "foreign_bench.hpp"
+
+namespace {
+constexpr int kHitFloor = 1;
+
+TEST(ForeignBenchDiagnosis, DefaultDiagnosisHitsAndNamesNothingOnTheNull) {
+  if (!std::getenv("PDS_FOREIGN_BENCH_DIAGNOSE")) {
+    GTEST_SKIP() << "set PDS_FOREIGN_BENCH_DIAGNOSE=1 to run (minutes)";
+  }
+  const std::filesystem::path src(PDS_SOURCE_DIR);
+  const pds_foreign::Bench bench = pds_foreign::readBench(src / "test/foreign/bench.yaml");
+  pds::test::TempDir dir("foreign_diag");
+  int hits = 0, effect_cases = 0;
+  for (const pds_foreign::BenchCase& c : bench.cases) {
+    const auto drops = pds_foreign::generateCase(bench, c, dir.path());
+    const auto out = dir.path() / ("diag_" + c.id);
+    const auto run = pds::test::runTool("pds_diagnose",
+                                        {"--model", (src / "config/v132.yaml").string(), "--flight",
+                                         (dir.path() / drops[0].name).string(), "--flight",
+                                         (dir.path() / drops[1].name).string(), "--out", out.string(), "--no-plots"},
+                                        dir.path() / (c.id + ".log"));
+    ASSERT_EQ(run.status, 0) << c.id << ": " << run.output;
+    std::ifstream in(out / "diagnosis.json");
+    const nlohmann::json d = nlohmann::json::parse(in);
+    const bool found = d.at("verdict") == "effect_found";
+    const std::string leader = d.at("ranking").empty() ? "" : d.at("ranking")[0].at("effect").get<std::string>();
+    if (c.expect == std::vector<std::string>{"none"}) {
+      if (c.id == "null_effect") {
+        EXPECT_FALSE(found) << "null case: named " << leader;
+      }
+      continue;
+    }
+    ++effect_cases;
+    if (found && std::find(c.expect.begin(), c.expect.end(), leader) != c.expect.end()) ++hits;
+  }
+  EXPECT_EQ(effect_cases, 8);
+  EXPECT_GE(hits, kHitFloor);
+  std::cout << "hits: " << hits << " / " << effect_cases << "\n";
+}
+}  // namespace
