@@ -58,24 +58,26 @@ struct Area {
 
 // Knacke's fill: the projected diameter grows linearly in time over the fill (Knacke, Parachute
 // Recovery Systems Design Manual, 1992, ch. 5, t_f = n D0 / v), so S = (sqrt A0 + (sqrt A1 - sqrt A0) s)^2.
-Area area(const Params& p, double t) {
+// A stage that starts before the previous one has filled grows from the area reached at its start.
+Area area(const Params& p, double t, std::size_t n_stages) {
   Area a{0.0, 0.0, 0, 0.0};
-  double prev = 0.0;
-  for (std::size_t i = 0; i < p.stages.size(); ++i) {
+  for (std::size_t i = 0; i < n_stages; ++i) {
     const Stage& st = p.stages[i];
-    const double t0 = st.start_s + p.effects.fill_delay_s;
     if (t < st.start_s) break;
     a.stage = static_cast<int>(i) + 1;
     a.stage_start_s = st.start_s;
+    const double t0 = st.start_s + p.effects.fill_delay_s;
+    if (t < t0) continue;  // the previous stages' area until this one begins to fill
+    const double from = i == 0 ? 0.0 : area(p, t0, i).s_m2;
     const double s = std::clamp((t - t0) / st.inflate_s, 0.0, 1.0);
-    const double d0 = std::sqrt(prev), d1 = std::sqrt(st.area_m2);
+    const double d0 = std::sqrt(from), d1 = std::sqrt(st.area_m2);
     const double d = d0 + (d1 - d0) * s;
     a.s_m2 = d * d;
     a.dsdt = (s > 0.0 && s < 1.0) ? 2.0 * d * (d1 - d0) / st.inflate_s : 0.0;
-    prev = st.area_m2;
   }
   return a;
 }
+Area area(const Params& p, double t) { return area(p, t, p.stages.size()); }
 
 double windAt(const Params& p, double alt_m) { return p.wind0_mps + p.wind_shear_per_s * (alt_m - p.wind_ref_alt_m); }
 

@@ -81,6 +81,19 @@ TEST(ForeignModel, SteadyGlideBalancesLiftDragAndWeight) {
   }
 }
 
+// Knacke: the diameter grows linearly in time, so half-way through a fill from 0 to A the area is
+// A/4 (a linear area ramp would give A/2); a stage that starts before the previous one has filled
+// continues from the area reached, without a jump.
+TEST(ForeignModel, KnackeFillGrowsTheDiameterLinearlyAndNeverJumps) {
+  Params p;
+  p.stages = {{0.0, 100.0, 2.0}, {1.5, 400.0, 2.0}};
+  EXPECT_NEAR(areaAt(p, 1.0), 25.0, 1e-9);
+  EXPECT_NEAR(areaAt(p, 1.5 - 1e-9), areaAt(p, 1.5 + 1e-9), 1e-6);
+  EXPECT_NEAR(areaAt(p, 1.5), 56.25, 1e-9);
+  EXPECT_NEAR(areaAt(p, 2.5), std::pow((7.5 + 20.0) / 2.0, 2), 1e-9);
+  EXPECT_NEAR(areaAt(p, 10.0), 400.0, 1e-9);
+}
+
 TEST(ForeignModel, CanopyHasTwoStableTrimsLikeV132) {
   Params p;
   std::vector<std::pair<double, double>> zeros;  // alpha, slope
