@@ -118,7 +118,7 @@ Derived rhs(const Params& p, double t0, double t, const double* y) {
   const double m_enc = rhoP * M_PI / 4.0 * p.thickness_ratio * c * ar.s_m2;
   const double mdot_enc = rhoP * M_PI / 4.0 * p.thickness_ratio * c * ar.dsdt;
   const double mP = p.canopy_mass_kg + m_enc;
-  // Pitch inertia of a rectangular plate of chord c and thickness t c (about its centre).
+  // Pitch inertia of a rectangular block of chord c and thickness t c about its centre (Meriam & Kraige, App. D).
   const double tc = p.thickness_ratio * c;
   const double iP = mP * (c * c + tc * tc) / 12.0, iPdot = mdot_enc * (c * c + tc * tc) / 12.0;
 
@@ -161,6 +161,7 @@ Derived rhs(const Params& p, double t0, double t, const double* y) {
       k.cm += e.cm_shift * logistic((t - p.stages[e.cm_shift_stage - 1].start_s) / 0.3);
     }
     const double qbar = 0.5 * rhoP * VP * VP;
+    // Drag along -u, lift normal to u in the plane (Etkin & Reid, sec. 2.2).
     const V2 uhat = (1.0 / VP) * uP, lift_dir{uhat.z, -uhat.x};
     fP = fP + (qbar * ar.s_m2) * ((-k.cd) * uhat + k.cl * lift_dir);
     // Pitch damping C_m_q on q c / (2V) (Etkin & Reid, Dynamics of Flight, 3rd ed., sec. 5.9).
@@ -183,14 +184,17 @@ Derived rhs(const Params& p, double t0, double t, const double* y) {
     const double cds = p.vehicle_drag_area_m2 * (cy * cy * cy + e.side_drag_ratio * sy * sy * sy);
     if (VV > 1e-6) fV = fV - (0.5 * rhoV * VV * cds) * uV;
   }
-  // The enclosed air is taken up from still air: momentum flux -mdot (v - w) (Newton, variable mass).
+  // The enclosed air is taken up from the moving air: thrust -mdot (v - w) (variable mass, Meriam & Kraige,
+  // Engineering Mechanics: Dynamics, sec. 4/7).
   fP = fP - mdot_enc * uP;
-  // Canopy translational: (mP I + m_n n n^T) a = fP, inverted by Sherman-Morrison.
+  // Canopy translational: (mP I + m_n n n^T) a = fP, inverted by Sherman-Morrison (Golub & Van Loan,
+  // Matrix Computations, 4th ed., sec. 2.1.4).
   const double fn = dot(fP, n);
   const V2 aP = (1.0 / mP) * (fP - (m_n / (mP + m_n) * fn) * n);
   const V2 aV = (1.0 / p.vehicle_mass_kg) * fV;
   const double mVy = momentY(-d * zAxis(thV), fs) + mt;
 
+  // Plane motion of each rigid body, m a = F and I q' = M about its mass centre (Meriam & Kraige, ch. 6).
   out.dy = {vP.x, vP.z, aP.x, aP.z, qP, mPy / iP, vV.x, vV.z, aV.x, aV.z, qV, mVy / p.vehicle_iyy_kgm2};
   // Specific force at the vehicle CG in its pitch-plane body axes: a - g.
   const V2 sf = aV - V2{0.0, g};
