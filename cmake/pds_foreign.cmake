@@ -19,7 +19,7 @@ catkin_add_gtest(test_foreign_model ${PROJECT_SOURCE_DIR}/test/foreign/test_fore
 target_link_libraries(test_foreign_model pds_foreign pds_replay ${GTEST_MAIN_LIBRARIES})
 target_compile_definitions(test_foreign_model PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# pds_diagnose on the whole bench (opt-in: PDS_FOREIGN_BENCH_DIAGNOSE=1; minutes).
+# pds_diagnose on the whole bench (3-6 min on 2 cores).
 catkin_add_gtest(test_foreign_bench_diagnosis ${PROJECT_SOURCE_DIR}/test/foreign/test_foreign_bench_diagnosis.cpp
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_foreign_bench_diagnosis pds_foreign nlohmann_json::nlohmann_json ${GTEST_MAIN_LIBRARIES})

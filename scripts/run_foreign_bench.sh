@@ -35,14 +35,20 @@ for domain in $domains; do
     fi
     echo "run_foreign_bench: $domain $id took $(( $(date +%s) - start )) s"
     fi
-    # Per flight before/after: pds_compare with the leader's overlay (significant or not).
+    # Per flight before/after: pds_compare with everything the rounds found (overlay.yaml), or, when
+    # nothing was found, with round 1's leader (significant or not).
     if [ -f "$dir/diagnosis.json" ] && ! { [ "${FOREIGN_BENCH_KEEP:-0}" = 1 ] && [ -f "$dir.compare/comparison.json" ]; }; then
-      if python3 "$root/scripts/foreign_bench_table.py" overlay "$dir/diagnosis.json" "$dir.leader_overlay.yaml"; then
+      overlay=$dir/overlay.yaml
+      if [ ! -f "$overlay" ]; then
+        overlay=$dir.leader_overlay.yaml
+        /usr/bin/python3 "$root/scripts/foreign_bench_table.py" overlay "$dir/diagnosis.json" "$overlay" || overlay=
+      fi
+      if [ -n "$overlay" ]; then
         "$bin/pds_compare" --model "$root/config/v132.yaml" --flight "$out/records/$low" --flight "$out/records/$high" \
-          --overlay "$dir.leader_overlay.yaml" --out "$dir.compare" > "$dir.compare.log" 2>&1 \
+          --overlay "$overlay" --out "$dir.compare" > "$dir.compare.log" 2>&1 \
           || echo "run_foreign_bench: pds_compare failed on $id ($domain), see $dir.compare.log" >&2
       fi
     fi
   done < "$out/records/index.tsv"
 done
-python3 "$root/scripts/foreign_bench_table.py" table "$out" $domains | tee "$out/table.md"
+/usr/bin/python3 "$root/scripts/foreign_bench_table.py" table "$out" $domains | tee "$out/table.md"

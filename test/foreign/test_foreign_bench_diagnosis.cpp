@@ -1,12 +1,11 @@
-// The default diagnosis on the mismatch bench (issue 15, section 1): pds_diagnose on every case's
-// LOW/HIGH pair, as a process. Slow (3-6 min on 2 cores), so it runs only with
-// PDS_FOREIGN_BENCH_DIAGNOSE=1 (scripts/run_foreign_bench.sh makes the full table).
-// Asserted: no effect found on the null case, and at least kHitFloor hits on the effect cases: the
-// count measured in doc/foreign_bench.md, a floor to raise as the diagnosis improves.
+// The default diagnosis (in rounds) on the mismatch bench (issue 15, section 1): pds_diagnose on
+// every case's LOW/HIGH pair, as a process (3-6 min on 2 cores; scripts/run_foreign_bench.sh makes
+// the full table). Asserted: nothing found on the null case, and at least kHitFloor cases whose first
+// found effect is the expected one: the count measured in doc/foreign_bench.md, a floor to raise as
+// the diagnosis improves (issue 15 asks for 8 of 8).
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -20,9 +19,6 @@ namespace {
 constexpr int kHitFloor = 1;
 
 TEST(ForeignBenchDiagnosis, DefaultDiagnosisHitsAndNamesNothingOnTheNull) {
-  if (!std::getenv("PDS_FOREIGN_BENCH_DIAGNOSE")) {
-    GTEST_SKIP() << "set PDS_FOREIGN_BENCH_DIAGNOSE=1 to run (minutes)";
-  }
   const std::filesystem::path src(PDS_SOURCE_DIR);
   const pds_foreign::Bench bench = pds_foreign::readBench(src / "test/foreign/bench.yaml");
   pds::test::TempDir dir("foreign_diag");
@@ -38,8 +34,8 @@ TEST(ForeignBenchDiagnosis, DefaultDiagnosisHitsAndNamesNothingOnTheNull) {
     ASSERT_EQ(run.status, 0) << c.id << ": " << run.output;
     std::ifstream in(out / "diagnosis.json");
     const nlohmann::json d = nlohmann::json::parse(in);
-    const bool found = d.at("verdict") == "effect_found";
-    const std::string leader = d.at("ranking").empty() ? "" : d.at("ranking")[0].at("effect").get<std::string>();
+    const bool found = !d.at("found").empty();
+    const std::string leader = found ? d.at("found")[0].at("effect").get<std::string>() : "";
     if (c.expect == std::vector<std::string>{"none"}) {
       if (c.id == "null_effect") {
         EXPECT_FALSE(found) << "null case: named " << leader;
