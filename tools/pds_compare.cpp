@@ -14,7 +14,9 @@
 #include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
+#include "pds_common/quoted_text.hpp"
 #include "pds_common/staged_output.hpp"
+#include "pds_replay/number_text.hpp"
 
 namespace fs = std::filesystem;
 using namespace pds;
@@ -153,13 +155,9 @@ int main(int argc, char** argv) {
     for (const auto& w : a.weights) {
       const auto eq = w.find('=');
       if (eq == std::string::npos) throw InputError("", "--weight " + w, "expected channel=value");
-      double v = 0.0;
-      try {
-        v = std::stod(w.substr(eq + 1));
-      } catch (const std::exception&) {
-        throw InputError("", "--weight " + w, "expected a number after '='");
-      }
-      analysis::setWeight(o, w.substr(0, eq), v, "--weight " + w);
+      const std::optional<double> v = replay::detail::parseFiniteNumber(std::string_view(w).substr(eq + 1));
+      if (!v) throw InputError("", "--weight " + quoteInput(w), "expected a finite number after '='");
+      analysis::setWeight(o, w.substr(0, eq), *v, "--weight " + quoteInput(w));
     }
     const analysis::ComparisonRun run = compare(a, o, commandLine(argc, argv));
     std::cerr << "writing report...\n";

@@ -663,6 +663,13 @@ cases:
     names: "--window-s"
     wrong: "--window-s inf"
     message: ["expected a finite number above 0 to 1e+06 s", "'inf'"]
+  - case: cli_weight_trailing_text
+    kind: cli
+    tool: pds_compare
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--weight", "Vz=1.5abc"]
+    names: "--weight"
+    wrong: "--weight Vz=1.5abc (read as 1.5)"
+    message: ["expected a finite number after '='", "'Vz=1.5abc'"]
   - case: cli_noise_scale_nan
     kind: cli
     tool: pds_sim
