@@ -125,6 +125,11 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < flights.size(); ++i)
       std::cout << "  flight " << rounds.rounds.front().flights[i].target.name << ": trajectory cost "
                 << rounds.rounds.front().flight_cost_start[i] << " -> " << rounds.flight_cost_final[i] << "\n";
+    for (const analysis::BasinChange& c : rounds.basin_changes)
+      std::cout << "  " << (c.intoFlightTrim() ? "trim: " : "finding (the model's trim boundary): ") << "adding " << c.leader
+                << " moves flight " << rounds.rounds.front().flights[c.flight].target.name << "'s simulated drop to the "
+                << (c.after.high_trim ? "high" : "low") << " trim; the flight settles "
+                << (c.flight_trim.high_trim ? "high" : "low") << "\n";
     std::cout << rounds.simulations << " simulations in " << rounds.wall_s << " s" << " (domain " << rounds.last().domain << ")\n";
     std::cout << "wrote " << out_dir << "/diagnosis.json, report.html" << (rounds.found.empty() ? "" : ", overlay.yaml") << "\n";
     return 0;

@@ -528,11 +528,19 @@ DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::D
 }
 
 DiagnosisFlight rebaseDiagnosisFlight(DiagnosisFlight f, const dynamics::Scenario& base, const CompareOptions& o) {
+  throwIfInterrupted();
   f.notes.clear();
   f.scenario = scenarioForRecord(base, f.target.record, f.target.reduction, &f.notes);
+  f.flight_trim = dynamics::settledTrim(f.target.record.time_s, f.target.reduction.alpha_parafoil_rad,
+                                        dynamics::kSettlingWindow_s, f.scenario.trim_split_alpha_rad);
   std::vector<double> r;
-  if (!flightResiduals(f, {}, o, r))
+  try {
+    const dynamics::SimulationResult run = dynamics::Simulator(f.scenario, {}, nullptr, f.target.inputs).run();
+    f.model_trim = run.summary.trim;
+    r = weightedResiduals(f.target, modelTrackFromSimulation(f.scenario, run, f.target, o), o).r;
+  } catch (const dynamics::SimulationError&) {
     throw std::runtime_error("the base model diverges on flight " + f.target.name + ": nothing to diagnose against");
+  }
   if (r.size() != f.r_time_s.size())
     throw std::logic_error("diagnosis: residual layout of flight " + f.target.name + " does not match the comparison");
   f.cost_before = sumSquares(r);

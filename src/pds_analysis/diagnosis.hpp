@@ -60,6 +60,9 @@ struct DiagnosisFlight {
   std::vector<double> r_alpha_rad;
   double cost_before = 0.0;
   double noise_cost = 0.0;  // the cost a perfect model would have against this flight's noise
+  // Where each settles: the flight itself (its reduced parafoil alpha) and the free simulation of
+  // `scenario` (the model the cost_before is of), both over their last kSettlingWindow_s.
+  dynamics::TrimOutcome flight_trim, model_trim;
   std::array<double, kChannelCount> noise_channel_rms{};  // SI, per channel
 };
 

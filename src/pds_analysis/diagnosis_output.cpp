@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "pds_common/angles.hpp"
+
 namespace pds::analysis {
 
 namespace {
@@ -44,6 +46,19 @@ nlohmann::json candidateJson(const CandidateVerdict& v) {
     j["confounded_with"] = c;
   }
   return j;
+}
+
+const char* trimName(const dynamics::TrimOutcome& t) {
+  return !std::isfinite(t.settled_alpha_rad) ? "unknown" : t.high_trim ? "high" : "low";
+}
+
+// The flights as each model judged them: as given, after each round's leader (the last round's start
+// or, when the rounds stopped at their limit, the final preparation).
+std::vector<const std::vector<DiagnosisFlight>*> modelsInOrder(const DiagnosisRounds& rounds) {
+  std::vector<const std::vector<DiagnosisFlight>*> m;
+  for (const DiagnosisRound& r : rounds.rounds) m.push_back(&r.flights);
+  if (rounds.stop == RoundsStop::kRoundLimit) m.push_back(&rounds.final_flights);
+  return m;
 }
 
 nlohmann::json pairs(const std::vector<std::pair<std::string, double>>& v) {
@@ -121,16 +136,41 @@ nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptio
   }
   j["found"] = found;
   j["stop"] = roundsStopName(rounds.stop);
-  // Each flight's free-simulation cost: the model as given, then after each round's leader.
-  nlohmann::json fall = nlohmann::json::array();
-  const std::vector<DiagnosisFlight>& first = rounds.rounds.front().flights;
-  for (std::size_t i = 0; i < first.size(); ++i) {
-    nlohmann::json c = nlohmann::json::array();
-    for (const DiagnosisRound& r : rounds.rounds) c.push_back(r.flight_cost_start[i]);
-    if (rounds.stop == RoundsStop::kRoundLimit) c.push_back(rounds.flight_cost_final[i]);
-    fall.push_back({{"flight", first[i].target.name}, {"cost", c}});
+  // Each flight's free simulation (cost and settled trim): the model as given, then after each leader.
+  nlohmann::json fall = nlohmann::json::array(), trims = nlohmann::json::array();
+  const std::vector<const std::vector<DiagnosisFlight>*> models = modelsInOrder(rounds);
+  for (std::size_t i = 0; i < models.front()->size(); ++i) {
+    nlohmann::json cost = nlohmann::json::array(), alpha = nlohmann::json::array(), basin = nlohmann::json::array();
+    for (const std::vector<DiagnosisFlight>* m : models) {
+      cost.push_back((*m)[i].cost_before);
+      alpha.push_back(finiteOrNull(degrees((*m)[i].model_trim.settled_alpha_rad)));
+      basin.push_back(trimName((*m)[i].model_trim));
+    }
+    const DiagnosisFlight& f = (*models.front())[i];
+    fall.push_back({{"flight", f.target.name}, {"cost", cost}});
+    trims.push_back({{"flight", f.target.name},
+                     {"flight_settled_alpha_deg", finiteOrNull(degrees(f.flight_trim.settled_alpha_rad))},
+                     {"flight_trim", trimName(f.flight_trim)},
+                     {"model_settled_alpha_deg", alpha},
+                     {"model_trim", basin}});
   }
   j["trajectory_cost_by_round"] = fall;
+  j["trim_by_round"] = trims;
+  nlohmann::json changes = nlohmann::json::array();
+  for (const BasinChange& c : rounds.basin_changes)
+    changes.push_back({{"round", c.round},
+                       {"leader", c.leader},
+                       {"flight", (*models.front())[c.flight].target.name},
+                       {"from", trimName(c.before)},
+                       {"to", trimName(c.after)},
+                       {"model_settled_alpha_deg", {finiteOrNull(degrees(c.before.settled_alpha_rad)),
+                                                    finiteOrNull(degrees(c.after.settled_alpha_rad))}},
+                       {"flight_trim", trimName(c.flight_trim)},
+                       {"into_flight_trim", c.intoFlightTrim()},
+                       {"note", c.intoFlightTrim() ? "with this effect the simulated drop reaches the flight's own trim"
+                                                   : "a finding about the model's trim boundary: with this effect the "
+                                                     "simulated drop leaves the flight's trim for the other basin"}});
+  j["basin_changes"] = changes;
   j["simulations"] = rounds.simulations;
   return j;
 }
@@ -227,25 +267,46 @@ std::string diagnosisHtml(const DiagnosisRounds& rounds, const std::string& comp
   if (!compare_link.empty())
     h << "<p><a href=\"" << compare_link << "\">Model against flight, before and after adding everything found</a> "
          "(channels, stages, coefficients).</p>";
-  // The error round by round: each flight's free-simulation cost (what pds_compare reports).
+  // The error round by round: each flight's free-simulation cost (what pds_compare reports) and trim.
   h << "<h2>The error, round by round</h2><p>Each flight's trajectory cost (the weighted squared error of its free "
-       "simulation against the record, as pds_compare counts it) with the model as given, then after adding each round's "
-       "leader.</p><table><tr><th>flight</th><th>model as given</th>";
+       "simulation against the record, as pds_compare counts it) and where that simulation settles (parafoil alpha "
+       "over its last " << dynamics::kSettlingWindow_s << " s), with the model as given, then after adding each round's "
+       "leader. Red: the error rose; bold: the simulation settles in the other trim than the flight.</p>"
+       "<table><tr><th>flight</th><th>the flight settles</th><th>model as given</th>";
   for (const CandidateVerdict& v : rounds.found) h << "<th>+ " << v.candidate.label << "</th>";
   h << "</tr>";
-  const std::vector<DiagnosisFlight>& names = rounds.rounds.front().flights;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    h << "<tr><td class=\"l\">" << names[i].target.name << "</td>";
-    double prev = rounds.rounds.front().flight_cost_start[i];
-    h << "<td>" << prev << "</td>";
-    for (std::size_t k = 0; k < rounds.found.size(); ++k) {
-      const double c = k + 1 < rounds.rounds.size() ? rounds.rounds[k + 1].flight_cost_start[i] : rounds.flight_cost_final[i];
-      h << "<td" << (c > prev ? " class=\"worse\"" : "") << ">" << c << "</td>";
-      prev = c;
+  const std::vector<const std::vector<DiagnosisFlight>*> models = modelsInOrder(rounds);
+  auto trimText = [](const dynamics::TrimOutcome& t) {
+    std::ostringstream o;
+    o << std::setprecision(3) << trimName(t) << " trim, " << degrees(t.settled_alpha_rad) << "&deg;";
+    return o.str();
+  };
+  for (std::size_t i = 0; i < models.front()->size(); ++i) {
+    const DiagnosisFlight& flight = (*models.front())[i];
+    h << "<tr><td class=\"l\">" << flight.target.name << "</td><td>" << trimText(flight.flight_trim) << "</td>";
+    double prev = flight.cost_before;
+    for (std::size_t k = 0; k < models.size(); ++k) {
+      const DiagnosisFlight& m = (*models[k])[i];
+      const bool other_basin = m.model_trim.high_trim != m.flight_trim.high_trim;
+      h << "<td" << (k > 0 && m.cost_before > prev ? " class=\"worse\"" : "") << ">" << (other_basin ? "<b>" : "")
+        << m.cost_before << "<br><small>" << trimText(m.model_trim) << "</small>" << (other_basin ? "</b>" : "") << "</td>";
+      prev = m.cost_before;
     }
     h << "</tr>";
   }
   h << "</table>";
+  if (!rounds.basin_changes.empty()) {
+    h << "<h3>Changes of trim basin</h3><ul>";
+    for (const BasinChange& c : rounds.basin_changes)
+      h << "<li>Round " << c.round << ": adding " << c.leader << " moves the simulated drop of "
+        << (*models.front())[c.flight].target.name << " from the " << trimText(c.before) << " to the " << trimText(c.after)
+        << "; the flight itself settles at the " << trimText(c.flight_trim)
+        << (c.intoFlightTrim() ? " (the effect brings it to its trim)."
+                               : ": <b>the model's trim boundary is in the way</b> (the effect mends other flights and "
+                                 "sends this one to the other basin).")
+        << "</li>";
+    h << "</ul>";
+  }
   if (!found_plots_html.empty())
     h << "<h3>Before and after adding everything found, in the channels the first leader changes most</h3>\n" << found_plots_html;
   for (std::size_t k = 0; k < rounds.rounds.size(); ++k) {

@@ -20,6 +20,16 @@ dynamics::Scenario DiagnosisRounds::withFound(dynamics::Scenario base) const {
   return base;
 }
 
+std::vector<BasinChange> basinChanges(const std::vector<DiagnosisFlight>& before, const std::vector<DiagnosisFlight>& after,
+                                      int round, const std::string& leader) {
+  if (before.size() != after.size()) throw std::invalid_argument("basinChanges: the same flights needed before and after");
+  std::vector<BasinChange> out;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    if (before[i].model_trim.high_trim != after[i].model_trim.high_trim)
+      out.push_back({round, leader, i, before[i].model_trim, after[i].model_trim, after[i].flight_trim});
+  return out;
+}
+
 namespace {
 std::vector<double> trajectoryCosts(const std::vector<DiagnosisFlight>& flights) {
   std::vector<double> c;
@@ -54,6 +64,12 @@ DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<Dia
     // start is the cost after this round's leader (and the final cost after the last one).
     const dynamics::Scenario with = out.withFound(base);
     for (DiagnosisFlight& f : flights) f = rebaseDiagnosisFlight(std::move(f), with, opt.compare);
+    for (BasinChange& c : basinChanges(out.rounds.back().flights, flights, k, out.found.back().candidate.label)) {
+      if (opt.progress)
+        opt.progress("adding " + c.leader + " moves flight " + flights[c.flight].target.name + "'s simulated drop to the " +
+                     (c.after.high_trim ? "high" : "low") + " trim" + (c.intoFlightTrim() ? ", the flight's" : ", away from the flight's"));
+      out.basin_changes.push_back(std::move(c));
+    }
     if (k == max_rounds) {
       out.stop = RoundsStop::kRoundLimit;
       break;

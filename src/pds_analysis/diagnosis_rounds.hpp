@@ -25,12 +25,28 @@ enum class RoundsStop {
 };
 const char* roundsStopName(RoundsStop s);
 
+// A flight whose free simulation settles in the other trim once a round's leader is added: a
+// finding about the model's trim boundary, whatever the cost did (issue: a mended flight can flip
+// its partner to the other basin).
+struct BasinChange {
+  int round = 0;           // 1-based: the round whose leader was added
+  std::string leader;      // that leader's label
+  std::size_t flight = 0;  // index into the flights
+  dynamics::TrimOutcome before, after, flight_trim;
+  // Into the flight's own trim (a mend) or out of it (the model's trim boundary in the way).
+  bool intoFlightTrim() const { return after.high_trim == flight_trim.high_trim; }
+};
+// The flights of `after` whose model trim is in the other basin than in `before` (same flights, in order).
+std::vector<BasinChange> basinChanges(const std::vector<DiagnosisFlight>& before, const std::vector<DiagnosisFlight>& after,
+                                      int round, const std::string& leader);
+
 struct DiagnosisRounds {
   std::vector<DiagnosisRound> rounds;
   std::vector<CandidateVerdict> found;        // each round's leader, in order (fitted)
   std::optional<aero::AeroTable> table;       // the last refitted table among the leaders (--refit-aero)
   std::vector<double> flight_cost_final;      // each flight's trajectory cost with everything found
   std::vector<DiagnosisFlight> final_flights; // the flights prepared against base + everything found
+  std::vector<BasinChange> basin_changes;     // every flight a leader moved to the other trim
   RoundsStop stop = RoundsStop::kNothingSignificant;
   long simulations = 0;
   double wall_s = 0.0;

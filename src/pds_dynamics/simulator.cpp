@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "pds_dynamics/effect_registry.hpp"
 
@@ -14,7 +16,6 @@ constexpr double kMaxBodyRate_radps = 30.0;
 constexpr double kMaxAirspeed_mps = 400.0;
 constexpr double kMaxRelativePitch_rad = 170.0 * M_PI / 180.0;
 // Settled trim: the last 10 s of a run.
-constexpr double kTrimWindow_s = 10.0;
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 // Kinks closer than this to an output time are met at the output time (avoids sub-ulp steps).
@@ -39,14 +40,14 @@ TrimOutcome trimOver(const Samples& samples, double window_s, double split_alpha
   double sum = 0.0, lo = 1e300, hi = -1e300;
   int n = 0;
   for (const auto& s : samples) {
-    if (s.t_s < t_end - window_s) continue;
+    if (s.t_s < t_end - window_s || !std::isfinite(s.alpha_rad)) continue;
     sum += s.alpha_rad;
     lo = std::min(lo, s.alpha_rad);
     hi = std::max(hi, s.alpha_rad);
     ++n;
   }
-  out.settled_alpha_rad = sum / n;
-  out.alpha_spread_rad = hi - lo;
+  out.settled_alpha_rad = n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+  out.alpha_spread_rad = n ? hi - lo : std::numeric_limits<double>::quiet_NaN();
   out.high_trim = out.settled_alpha_rad > split_alpha_rad;
   out.window_start_s = t_end - window_s;
   out.window_end_s = t_end;
@@ -59,6 +60,14 @@ struct AlphaSample {
 }  // namespace
 
 TrimOutcome settledTrim(const std::vector<ModelSnapshot>& samples, double window_s, double split_alpha_rad) {
+  return trimOver(samples, window_s, split_alpha_rad);
+}
+
+TrimOutcome settledTrim(const std::vector<double>& t_s, const std::vector<double>& alpha_rad, double window_s,
+                        double split_alpha_rad) {
+  if (t_s.size() != alpha_rad.size()) throw std::invalid_argument("settledTrim: as many times as alphas needed");
+  std::vector<AlphaSample> samples(t_s.size());
+  for (std::size_t i = 0; i < t_s.size(); ++i) samples[i] = {t_s[i], alpha_rad[i]};
   return trimOver(samples, window_s, split_alpha_rad);
 }
 
@@ -306,7 +315,7 @@ SimulationResult Simulator::run(const std::function<void(const ModelSnapshot&)>&
     result.samples.push_back(step());
     if (on_sample) on_sample(result.samples.back());
   }
-  result.summary = summary(settledTrim(result.samples, kTrimWindow_s, sc.trim_split_alpha_rad));
+  result.summary = summary(settledTrim(result.samples, kSettlingWindow_s, sc.trim_split_alpha_rad));
   return result;
 }
 
@@ -319,7 +328,7 @@ SimulationSummary Simulator::runSummary(const std::function<void(const ModelSnap
     if (on_sample) on_sample(*s);
     if (done_) break;
   }
-  return summary(trimOver(alpha, kTrimWindow_s, sc.trim_split_alpha_rad));
+  return summary(trimOver(alpha, kSettlingWindow_s, sc.trim_split_alpha_rad));
 }
 
 SimulationSummary Simulator::summary(const TrimOutcome& trim) const {

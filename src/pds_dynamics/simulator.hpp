@@ -52,8 +52,14 @@ struct SimulationResult {
   SimulationSummary summary;
 };
 
+// The window a run's settled trim is taken over (its last seconds).
+inline constexpr double kSettlingWindow_s = 10.0;
 // The settled trim over the last `window_s` of a run (parafoil alpha mean and spread).
 TrimOutcome settledTrim(const std::vector<ModelSnapshot>& samples, double window_s, double split_alpha_rad);
+// The same for a measured alpha series (a flight's reduction): non-finite samples are skipped; with
+// none in the window the settled alpha is NaN.
+TrimOutcome settledTrim(const std::vector<double>& t_s, const std::vector<double>& alpha_rad, double window_s,
+                        double split_alpha_rad);
 
 class Simulator {
  public:

@@ -95,7 +95,12 @@ TEST(Diagnosis, TwoHiddenEffectsAreFoundInRoundsAndTheErrorFallsOnEveryFlight) {
     for (std::size_t k = 1; k < r.rounds.size(); ++k)
       EXPECT_LT(r.rounds[k].flight_cost_start[i], r.rounds[k - 1].flight_cost_start[i]) << "flight " << i << ", round " << k + 1;
     EXPECT_DOUBLE_EQ(r.flight_cost_final[i], r.rounds.back().flight_cost_start[i]);
+    // With both effects found each simulated drop settles where its flight does.
+    EXPECT_EQ(r.final_flights[i].model_trim.high_trim, r.final_flights[i].flight_trim.high_trim) << "flight " << i;
   }
+  // A leader may bring a drop into its flight's trim (the base model can miss it), never out of it.
+  for (const analysis::BasinChange& c : r.basin_changes)
+    EXPECT_TRUE(c.intoFlightTrim()) << "round " << c.round << ", flight " << c.flight << ": " << c.leader;
 }
 
 TEST(Diagnosis, RoundsStopAtTheLimitWithTheFinalCostAfterTheLastLeader) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "equation_error_test_support.hpp"
+#include "pds_analysis/diagnosis_rounds.hpp"
 
 using namespace pds;
 namespace fs = std::filesystem;
@@ -56,4 +57,30 @@ TEST(DiagnosisSharedRecords, GiveTheirTwoEffectsInTwoRoundsInTheEquationErrorVie
   EXPECT_LT(a.cost_after, 0.9 * first.cost_before);
   EXPECT_LT(second.cost_before, first.cost_before);
   EXPECT_LT(b.cost_after, 0.9 * second.cost_before);
+}
+
+// The trajectory view's trouble with this pair (README): the lift loss that mends p3d3 sends p3d5's
+// simulated drop to the high trim, while the flight settles low. A round that adds it reports that
+// as a change of basin, whatever the cost does.
+TEST(DiagnosisSharedRecords, AnEffectThatFlipsAFlightsTrimIsReportedAsABasinChange) {
+  const dynamics::Scenario base = dynamics::loadScenario(std::string(PDS_SOURCE_DIR) + "/config/v132.yaml");
+  const analysis::CompareOptions o = analysis::diagnosisCompareOptions();
+  const analysis::DiagnosisFlight as_given =
+      analysis::prepareDiagnosisFlight(base, replay::readDropRecord(fs::path(PDS_SHARED_RECORDS_DIR) / "p3d5_like"), o);
+  EXPECT_FALSE(as_given.flight_trim.high_trim) << as_given.flight_trim.settled_alpha_rad;
+  EXPECT_FALSE(as_given.model_trim.high_trim) << as_given.model_trim.settled_alpha_rad;
+
+  dynamics::Scenario with = base;
+  with.effects.push_back({"stage_lift_loss", {{"stage", 1}, {"factor", kTrueLiftFactor}}});
+  const analysis::DiagnosisFlight lifted = analysis::rebaseDiagnosisFlight(as_given, with, o);
+  const std::vector<analysis::BasinChange> changes = analysis::basinChanges({as_given}, {lifted}, 1, "stage_lift_loss(stage=1)");
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_FALSE(changes[0].before.high_trim);
+  EXPECT_TRUE(changes[0].after.high_trim);
+  EXPECT_FALSE(changes[0].flight_trim.high_trim);
+  EXPECT_FALSE(changes[0].intoFlightTrim());
+  EXPECT_GT(lifted.cost_before, as_given.cost_before);
+  // The flight's own trim does not depend on the model; the same model again moves nothing.
+  EXPECT_DOUBLE_EQ(lifted.flight_trim.settled_alpha_rad, as_given.flight_trim.settled_alpha_rad);
+  EXPECT_TRUE(analysis::basinChanges({as_given}, {analysis::rebaseDiagnosisFlight(as_given, base, o)}, 1, "none").empty());
 }
