@@ -19,7 +19,7 @@ STAGE_OF = {"stage_lift_loss": 1, "stage_drag_spike": 2}  # where the foreign ef
 
 
 def first_round(d):
-    return d["rounds"][0] if d.get("rounds") else d
+    return d["rounds"][0]
 
 
 def leader_overlay(diag_path, out_path):
@@ -82,11 +82,9 @@ def table(out, domains):
             whole = json.load(open(diag))
             d = first_round(whole)
             lead = d["ranking"][0] if d.get("ranking") else None
-            named = [f["effect"] for f in whole.get("found", [])] if "found" in whole else \
-                ([lead["effect"]] if lead and d["verdict"] == "effect_found" else [])
+            named = [f["effect"] for f in whole["found"]]
             found = bool(named)
-            found_cell = ", ".join(f["label"] for f in whole.get("found", [])) or "nothing"
-            found_cell += f" ({len(whole.get('rounds', [d]))})"
+            found_cell = (", ".join(f["label"] for f in whole["found"]) or "nothing") + f" ({len(whole['rounds'])})"
             if expect == ["none"]:
                 null_cases += 1
                 alarms += 1 if found else 0

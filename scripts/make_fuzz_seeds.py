@@ -3,7 +3,7 @@
 
 Usage: make_fuzz_seeds.py OUT_DIR [--record-to-bag PDS_RECORD_TO_BAG]
 Writes OUT_DIR/drop_record, OUT_DIR/scenario and (with --record-to-bag) OUT_DIR/bag from the shared
-sample records (test/data/shared_records, copied from ../shared/data), the bad-record corpus (test/bad_records), the
+sample records (test/data/shared_records), the bad-record corpus (test/bad_records), the
 bad-input corpus (test/bad_inputs, when it exists), the configs and the rostest scenarios.
 Large records are cut to their first rows: a fuzzer mutates small inputs much faster.
 """

@@ -135,8 +135,7 @@ int main(int argc, char** argv) {
   app.add_option("--model-record", a.model_records, "a model drop record (e.g. from pds_sim or a converted simulated bag) "
                                                     "instead of simulating, one per --flight");
   app.add_option("--flight", a.flights, "flight drop record (NAME.csv/NAME.yaml or the stem); repeatable")->required();
-  app.add_option("--out", a.out, "output directory: new, empty or an earlier pds output (replaced atomically when complete); a file or a "
-                 "folder with other files is refused")->required();
+  app.add_option("--out", a.out, kOutputFolderHelp)->required();
   app.add_option("--overlay", a.overlays, "scenario overlay applied to the model; the report shows before and after");
   app.add_option("--weights", a.weights_file, "YAML with weights: {channel: w} and optionally scales: {channel: SI}");
   app.add_option("--weight", a.weights, "one weight, channel=value (after --weights); repeatable");

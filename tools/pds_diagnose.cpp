@@ -38,8 +38,7 @@ int main(int argc, char** argv) {
   analysis::DiagnosisOptions opt;
   app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml)")->required()->check(CLI::ExistingFile);
   app.add_option("--flight", flights, "drop record (NAME.csv, NAME.yaml or the stem); repeat for more flights")->required();
-  app.add_option("--out", out_dir, "output directory: new, empty or an earlier pds output (replaced atomically when complete); a file or a "
-                 "folder with other files is refused")->required();
+  app.add_option("--out", out_dir, kOutputFolderHelp)->required();
   app.add_option("--overlay", overlays, "scenario overlay applied to the model first (e.g. an earlier round's overlay.yaml)");
   app.add_option("--effects", only, "only these effect ids (default: every registered effect)")
       ->check(CLI::IsMember(dynamics::EffectRegistry::instance().ids()));
@@ -124,7 +123,7 @@ int main(int argc, char** argv) {
               << ")\n";
     for (std::size_t i = 0; i < flights.size(); ++i)
       std::cout << "  flight " << rounds.rounds.front().flights[i].target.name << ": trajectory cost "
-                << rounds.rounds.front().flight_cost_start[i] << " -> " << rounds.flight_cost_final[i] << "\n";
+                << rounds.rounds.front().flights[i].cost_before << " -> " << rounds.finalFlights()[i].cost_before << "\n";
     for (const analysis::BasinChange& c : rounds.basin_changes)
       std::cout << "  " << (c.intoFlightTrim() ? "trim: " : "finding (the model's trim boundary): ") << "adding " << c.leader
                 << " moves flight " << rounds.rounds.front().flights[c.flight].target.name << "'s simulated drop to the "

@@ -31,8 +31,7 @@ int main(int argc, char** argv) {
   analysis::AeroFitOptions opt;
   app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml); its table is the prior")->required()->check(CLI::ExistingFile);
   app.add_option("--flight", flights, "drop record (NAME.csv, NAME.yaml or the stem); repeat for a joint fit")->required();
-  app.add_option("--out", out_dir, "output directory: new, empty or an earlier pds output (replaced atomically when complete); a file or a "
-                 "folder with other files is refused")->required();
+  app.add_option("--out", out_dir, kOutputFolderHelp)->required();
   app.add_option("--bounds", bounds_file, "bounds YAML (pds-fit-bounds/1); default: every entry, prior -+ max(30%, 0.05)")
       ->check(CLI::ExistingFile);
   app.add_option("--coefficients", coefficients, "fit only these entries (e.g. CL@10deg CD@10deg)");

@@ -81,8 +81,8 @@ int main(int argc, char** argv) {
               << "_parafoil.csv, " << name << "_summary.json" << (*noise_opt ? ", " + name + "_truth.yaml" : "") << "\n";
     return 0;
   } catch (const Interrupted&) {
-    const fs::path manifest = fs::path(out_dir) / ("." + name + kOutputStamp);
-    return reportInterrupted("pds_sim", fs::exists(manifest), (fs::path(out_dir) / name).string() + ".*");
+    return reportInterrupted("pds_sim", StagedFileSet::hasPreviousOutput(out_dir, name),
+                             (fs::path(out_dir) / name).string() + ".*");
   } catch (const InputError& e) {
     std::cerr << "pds_sim: error: " << e.what() << "\n";
     return 2;

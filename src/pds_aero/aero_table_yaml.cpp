@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "pds_common/angles.hpp"
 #include "pds_aero/aero_table.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/quoted_text.hpp"
@@ -11,7 +12,6 @@
 namespace pds::aero {
 
 namespace {
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr const char* kFormat = "pds-aero-table/1";
 
 PiecewiseLinearTable parseCoefficient(const YamlFields& f, const YAML::Node& root, const std::string& key) {

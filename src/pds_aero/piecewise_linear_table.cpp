@@ -4,12 +4,10 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include "pds_common/angles.hpp"
 
 namespace pds::aero {
 
-namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
-}
 
 OutOfRangeError::OutOfRangeError(std::string table, double alpha_rad, double lo_rad, double hi_rad) {
   std::ostringstream s;

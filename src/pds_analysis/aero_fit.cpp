@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "pds_common/angles.hpp"
 #include "pds_analysis/record_scenario.hpp"
 #include "pds_analysis/sensitivity_jacobian.hpp"
 #include "pds_common/input_error.hpp"
@@ -15,7 +16,6 @@
 namespace pds::analysis {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kInf = INFINITY;
 constexpr double kMaxFdFraction = 0.05;  // finite-difference step at most this fraction of the bounds span
 constexpr double kMinRandomStepFraction = 1e-3;  // random search stops when its step falls below this

@@ -10,6 +10,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "pds_common/angles.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/child_process.hpp"
 #include "pds_common/staged_output.hpp"
@@ -20,7 +21,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kCurveStep_deg = 0.5;
 const char* const kPlots[] = {"CL", "CD", "CM", "Cm_conf"};
 

@@ -170,7 +170,9 @@ void modelResiduals(const dynamics::Scenario& scenario, const dynamics::Simulati
 
 ModelTrack modelTrackFromSimulation(const dynamics::Scenario& scenario, const dynamics::SimulationResult& result,
                                     const FlightTarget& target, const CompareOptions& o, std::string label) {
-  return modelTrackFromRecord(recordFromSimulation(scenario, result), target, o, std::move(label));
+  ModelTrack track = modelTrackFromRecord(recordFromSimulation(scenario, result), target, o, std::move(label));
+  track.trim = result.summary.trim;
+  return track;
 }
 
 ModelTrack simulateTrack(const dynamics::Scenario& scenario, const dynamics::EffectList& effects,

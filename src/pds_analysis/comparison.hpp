@@ -12,6 +12,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,7 @@ struct ModelTrack {
   ChannelSeries values;  // SI, NaN where the model has no sample
   replay::DropRecord record;
   replay::FlightReduction reduction;
+  std::optional<dynamics::TrimOutcome> trim;  // where the simulation settles (none for a model record)
 };
 
 ModelTrack modelTrackFromRecord(const replay::DropRecord& model_record, const FlightTarget& target,

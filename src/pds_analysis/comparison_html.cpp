@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "pds_common/angles.hpp"
 #include "pds_analysis/comparison_output.hpp"
 
 namespace pds::analysis {
@@ -22,7 +23,6 @@ std::string htmlEscape(const std::string& s) {
 }
 
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 std::string esc(const std::string& s) { return htmlEscape(s); }
 

@@ -2,13 +2,13 @@
 // metrics are in the channel's display unit (given as "unit"); times are seconds since release.
 #include <cmath>
 
+#include "pds_common/angles.hpp"
 #include "pds_analysis/comparison_output.hpp"
 
 namespace pds::analysis {
 
 namespace {
 using nlohmann::json;
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "pds_common/angles.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/child_process.hpp"
 #include "pds_common/staged_output.hpp"
@@ -20,7 +21,6 @@ namespace pds::analysis {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kTableStep_rad = 0.5 * M_PI / 180.0;
 
 void put(std::ostream& o, double v) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "pds_common/angles.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/physical_bounds.hpp"
 
@@ -226,7 +227,7 @@ ComparisonReport compareInDetail(const FlightTarget& t, const ModelTrack& m, con
     if (!(bins <= kMaxAlphaBins))
       throw InputError("--alpha-bin-deg", "",
                        "bins of " + shortNumber(o.alpha_bin_deg) + " deg over the flight's parafoil alpha (" +
-                           shortNumber(lo * 180.0 / M_PI) + " to " + shortNumber(hi * 180.0 / M_PI) + " deg) make " +
+                           shortNumber(degrees(lo)) + " to " + shortNumber(degrees(hi)) + " deg) make " +
                            shortNumber(bins) + " bins, more than " + shortNumber(kMaxAlphaBins) + ": give wider bins");
     for (double e = std::floor(lo / bin_width) * bin_width; e <= hi; e += bin_width) r.alpha_bin_lo_rad.push_back(e);
   }

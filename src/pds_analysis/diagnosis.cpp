@@ -7,6 +7,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "pds_common/angles.hpp"
 #include "pds_analysis/aero_fit.hpp"
 #include "pds_analysis/noise_floor.hpp"
 #include "pds_analysis/record_scenario.hpp"
@@ -16,7 +17,6 @@
 namespace pds::analysis {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kAlphaBin_deg = 10.0;
 constexpr int kHeldOutIterations = 8;
 // Where an effect acts: samples whose weighted model change exceeds this fraction of the largest.
@@ -524,6 +524,8 @@ DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::D
   const WeightedResiduals noise = noiseFloor(f.target, o);
   f.noise_cost = noise.cost;
   for (std::size_t c = 0; c < kChannelCount; ++c) f.noise_channel_rms[c] = std::sqrt(noise.channel_nmse[c]) * o.scale[c];
+  f.flight_trim = dynamics::settledTrim(f.target.record.time_s, f.target.reduction.alpha_parafoil_rad,
+                                        dynamics::kSettlingWindow_s, base.trim_split_alpha_rad);
   return rebaseDiagnosisFlight(f, base, o);
 }
 
@@ -531,13 +533,11 @@ DiagnosisFlight rebaseDiagnosisFlight(DiagnosisFlight f, const dynamics::Scenari
   throwIfInterrupted();
   f.notes.clear();
   f.scenario = scenarioForRecord(base, f.target.record, f.target.reduction, &f.notes);
-  f.flight_trim = dynamics::settledTrim(f.target.record.time_s, f.target.reduction.alpha_parafoil_rad,
-                                        dynamics::kSettlingWindow_s, f.scenario.trim_split_alpha_rad);
   std::vector<double> r;
   try {
-    const dynamics::SimulationResult run = dynamics::Simulator(f.scenario, {}, nullptr, f.target.inputs).run();
-    f.model_trim = run.summary.trim;
-    r = weightedResiduals(f.target, modelTrackFromSimulation(f.scenario, run, f.target, o), o).r;
+    const ModelTrack track = simulateTrack(f.scenario, {}, f.target, o);
+    f.model_trim = *track.trim;
+    r = weightedResiduals(f.target, track, o).r;
   } catch (const dynamics::SimulationError&) {
     throw std::runtime_error("the base model diverges on flight " + f.target.name + ": nothing to diagnose against");
   }

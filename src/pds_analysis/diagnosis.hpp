@@ -67,8 +67,9 @@ struct DiagnosisFlight {
 };
 
 DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o);
-// The same flight against another model (base + what a diagnosis round found): its scenario and
-// cost_before anew; the reduction, residual layout and noise floor do not depend on the model.
+// The same flight against another model (base + what a diagnosis round found): its scenario,
+// cost_before and model_trim anew; the reduction, residual layout, noise floor and the flight's
+// own trim do not depend on the model.
 DiagnosisFlight rebaseDiagnosisFlight(DiagnosisFlight flight, const dynamics::Scenario& base, const CompareOptions& o);
 
 struct ParameterEstimate {

@@ -52,15 +52,6 @@ const char* trimName(const dynamics::TrimOutcome& t) {
   return !std::isfinite(t.settled_alpha_rad) ? "unknown" : t.high_trim ? "high" : "low";
 }
 
-// The flights as each model judged them: as given, after each round's leader (the last round's start
-// or, when the rounds stopped at their limit, the final preparation).
-std::vector<const std::vector<DiagnosisFlight>*> modelsInOrder(const DiagnosisRounds& rounds) {
-  std::vector<const std::vector<DiagnosisFlight>*> m;
-  for (const DiagnosisRound& r : rounds.rounds) m.push_back(&r.flights);
-  if (rounds.stop == RoundsStop::kRoundLimit) m.push_back(&rounds.final_flights);
-  return m;
-}
-
 nlohmann::json pairs(const std::vector<std::pair<std::string, double>>& v) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [k, x] : v) j[k] = x;
@@ -138,7 +129,7 @@ nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptio
   j["stop"] = roundsStopName(rounds.stop);
   // Each flight's free simulation (cost and settled trim): the model as given, then after each leader.
   nlohmann::json fall = nlohmann::json::array(), trims = nlohmann::json::array();
-  const std::vector<const std::vector<DiagnosisFlight>*> models = modelsInOrder(rounds);
+  const std::vector<const std::vector<DiagnosisFlight>*> models = rounds.flightsByModel();
   for (std::size_t i = 0; i < models.front()->size(); ++i) {
     nlohmann::json cost = nlohmann::json::array(), alpha = nlohmann::json::array(), basin = nlohmann::json::array();
     for (const std::vector<DiagnosisFlight>* m : models) {
@@ -233,7 +224,7 @@ void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<Diag
   h << "</table>";
   if (r.verdict == "effect_found") {
     const CandidateVerdict& v = r.ranking.front();
-    h << "<h3>Leader: " << v.candidate.label << "</h2><p>" << v.candidate.description << "</p><ul>";
+    h << "<h3>Leader: " << v.candidate.label << "</h3><p>" << v.candidate.description << "</p><ul>";
     h << "<li>acts from t = " << v.acts.t_start_s << " to " << v.acts.t_end_s << " s after release, in stage(s)";
     for (int s : v.acts.stages) h << " " << s;
     h << ", at parafoil alpha " << v.acts.alpha_lo_deg << " to " << v.acts.alpha_hi_deg << " deg</li>";
@@ -275,7 +266,7 @@ std::string diagnosisHtml(const DiagnosisRounds& rounds, const std::string& comp
        "<table><tr><th>flight</th><th>the flight settles</th><th>model as given</th>";
   for (const CandidateVerdict& v : rounds.found) h << "<th>+ " << v.candidate.label << "</th>";
   h << "</tr>";
-  const std::vector<const std::vector<DiagnosisFlight>*> models = modelsInOrder(rounds);
+  const std::vector<const std::vector<DiagnosisFlight>*> models = rounds.flightsByModel();
   auto trimText = [](const dynamics::TrimOutcome& t) {
     std::ostringstream o;
     o << std::setprecision(3) << trimName(t) << " trim, " << degrees(t.settled_alpha_rad) << "&deg;";

@@ -1,7 +1,6 @@
 #include "pds_analysis/diagnosis_rounds.hpp"
 
 #include <chrono>
-#include <sstream>
 #include <stdexcept>
 
 namespace pds::analysis {
@@ -20,6 +19,17 @@ dynamics::Scenario DiagnosisRounds::withFound(dynamics::Scenario base) const {
   return base;
 }
 
+const std::vector<DiagnosisFlight>& DiagnosisRounds::finalFlights() const {
+  return stop == RoundsStop::kRoundLimit ? after_limit : rounds.back().flights;
+}
+
+std::vector<const std::vector<DiagnosisFlight>*> DiagnosisRounds::flightsByModel() const {
+  std::vector<const std::vector<DiagnosisFlight>*> m;
+  for (const DiagnosisRound& r : rounds) m.push_back(&r.flights);
+  if (stop == RoundsStop::kRoundLimit) m.push_back(&after_limit);
+  return m;
+}
+
 std::vector<BasinChange> basinChanges(const std::vector<DiagnosisFlight>& before, const std::vector<DiagnosisFlight>& after,
                                       int round, const std::string& leader) {
   if (before.size() != after.size()) throw std::invalid_argument("basinChanges: the same flights needed before and after");
@@ -30,14 +40,6 @@ std::vector<BasinChange> basinChanges(const std::vector<DiagnosisFlight>& before
   return out;
 }
 
-namespace {
-std::vector<double> trajectoryCosts(const std::vector<DiagnosisFlight>& flights) {
-  std::vector<double> c;
-  for (const DiagnosisFlight& f : flights) c.push_back(f.cost_before);
-  return c;
-}
-}  // namespace
-
 DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<DiagnosisFlight> flights,
                                  const DiagnosisOptions& opt, int max_rounds) {
   if (max_rounds < 1) throw std::invalid_argument("diagnoseInRounds: max_rounds must be at least 1");
@@ -46,9 +48,8 @@ DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<Dia
   for (int k = 1;; ++k) {
     if (opt.progress) opt.progress("round " + std::to_string(k) + (k == 1 ? " (the model as given)" : " (with what earlier rounds found)"));
     DiagnosisRound round;
-    round.flight_cost_start = trajectoryCosts(flights);
     round.result = diagnose(flights, opt);
-    round.flights = flights;
+    round.flights = flights;  // a copy: the next round rebases `flights`
     out.simulations += round.result.simulations + static_cast<long>(flights.size());
     const bool found = round.result.verdict == "effect_found";
     if (found) {
@@ -60,8 +61,7 @@ DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<Dia
       out.stop = RoundsStop::kNothingSignificant;
       break;
     }
-    // Every round's flights are prepared against base + everything found so far: the next round's
-    // start is the cost after this round's leader (and the final cost after the last one).
+    // The next round's flights: against base + everything found so far.
     const dynamics::Scenario with = out.withFound(base);
     for (DiagnosisFlight& f : flights) f = rebaseDiagnosisFlight(std::move(f), with, opt.compare);
     for (BasinChange& c : basinChanges(out.rounds.back().flights, flights, k, out.found.back().candidate.label)) {
@@ -72,11 +72,10 @@ DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<Dia
     }
     if (k == max_rounds) {
       out.stop = RoundsStop::kRoundLimit;
+      out.after_limit = std::move(flights);
       break;
     }
   }
-  out.flight_cost_final = trajectoryCosts(flights);
-  out.final_flights = std::move(flights);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

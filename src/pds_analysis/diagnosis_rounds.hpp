@@ -13,10 +13,9 @@ namespace pds::analysis {
 
 struct DiagnosisRound {
   DiagnosisResult result;
-  std::vector<DiagnosisFlight> flights;  // as this round judged them (base + everything found before)
-  // Each flight's free-simulation (trajectory) cost at the start of the round, whatever the domain:
-  // what pds_compare reports for the model with everything found before this round.
-  std::vector<double> flight_cost_start;
+  // As this round judged them (base + everything found before): each one's cost_before is its
+  // free-simulation (trajectory) cost, whatever the domain, what pds_compare reports for that model.
+  std::vector<DiagnosisFlight> flights;
 };
 
 enum class RoundsStop {
@@ -44,13 +43,18 @@ struct DiagnosisRounds {
   std::vector<DiagnosisRound> rounds;
   std::vector<CandidateVerdict> found;        // each round's leader, in order (fitted)
   std::optional<aero::AeroTable> table;       // the last refitted table among the leaders (--refit-aero)
-  std::vector<double> flight_cost_final;      // each flight's trajectory cost with everything found
-  std::vector<DiagnosisFlight> final_flights; // the flights prepared against base + everything found
+  // Only when the rounds stopped at their limit: the flights with the last leader added too (else
+  // the last round's flights are those with everything found).
+  std::vector<DiagnosisFlight> after_limit;
   std::vector<BasinChange> basin_changes;     // every flight a leader moved to the other trim
   RoundsStop stop = RoundsStop::kNothingSignificant;
   long simulations = 0;
   double wall_s = 0.0;
   const DiagnosisResult& last() const { return rounds.back().result; }
+  // The flights against base + everything found (cost_before: each flight's final cost).
+  const std::vector<DiagnosisFlight>& finalFlights() const;
+  // The flights as each model judged them: as given, then after each round's leader.
+  std::vector<const std::vector<DiagnosisFlight>*> flightsByModel() const;
   // base + every effect found (and the refitted table): the scenario overlay.yaml describes.
   dynamics::Scenario withFound(dynamics::Scenario base) const;
 };

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "pds_common/angles.hpp"
 #include "pds_analysis/diagnosis.hpp"
 #include "pds_analysis/equation_error.hpp"
 #include "pds_analysis/simulated_record.hpp"
@@ -17,7 +18,6 @@
 namespace pds::analysis {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kActsFraction = 0.05;
 constexpr double kEffectStepOfSpan = 1e-2;  // a window edge must cross samples to change anything
 constexpr double kTableStep = 1e-3;

@@ -6,13 +6,13 @@
 #include <map>
 #include <optional>
 
+#include "pds_common/angles.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/physical_bounds.hpp"
 
 namespace pds::analysis {
 
 namespace {
-constexpr double kDegToRad = M_PI / 180.0;
 
 double wrapDeg(double a) { return a - 360.0 * std::round(a / 360.0); }
 

@@ -2,12 +2,10 @@
 
 #include <cmath>
 #include <sstream>
+#include "pds_common/angles.hpp"
 
 namespace pds::analysis {
 
-namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
-}
 
 aero::CanopyGeometry canopyGeometry(const dynamics::Scenario& s) {
   return {s.parafoil.line_length_m, s.parafoil.chord_m, s.parafoil.rigging_angle_rad};

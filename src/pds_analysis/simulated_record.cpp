@@ -3,13 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pds_common/angles.hpp"
 #include "pds_common/atomic_file.hpp"
 
 namespace pds::analysis {
 
-namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
-}
 
 replay::DropRecordMeta metaFromScenario(const dynamics::Scenario& sc) {
   replay::DropRecordMeta m;

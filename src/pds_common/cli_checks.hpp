@@ -8,24 +8,16 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 #include <string>
 
+#include "pds_common/physical_bounds.hpp"
 #include "pds_common/quoted_text.hpp"
 
 namespace pds::cli {
 
-namespace detail {
-inline std::string text(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-}  // namespace detail
-
 // A finite number in [lo, hi] (or (lo, hi] when `above_lo`), with its unit for the message.
 inline CLI::Validator finiteIn(double lo, double hi, const std::string& unit = "", bool above_lo = false) {
-  const std::string range = (above_lo ? "above " : "from ") + detail::text(lo) + " to " + detail::text(hi) +
+  const std::string range = (above_lo ? "above " : "from ") + pds::shortNumber(lo) + " to " + pds::shortNumber(hi) +
                             (unit.empty() ? "" : " " + unit);
   return CLI::Validator(
       [=](std::string& s) -> std::string {
@@ -37,7 +29,7 @@ inline CLI::Validator finiteIn(double lo, double hi, const std::string& unit = "
         if (v < lo || v > hi || (above_lo && !(v > lo))) return "expected a number " + range + ", got " + pds::quoteInput(s);
         return "";
       },
-      (above_lo ? "in (" : "in [") + detail::text(lo) + ", " + detail::text(hi) + "]" + (unit.empty() ? "" : " " + unit));
+      (above_lo ? "in (" : "in [") + pds::shortNumber(lo) + ", " + pds::shortNumber(hi) + "]" + (unit.empty() ? "" : " " + unit));
 }
 
 // A whole number in [lo, hi].

@@ -24,7 +24,6 @@ std::string whyNotAnInputFile(const std::filesystem::path& path) {
     default:
       return "is not a regular file";
   }
-  return "";
 }
 
 }  // namespace pds

@@ -43,7 +43,7 @@ std::string rangeProblem(const PhysicalRange& range, double value);
 // "" when duration_s * rate_hz gives 1 to bounds::kMaxOutputSamples output samples; else why not.
 std::string sampleCountProblem(double duration_s, double rate_hz);
 
-// A number for a message: shortest round-trip text, so 1e308 stays "1e+308", not 309 digits.
+// A number for a message: six significant digits, so 1e308 stays "1e+308", not 309 digits.
 std::string shortNumber(double value);
 
 }  // namespace pds

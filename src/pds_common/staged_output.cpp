@@ -77,13 +77,20 @@ void stampOutputFolder(const fs::path& dir) {
   writeFileAtomically(dir / kOutputStamp, [](std::ostream& o) { o << outputStampText(); });
 }
 
-fs::path makeStagingDirectory(const fs::path& target) {
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  std::string tmpl = (parent / (target.filename().string() + ".tmp-XXXXXX")).string();
+namespace {
+// A fresh directory PREFIX-XXXXXX (mkdtemp) in an existing folder.
+fs::path makeUniqueDirectory(const fs::path& prefix) {
+  std::string tmpl = prefix.string() + "XXXXXX";
   if (!::mkdtemp(tmpl.data()))
     throw std::runtime_error("cannot create a staging folder " + tmpl + ": " + std::strerror(errno));
   return tmpl;
+}
+}  // namespace
+
+fs::path makeStagingDirectory(const fs::path& target) {
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  fs::create_directories(parent);
+  return makeUniqueDirectory(parent / (target.filename().string() + ".tmp-"));
 }
 
 StagedOutput::StagedOutput(const fs::path& target, std::string option) : option_(std::move(option)) {
@@ -140,16 +147,20 @@ StagedFileSet::StagedFileSet(const fs::path& dir, const std::string& stem, std::
     : dir_(dir), manifest_(manifestOf(dir, stem)), names_(std::move(names)) {
   check(dir_, stem, names_, option);
   previous_ = readManifest(manifest_);
-  std::error_code ec;
   made_dir_ = !fs::exists(dir_);
   fs::create_directories(dir_);
-  std::string tmpl = (dir_ / ("." + stem + ".tmp-XXXXXX")).string();
-  if (!::mkdtemp(tmpl.data())) {
-    const std::string why = std::strerror(errno);
+  try {
+    staging_ = makeUniqueDirectory(dir_ / ("." + stem + ".tmp-"));
+  } catch (...) {
+    std::error_code ec;
     if (made_dir_) fs::remove(dir_, ec);
-    throw std::runtime_error("cannot create a staging folder " + tmpl + ": " + why);
+    throw;
   }
-  staging_ = tmpl;
+}
+
+bool StagedFileSet::hasPreviousOutput(const fs::path& dir, const std::string& stem) {
+  std::error_code ec;
+  return fs::is_regular_file(manifestOf(dir, stem), ec);
 }
 
 StagedFileSet::~StagedFileSet() {

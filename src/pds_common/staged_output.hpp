@@ -12,6 +12,10 @@
 namespace pds {
 
 inline constexpr const char* kOutputStamp = ".pds-output";
+// The --out help of the tools that write a folder (StagedOutput).
+inline constexpr const char* kOutputFolderHelp =
+    "output directory: new, empty or an earlier pds output (replaced atomically when complete); a file or a folder "
+    "with other files is refused";
 
 // Throws pds::InputError naming `option` and `target` when a tool's output folder may not go
 // there: a file (or anything but a folder), or a non-empty folder without the stamp. Creates nothing.
@@ -54,6 +58,8 @@ class StagedFileSet {
   // is a file. Creates nothing (a tool calls it before its long work).
   static void check(const std::filesystem::path& dir, const std::string& stem, const std::vector<std::string>& names,
                     const std::string& option = "--out");
+  // Whether DIR holds an earlier output of `stem` (what a Ctrl-C keeps).
+  static bool hasPreviousOutput(const std::filesystem::path& dir, const std::string& stem);
   // check(), then creates the staging (and DIR when missing).
   StagedFileSet(const std::filesystem::path& dir, const std::string& stem, std::vector<std::string> names,
                 const std::string& option = "--out");

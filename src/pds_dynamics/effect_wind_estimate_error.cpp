@@ -5,11 +5,11 @@
 // reduction stops trusting the estimate.
 #include <cmath>
 
+#include "pds_common/angles.hpp"
 #include "pds_dynamics/effect.hpp"
 
 namespace pds::dynamics {
 namespace {
-constexpr double kDegToRad = M_PI / 180.0;
 
 class WindEstimateError final : public Effect {
  public:

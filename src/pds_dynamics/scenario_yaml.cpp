@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pds_common/angles.hpp"
 #include "pds_common/input_file.hpp"
 #include "pds_common/quoted_text.hpp"
 #include "pds_common/yaml_fields.hpp"
@@ -11,7 +12,6 @@ namespace pds::dynamics {
 
 namespace {
 namespace fs = std::filesystem;
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr const char* kFormat = "pds-scenario/1";
 constexpr int kMaxBaseDepth = 8;
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pds_common/angles.hpp"
 #include "pds_dynamics/effect_registry.hpp"
 
 namespace pds::dynamics {
@@ -15,8 +16,6 @@ namespace {
 constexpr double kMaxBodyRate_radps = 30.0;
 constexpr double kMaxAirspeed_mps = 400.0;
 constexpr double kMaxRelativePitch_rad = 170.0 * M_PI / 180.0;
-// Settled trim: the last 10 s of a run.
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 // Kinks closer than this to an output time are met at the output time (avoids sub-ulp steps).
 constexpr double kTimeEps_s = 1e-9;

@@ -75,7 +75,7 @@ int bagToRecordMain(int argc, char** argv) {
   app.add_option("--namespace", ns, "topic namespace (default: the first of /flight and /pds the bag holds)");
   CLI11_PARSE(app, argc, argv);
   installInterruptHandler("pds_bag_to_record");
-  auto kept = [&] { return !name.empty() && fs::exists(fs::path(out) / ("." + name + kOutputStamp)); };
+  auto kept = [&] { return !name.empty() && StagedFileSet::hasPreviousOutput(out, name); };
   return guarded("pds_bag_to_record", (fs::path(out) / name).string() + ".*", kept, [&] {
     const BagDrop drop = readBagDrop(bag, ns);
     replay::DropRecord r = recordFromStates(drop.states, drop.meta);

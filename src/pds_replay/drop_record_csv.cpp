@@ -162,12 +162,13 @@ class RowReader {
 
   void checkTime(std::size_t line_number, std::string_view text) {
     const double t_s = record_.time_s.back();
+    // A valid number, shown as written unless it is too long to echo.
+    std::string shown = text.size() <= kQuotedPrefix ? std::string(text) : quoteInput(text);
     if (record_.time_s.size() > 1 && !(t_s > record_.time_s[record_.time_s.size() - 2]))
       throw InputError(file_, lineWhere(line_number),
-                       "time_s must strictly increase, got " +
-                           (text.size() <= kQuotedPrefix ? std::string(text) : quoteInput(text)) + " after " + previous_time_text_ +
-                           " (line " + std::to_string(previous_time_line_) + ")");
-    previous_time_text_ = text.size() <= kQuotedPrefix ? std::string(text) : quoteInput(text);
+                       "time_s must strictly increase, got " + shown + " after " + previous_time_text_ + " (line " +
+                           std::to_string(previous_time_line_) + ")");
+    previous_time_text_ = std::move(shown);
     previous_time_line_ = line_number;
   }
 

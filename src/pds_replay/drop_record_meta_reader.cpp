@@ -127,15 +127,9 @@ class MetaReader {
     return *value;
   }
 
-  // A number within its physical range (physical_bounds.hpp).
-  double bounded(const YAML::Node& node, const std::string& path, const PhysicalRange& range) const {
-    const double value = number(node, path);
-    if (const std::string why = rangeProblem(range, value); !why.empty()) fail(path, node, why);
-    return value;
-  }
-
-  double positiveBounded(const YAML::Node& node, const std::string& path, const PhysicalRange& range) const {
-    const double value = positive(node, path);
+  // A number within its physical range (physical_bounds.hpp); with `positive` also > 0 (said first).
+  double bounded(const YAML::Node& node, const std::string& path, const PhysicalRange& range, bool positive = false) const {
+    const double value = positive ? this->positive(node, path) : number(node, path);
     if (const std::string why = rangeProblem(range, value); !why.empty()) fail(path, node, why);
     return value;
   }
@@ -176,17 +170,17 @@ class MetaReader {
     const std::string at = "vehicle";
     requireMap(vehicle, at);
     onlyKeys(vehicle, {"mass_kg", "inertia_kgm2", "drag_area_m2", "confluence_to_cg_m"}, at);
-    meta.vehicle_mass_kg = positiveBounded(require(vehicle, at, "mass_kg"), join(at, "mass_kg"), bounds::kVehicleMass_kg);
+    meta.vehicle_mass_kg = bounded(require(vehicle, at, "mass_kg"), join(at, "mass_kg"), bounds::kVehicleMass_kg, true);
     const std::string inertia_key = join(at, "inertia_kgm2");
     const YAML::Node inertia = require(vehicle, at, "inertia_kgm2");
     if (!inertia.IsSequence() || inertia.size() != kInertiaComponents)
       fail(inertia_key, inertia, "expected a list of 3 numbers [Ixx, Iyy, Izz], found " + describe(inertia));
     for (std::size_t i = 0; i < kInertiaComponents; ++i)
-      meta.vehicle_inertia_kgm2[i] = positiveBounded(inertia[i], indexed(inertia_key, i), bounds::kInertia_kgm2);
+      meta.vehicle_inertia_kgm2[i] = bounded(inertia[i], indexed(inertia_key, i), bounds::kInertia_kgm2, true);
     meta.vehicle_drag_area_m2 =
-        positiveBounded(require(vehicle, at, "drag_area_m2"), join(at, "drag_area_m2"), bounds::kDragArea_m2);
+        bounded(require(vehicle, at, "drag_area_m2"), join(at, "drag_area_m2"), bounds::kDragArea_m2, true);
     meta.confluence_to_cg_m =
-        positiveBounded(require(vehicle, at, "confluence_to_cg_m"), join(at, "confluence_to_cg_m"), bounds::kLength_m);
+        bounded(require(vehicle, at, "confluence_to_cg_m"), join(at, "confluence_to_cg_m"), bounds::kLength_m, true);
   }
 
   void readParafoil(const YAML::Node& parafoil, DropRecordMeta& meta) const {
@@ -195,7 +189,7 @@ class MetaReader {
     onlyKeys(parafoil, {"mass_kg", "final_area_m2", "span_m", "chord_m", "line_length_m", "rigging_angle_deg",
                         "hanging_angle_deg"}, at);
     const auto positiveKey = [&](const char* key, const PhysicalRange& range) {
-      return positiveBounded(require(parafoil, at, key), join(at, key), range);
+      return bounded(require(parafoil, at, key), join(at, key), range, true);
     };
     meta.parafoil_mass_kg = positiveKey("mass_kg", bounds::kParafoilMass_kg);
     meta.final_area_m2 = positiveKey("final_area_m2", bounds::kArea_m2);
@@ -216,7 +210,7 @@ class MetaReader {
       onlyKeys(stage, {"start_s", "area_m2", "inflate_s"}, at);
       staging::Stage s;
       s.start_s = bounded(require(stage, at, "start_s"), join(at, "start_s"), bounds::kTime_s);
-      s.area_m2 = positiveBounded(require(stage, at, "area_m2"), join(at, "area_m2"), bounds::kArea_m2);
+      s.area_m2 = bounded(require(stage, at, "area_m2"), join(at, "area_m2"), bounds::kArea_m2, true);
       s.inflate_s = nonNegative(require(stage, at, "inflate_s"), join(at, "inflate_s"));
       if (const std::string why = rangeProblem(bounds::kInflation_s, s.inflate_s); !why.empty())
         fail(join(at, "inflate_s"), stage["inflate_s"], why);

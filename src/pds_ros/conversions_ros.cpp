@@ -5,15 +5,14 @@
 #include <limits>
 #include <stdexcept>
 
+#include "pds_common/angles.hpp"
 #include "pds_common/input_error.hpp"
 
 namespace pds::rosio {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// The same constants as the batch writer (simulated_record.cpp), so conversions agree bit for bit.
-constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr double kDegToRad = M_PI / 180.0;
+// The degree constants are pds_common/angles.hpp's, as the batch writer's (simulated_record.cpp): conversions agree bit for bit.
 
 // NED -> ENU swaps x and y and negates z; FRD -> FLU negates y and z.
 const Eigen::Matrix3d& nedToEnu() {

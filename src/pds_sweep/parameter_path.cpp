@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pds_common/angles.hpp"
 #include "pds_common/physical_bounds.hpp"
 #include "pds_dynamics/effect_registry.hpp"
 
@@ -13,7 +14,6 @@ namespace pds::sweep {
 
 namespace {
 using dynamics::Scenario;
-constexpr double kDegToRad = M_PI / 180.0;
 
 // A plain number of the scenario: where it lives, its YAML unit's factor to SI, whether it must be > 0,
 // and its physical range in the YAML unit (as the scenario loader checks it; none: any number).

@@ -2,9 +2,9 @@
 // core and, under mpirun, across machines.
 #include <CLI/CLI.hpp>
 
-#include "pds_common/interruption.hpp"
-
 #include "pds_common/cli_checks.hpp"
+#include "pds_common/interruption.hpp"
+#include "pds_common/staged_output.hpp"
 #include "pds_sweep/cluster.hpp"
 #include "pds_sweep/sweep_driver.hpp"
 
@@ -18,8 +18,7 @@ int main(int argc, char** argv) {
                "run again. Across machines: mpirun -np N pds_sweep ... (same results, same order)."};
   app.add_option("--model", o.model, "scenario YAML (format pds-scenario/1), e.g. config/v132.yaml")->required();
   app.add_option("--study", o.study, "study YAML (format pds-study/1), e.g. config/studies/pitch_grid.yaml")->required();
-  app.add_option("--out", o.out, "output directory: new, empty or an earlier pds output (replaced atomically when complete); a file or a "
-                 "folder with other files is refused")->required();
+  app.add_option("--out", o.out, pds::kOutputFolderHelp)->required();
   app.add_option("--threads", o.threads, "threads per rank (default: the cores of the machine shared by its ranks)")
       ->check(pds::cli::countIn(1, pds::cli::kMaxThreads));
   app.add_flag("--fresh", o.fresh, "discard OUT.partial and start again instead of resuming");

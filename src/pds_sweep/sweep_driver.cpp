@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -30,7 +29,6 @@ namespace pds::sweep {
 namespace fs = std::filesystem;
 
 namespace {
-volatile std::sig_atomic_t g_stop = 0;
 constexpr long kRunsPerThreadPerRound = 8;
 constexpr int kExitInterrupted = 130;
 
@@ -87,7 +85,7 @@ class Sweep {
     if (root() && !o_.quiet) std::fprintf(stderr, "pds_sweep: %s\n", s.c_str());
   }
   bool localStop() const {
-    return g_stop != 0 || interruptRequested() || (o_.stop_after > 0 && done_here_ >= o_.stop_after);
+    return interruptRequested() || (o_.stop_after > 0 && done_here_ >= o_.stop_after);
   }
   std::vector<long> todoOnRoot();
   void runRound(const std::vector<long>& mine, Progress& progress);
@@ -240,8 +238,6 @@ int Sweep::finish() {
   return 0;
 }
 }  // namespace
-
-void requestStop() { g_stop = 1; }
 
 int runSweep(Cluster& cluster, const SweepOptions& options) {
   try {

@@ -23,9 +23,6 @@ struct SweepOptions {
   std::string command_line;
 };
 
-// Set from a signal handler (SIGINT, SIGTERM): the runs in progress finish, nothing new starts.
-void requestStop();
-
 // Returns the process exit status: 0 done, 2 bad input, 1 other failure, 130 interrupted (resumable).
 int runSweep(Cluster& cluster, const SweepOptions& options);
 

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "pds_common/angles.hpp"
 #include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_dynamics/simulator.hpp"
@@ -14,7 +15,6 @@
 namespace pds::sweep {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 // Peaks over the output samples, as they are made.
 struct PeakTracker {

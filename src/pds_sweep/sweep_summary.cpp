@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "pds_common/angles.hpp"
 #include "pds_aero/confluence_moment.hpp"
 #include "pds_sweep/result_table.hpp"
 #include "pds_sweep/sweep_runner.hpp"
@@ -13,7 +14,6 @@ namespace pds::sweep {
 
 namespace {
 using nlohmann::json;
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr std::size_t kMaxSlices = 200;
 constexpr std::size_t kMaxReasons = 10;
 // A run whose parafoil alpha still varies by more than this over the settling window has not settled:

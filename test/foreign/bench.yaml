@@ -97,7 +97,7 @@ cases:
     drops:
       - {trim: low, initial_pitch_deg: 0.0, staging: v132, seed: 1517}
       - {trim: high, initial_pitch_deg: -21.0, staging: v132, seed: 1518}
-  - id: lift_loss_and_drag_spike    # two at once, like ../shared/data
+  - id: lift_loss_and_drag_spike    # two at once, like test/data/shared_records
     expect: [stage_lift_loss, stage_drag_spike]
     effects: {stage1_lift_factor: 0.75, stage2_drag_peak: 0.3, drag_bump_s: 2.8}
     comparable: {stage_lift_loss.factor: 0.75, stage_drag_spike.delta_CD: 0.15, stage_drag_spike.duration_s: 2.8}

@@ -47,10 +47,13 @@ double* effectField(Effects& e, const std::string& name) {
   return it == fields.end() ? nullptr : &(e.*(it->second));
 }
 
-std::string fmt(double v) {
+// A flow mapping {k: v, ...} of a manifest map, for the truth file.
+std::string flowMap(const std::map<std::string, double>& m) {
   std::ostringstream s;
   s.precision(10);
-  s << v;
+  s << "{";
+  for (auto it = m.begin(); it != m.end(); ++it) s << (it == m.begin() ? "" : ", ") << it->first << ": " << it->second;
+  s << "}";
   return s.str();
 }
 }  // namespace
@@ -161,19 +164,7 @@ std::vector<GeneratedDrop> generateCase(const Bench& bench, const BenchCase& c, 
     std::ostringstream truth;
     truth << "case: " << c.id << "\ntrim: " << d.trim << "\nexpect: [";
     for (std::size_t i = 0; i < c.expect.size(); ++i) truth << (i ? ", " : "") << c.expect[i];
-    truth << "]\neffects: {";
-    bool first = true;
-    for (const auto& [k, v] : c.effects) {
-      truth << (first ? "" : ", ") << k << ": " << fmt(v);
-      first = false;
-    }
-    truth << "}\ncomparable: {";
-    first = true;
-    for (const auto& [k, v] : c.comparable) {
-      truth << (first ? "" : ", ") << k << ": " << fmt(v);
-      first = false;
-    }
-    truth << "}\n";
+    truth << "]\neffects: " << flowMap(c.effects) << "\ncomparable: " << flowMap(c.comparable) << "\n";
     const std::string name = c.id + "_" + d.trim;
     writeForeignRecord(dir, name, "foreign truth model, bench case " + c.id + " (" + d.trim + " trim)", p, init, run,
                        sn, Nominal{}, truth.str());

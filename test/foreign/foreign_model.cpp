@@ -83,13 +83,18 @@ double windAt(const Params& p, double alt_m) { return p.wind0_mps + p.wind_shear
 
 struct Derived {
   std::array<double, 12> dy;
-  double canopy_alpha, vehicle_alpha, area, rel_yaw, rel_yaw_rate, ax_body, az_body, wind, rho;
+  double canopy_alpha, vehicle_alpha, area, rel_yaw, ax_body, az_body, wind, rho;
 };
 
 double relYaw(const Effects& e, double t, double t0) {
   if (e.line_twist_deg == 0.0) return 0.0;
   const double s = t - t0;
   return e.line_twist_deg * kDeg * std::exp(-s / e.twist_decay_s) * std::cos(2.0 * M_PI * s / e.twist_period_s);
+}
+// Its rate, for the recorded yaw rate only (central difference; not needed by the dynamics).
+double relYawRate(const Effects& e, double t, double t0) {
+  const double h = 1e-4;
+  return (relYaw(e, t + h, t0) - relYaw(e, t - h, t0)) / (2.0 * h);
 }
 
 Derived rhs(const Params& p, double t0, double t, const double* y) {
@@ -133,10 +138,6 @@ Derived rhs(const Params& p, double t0, double t, const double* y) {
   out.vehicle_alpha = thV - gammaV;
   const Stage* st2 = p.stages.size() >= 2 ? &p.stages[1] : nullptr;
   out.rel_yaw = relYaw(e, t, t0);
-  {
-    const double h = 1e-4;
-    out.rel_yaw_rate = (relYaw(e, t + h, t0) - relYaw(e, t - h, t0)) / (2.0 * h);
-  }
 
   V2 fP = -1.0 * fs;
   fP.z += p.canopy_mass_kg * g;
@@ -344,7 +345,7 @@ Run simulate(const Params& p, const Initial& init, double duration_s, double rat
     smp.vehicle_alpha_rad = d.vehicle_alpha;
     smp.area_m2 = d.area;
     smp.rel_yaw_rad = d.rel_yaw;
-    smp.rel_yaw_rate = d.rel_yaw_rate;
+    smp.rel_yaw_rate = relYawRate(p.effects, tout, t0);
     smp.ax_body = d.ax_body;
     smp.az_body = d.az_body;
     smp.wind_mps = d.wind;

@@ -1,4 +1,4 @@
-// Writes a foreign-model run as a drop record (../shared/spec/drop-record.md, pds-drop-record/1),
+// Writes a foreign-model run as a drop record (doc/drop-record.md, pds-drop-record/1),
 // with its own small CSV/YAML writer (an independent writer also tests pds's reader), and the
 // truth beside it in NAME_truth.yaml (never in the record).
 #pragma once

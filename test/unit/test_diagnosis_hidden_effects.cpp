@@ -91,12 +91,12 @@ TEST(Diagnosis, TwoHiddenEffectsAreFoundInRoundsAndTheErrorFallsOnEveryFlight) {
   EXPECT_EQ(r.stop, analysis::RoundsStop::kNothingSignificant);
   EXPECT_NE(r.last().verdict, "effect_found");
   // Each round starts where the previous leader left each flight: the error falls on every flight.
-  for (std::size_t i = 0; i < r.flight_cost_final.size(); ++i) {
+  for (std::size_t i = 0; i < r.finalFlights().size(); ++i) {
     for (std::size_t k = 1; k < r.rounds.size(); ++k)
-      EXPECT_LT(r.rounds[k].flight_cost_start[i], r.rounds[k - 1].flight_cost_start[i]) << "flight " << i << ", round " << k + 1;
-    EXPECT_DOUBLE_EQ(r.flight_cost_final[i], r.rounds.back().flight_cost_start[i]);
+      EXPECT_LT(r.rounds[k].flights[i].cost_before, r.rounds[k - 1].flights[i].cost_before) << "flight " << i << ", round " << k + 1;
+    EXPECT_DOUBLE_EQ(r.finalFlights()[i].cost_before, r.rounds.back().flights[i].cost_before);
     // With both effects found each simulated drop settles where its flight does.
-    EXPECT_EQ(r.final_flights[i].model_trim.high_trim, r.final_flights[i].flight_trim.high_trim) << "flight " << i;
+    EXPECT_EQ(r.finalFlights()[i].model_trim.high_trim, r.finalFlights()[i].flight_trim.high_trim) << "flight " << i;
   }
   // A leader may bring a drop into its flight's trim (the base model can miss it), never out of it.
   for (const analysis::BasinChange& c : r.basin_changes)
@@ -113,8 +113,8 @@ TEST(Diagnosis, RoundsStopAtTheLimitWithTheFinalCostAfterTheLastLeader) {
   ASSERT_EQ(r.found.size(), 1u);
   EXPECT_EQ(r.found[0].candidate.effect, "inflation_lag");
   EXPECT_EQ(r.stop, analysis::RoundsStop::kRoundLimit);
-  for (std::size_t i = 0; i < r.flight_cost_final.size(); ++i)
-    EXPECT_LT(r.flight_cost_final[i], 0.5 * r.rounds[0].flight_cost_start[i]) << "flight " << i;
+  for (std::size_t i = 0; i < r.finalFlights().size(); ++i)
+    EXPECT_LT(r.finalFlights()[i].cost_before, 0.5 * r.rounds[0].flights[i].cost_before) << "flight " << i;
   const dynamics::Scenario with = r.withFound(base);
   ASSERT_EQ(with.effects.size(), 1u);
   EXPECT_EQ(with.effects[0].id, "inflation_lag");

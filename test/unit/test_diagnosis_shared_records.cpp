@@ -1,4 +1,4 @@
-// The two shared records (test/data/shared_records, copied from ../shared/data: an independent model: its README names the two effects,
+// The two sample records in test/data/shared_records (an independent model; its README names the two effects,
 // C_L x 0.55 in stage 1 and C_D + 0.20 for the first 4 s of stage 2) diagnosed in the
 // equation-error view with the table refitted: the two effects come back in two rounds, each
 // significant, with its parameters near the README's values, and the error falls with each.
