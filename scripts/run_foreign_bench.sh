@@ -28,6 +28,7 @@ for domain in $domains; do
     if ! { [ "${FOREIGN_BENCH_KEEP:-0}" = 1 ] && [ -f "$dir/diagnosis.json" ]; }; then
     args=(--model "$root/config/v132.yaml" --flight "$out/records/$low" --flight "$out/records/$high" --out "$dir" --no-plots)
     [ "$domain" = equation_error ] && args+=(--domain equation_error --refit-aero)
+    [ "$domain" = segmented ] && args+=(--domain segmented)
     echo "run_foreign_bench: $domain $id"
     start=$(date +%s)
     if ! "$bin/pds_diagnose" "${args[@]}" > "$dir.log" 2>&1; then

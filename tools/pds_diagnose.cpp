@@ -47,11 +47,14 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(cli::countIn(1, 20));
   std::string domain = "trajectory";
   app.add_option("--domain", domain,
-                 "where model and flight meet: trajectory (simulate each drop, compare the channels) or "
-                 "equation_error (evaluate the model along the measured flight, compare C_L and C_D: no trim to "
+                 "where model and flight meet: trajectory (simulate each drop, compare the channels), segmented "
+                 "(the same in windows restarted from the record's state every half --segment-window-s: a drop the "
+                 "model would fly into the other trim is still judged where it flies) or equation_error (evaluate the model along the measured flight, compare C_L and C_D: no trim to "
                  "flip, for flights near a trim boundary; --refit-aero refits the C_L and C_D entries with each candidate)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"trajectory", "equation_error"}));
+      ->check(CLI::IsMember({"trajectory", "segmented", "equation_error"}));
+  app.add_option("--segment-window-s", opt.segment_window_s, "segmented domain: each restart runs this long [s]")
+      ->capture_default_str()->check(cli::finiteIn(1.0, 120.0));
   app.add_flag("--refit-aero", opt.refit_aero,
                "refit the aero table first (the base the candidates are judged against), then each candidate jointly "
                "with the table (slower: one joint fit per candidate)");
@@ -67,7 +70,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plots", no_plots, "skip the before/after comparison and its plots");
   CLI11_PARSE(app, argc, argv);
   opt.only_effects = only;
-  opt.domain = domain == "equation_error" ? analysis::DiagnosisDomain::kEquationError : analysis::DiagnosisDomain::kTrajectory;
+  opt.domain = domain == "equation_error" ? analysis::DiagnosisDomain::kEquationError
+               : domain == "segmented"    ? analysis::DiagnosisDomain::kSegmented
+                                          : analysis::DiagnosisDomain::kTrajectory;
   if (!opt.refit_coefficients.empty() && !opt.refit_aero) {
     std::cerr << "pds_diagnose: error: --refit-coefficients needs --refit-aero\n";
     return 2;

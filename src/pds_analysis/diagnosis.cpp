@@ -11,6 +11,7 @@
 #include "pds_analysis/aero_fit.hpp"
 #include "pds_analysis/noise_floor.hpp"
 #include "pds_analysis/record_scenario.hpp"
+#include "pds_analysis/segmented_track.hpp"
 #include "pds_common/error_text.hpp"
 #include "pds_common/interruption.hpp"
 
@@ -268,6 +269,21 @@ std::vector<DiagnosisFlight> refitTable(const std::vector<DiagnosisFlight>& flig
   return refitted;
 }
 
+// The flights scored in the segmented view: their cost_before anew, in that view.
+std::vector<DiagnosisFlight> inSegmentedView(const std::vector<DiagnosisFlight>& given, const DiagnosisOptions& opt) {
+  std::vector<DiagnosisFlight> out = given;
+  for (DiagnosisFlight& f : out) {
+    validateSegmentWindows({opt.segment_window_s, {}}, f.scenario);
+    f.segment_window_s = opt.segment_window_s;
+    f.segment_rel_pitch_rad = estimateRestartRelPitch(f.scenario, f.target, opt.compare, opt.segment_window_s, opt.threads);
+    std::vector<double> r;
+    if (!flightResiduals(f, {}, opt.compare, r))
+      throw std::runtime_error("the base model diverges in a segment of flight " + f.target.name + ": nothing to diagnose against");
+    f.cost_before = sumSquares(r);
+  }
+  return out;
+}
+
 }  // namespace
 
 void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>& subset_estimates,
@@ -493,7 +509,12 @@ void SignatureTally::into(DiagnosisResult& res) const {
 }
 
 const char* domainName(DiagnosisDomain d) {
-  return d == DiagnosisDomain::kEquationError ? "equation_error" : "trajectory";
+  switch (d) {
+    case DiagnosisDomain::kTrajectory: return "trajectory";
+    case DiagnosisDomain::kEquationError: return "equation_error";
+    case DiagnosisDomain::kSegmented: return "segmented";
+  }
+  return "?";
 }
 
 CompareOptions diagnosisCompareOptions() {
@@ -509,7 +530,9 @@ bool flightResiduals(const DiagnosisFlight& f, const std::vector<dynamics::Effec
   s.effects.insert(s.effects.end(), extra.begin(), extra.end());
   if (table) s.aero = *table;
   try {
-    WeightedResiduals w = evaluateModel(s, {}, f.target, o);
+    WeightedResiduals w = f.segment_window_s > 0.0
+                              ? weightedResiduals(f.target, segmentedTrack(s, {}, f.target, o, {f.segment_window_s, f.segment_rel_pitch_rad}), o)
+                              : evaluateModel(s, {}, f.target, o);
     r = std::move(w.r);
     return true;
   } catch (const dynamics::SimulationError&) {
@@ -614,9 +637,13 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const Diagno
   const auto t0 = std::chrono::steady_clock::now();
   if (given.empty()) throw std::invalid_argument("diagnose: no flight given");
   DiagnosisResult res;
+  res.domain = domainName(opt.domain);
+  std::vector<DiagnosisFlight> in_view;
+  if (opt.domain == DiagnosisDomain::kSegmented) in_view = inSegmentedView(given, opt);
+  const std::vector<DiagnosisFlight>& viewed = opt.domain == DiagnosisDomain::kSegmented ? in_view : given;
   std::vector<DiagnosisFlight> refitted;
-  if (opt.refit_aero) refitted = refitTable(given, opt, res.aero_refit);
-  const std::vector<DiagnosisFlight>& flights = opt.refit_aero ? refitted : given;
+  if (opt.refit_aero) refitted = refitTable(viewed, opt, res.aero_refit);
+  const std::vector<DiagnosisFlight>& flights = opt.refit_aero ? refitted : viewed;
   std::size_t stages = 0;
   for (const DiagnosisFlight& f : flights) {
     res.cost_before += f.cost_before;

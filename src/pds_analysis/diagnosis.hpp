@@ -24,7 +24,9 @@ CompareOptions diagnosisCompareOptions();
 // flight's initial state and compared channel by channel. kEquationError: the model is evaluated
 // along the measured flight and compared in C_L and C_D (equation_error.hpp); no trim to flip, so
 // it holds where flights sit near a trim boundary, but it sees only what changes the forces.
-enum class DiagnosisDomain { kTrajectory, kEquationError };
+// kSegmented: output error in windows restarted from the record's state (segmented_track.hpp), so a
+// flight that the model would fly into the other trim is still judged where it really flies.
+enum class DiagnosisDomain { kTrajectory, kEquationError, kSegmented };
 const char* domainName(DiagnosisDomain d);
 
 struct DiagnosisOptions {
@@ -43,6 +45,7 @@ struct DiagnosisOptions {
   double min_held_out_reduction_pct = 20.0;
   double noise_factor = 2.0;             // cost below noise_factor x the noise floor: nothing to explain
   double window_s = 10.0;                // held-out windows for a single flight
+  double segment_window_s = 8.0;         // kSegmented: each restart runs this long
   std::vector<std::string> only_effects; // empty: every registered effect
   LmOptions lm;
   std::function<void(const std::string&)> progress;
@@ -64,6 +67,10 @@ struct DiagnosisFlight {
   // `scenario` (the model the cost_before is of), both over their last kSettlingWindow_s.
   dynamics::TrimOutcome flight_trim, model_trim;
   std::array<double, kChannelCount> noise_channel_rms{};  // SI, per channel
+  // > 0: residuals from the segmented track with windows this long (cost_before is then that view's),
+  // restarted with these hidden relative pitches (the model under judgement's, held for its candidates).
+  double segment_window_s = 0.0;
+  std::vector<double> segment_rel_pitch_rad;
 };
 
 DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o);
