@@ -5,7 +5,9 @@
 # Usage: scripts/run_foreign_bench.sh [OUT_DIR]        (default: BUILD/foreign_bench)
 #   env: PDS_BUILD_DIR (default build), FOREIGN_BENCH_DOMAINS (default "trajectory"; add
 #        "equation_error" for --domain equation_error --refit-aero), FOREIGN_BENCH_CASES (ids; default all),
-#        FOREIGN_BENCH_KEEP=1 keeps a case's existing diagnosis and comparison instead of running them again.
+#        FOREIGN_BENCH_KEEP=1 keeps a case's existing diagnosis and comparison instead of running them again,
+#        FOREIGN_BENCH_MANIFEST (default test/foreign/bench.yaml), FOREIGN_BENCH_ARGS (more pds_diagnose
+#        arguments), FOREIGN_BENCH_NO_COMPARE=1 (no pds_compare per case, no table).
 # Per case: OUT/DOMAIN/CASE/ (pds_diagnose), CASE.leader_overlay.yaml and CASE.compare/ (pds_compare of
 # the pair without and with the leader, for the cost per flight), logs beside them.
 set -euo pipefail
@@ -18,7 +20,9 @@ for tool in pds_foreign_drop pds_diagnose; do
   [ -x "$bin/$tool" ] || { echo "run_foreign_bench: $bin/$tool not built (build with PDS_BUILD_TESTS=1)" >&2; exit 1; }
 done
 mkdir -p "$out"
-"$bin/pds_foreign_drop" --bench "$root/test/foreign/bench.yaml" --out "$out/records"
+manifest=${FOREIGN_BENCH_MANIFEST:-$root/test/foreign/bench.yaml}
+read -r -a extra_args <<< "${FOREIGN_BENCH_ARGS:-}"
+"$bin/pds_foreign_drop" --bench "$manifest" --out "$out/records"
 for domain in $domains; do
   mkdir -p "$out/$domain"
   while IFS=$'\t' read -r id expect low high low_alpha high_alpha comparable; do
@@ -29,6 +33,8 @@ for domain in $domains; do
     args=(--model "$root/config/v132.yaml" --flight "$out/records/$low" --flight "$out/records/$high" --out "$dir" --no-plots)
     [ "$domain" = equation_error ] && args+=(--domain equation_error --refit-aero)
     [ "$domain" = segmented ] && args+=(--domain segmented)
+    [ "$domain" = trajectory ] && args+=(--domain trajectory)
+    args+=("${extra_args[@]}")
     echo "run_foreign_bench: $domain $id"
     start=$(date +%s)
     if ! "$bin/pds_diagnose" "${args[@]}" > "$dir.log" 2>&1; then
@@ -38,6 +44,7 @@ for domain in $domains; do
     fi
     # Per flight before/after: pds_compare with everything the rounds found (overlay.yaml), or, when
     # nothing was found, with round 1's leader (significant or not).
+    [ "${FOREIGN_BENCH_NO_COMPARE:-0}" = 1 ] && continue
     if [ -f "$dir/diagnosis.json" ] && ! { [ "${FOREIGN_BENCH_KEEP:-0}" = 1 ] && [ -f "$dir.compare/comparison.json" ]; }; then
       overlay=$dir/overlay.yaml
       if [ ! -f "$overlay" ]; then
@@ -52,4 +59,5 @@ for domain in $domains; do
     fi
   done < "$out/records/index.tsv"
 done
+[ "${FOREIGN_BENCH_NO_COMPARE:-0}" = 1 ] && exit 0
 /usr/bin/python3 "$root/scripts/foreign_bench_table.py" table "$out" $domains | tee "$out/table.md"

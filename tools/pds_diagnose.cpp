@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   int max_rounds = 4;
   app.add_option("--max-rounds", max_rounds, "at most this many rounds (1: one diagnosis of the model as given)")
       ->capture_default_str()->check(cli::countIn(1, 20));
-  std::string domain = "trajectory";
+  std::string domain = "segmented";
   app.add_option("--domain", domain,
                  "where model and flight meet: trajectory (simulate each drop, compare the channels), segmented "
                  "(the same in windows restarted from the record's state every half --segment-window-s: a drop the "
@@ -55,6 +55,21 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"trajectory", "segmented", "equation_error"}));
   app.add_option("--segment-window-s", opt.segment_window_s, "segmented domain: each restart runs this long [s]")
       ->capture_default_str()->check(cli::finiteIn(1.0, 120.0));
+  std::string calibration = "default";
+  app.add_option("--calibration", calibration,
+                 "null calibration of the verdict (pds-null-calibration/1 YAML), 'none' for the fixed thresholds set on "
+                 "pds_sim's flights; default: the shipped config/diagnosis_null_calibration.yaml for the segmented "
+                 "domain (8 s windows), none for the others")
+      ->capture_default_str();
+  app.add_option("--false-alarm-rate", opt.false_alarm_rate,
+                 "with a calibration: the probability, with no effect present, that the verdict names one")
+      ->capture_default_str()->check(cli::finiteIn(1e-6, 0.5));
+  std::string witness = "default";
+  app.add_option("--witness", witness,
+                 "a second view of round 1 reported beside the deciding one (trajectory, segmented, equation_error or none; "
+                 "default: trajectory when the domain is segmented, else none)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"default", "none", "trajectory", "segmented", "equation_error"}));
   app.add_flag("--refit-aero", opt.refit_aero,
                "refit the aero table first (the base the candidates are judged against), then each candidate jointly "
                "with the table (slower: one joint fit per candidate)");
@@ -70,19 +85,36 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plots", no_plots, "skip the before/after comparison and its plots");
   CLI11_PARSE(app, argc, argv);
   opt.only_effects = only;
-  opt.domain = domain == "equation_error" ? analysis::DiagnosisDomain::kEquationError
-               : domain == "segmented"    ? analysis::DiagnosisDomain::kSegmented
-                                          : analysis::DiagnosisDomain::kTrajectory;
+  opt.domain = *analysis::domainByName(domain);  // CLI11 checked the name
   if (!opt.refit_coefficients.empty() && !opt.refit_aero) {
     std::cerr << "pds_diagnose: error: --refit-coefficients needs --refit-aero\n";
     return 2;
   }
+  if (witness == "default") witness = opt.domain == analysis::DiagnosisDomain::kSegmented ? "trajectory" : "none";
+  if (witness != "none") opt.witness = analysis::domainByName(witness);
+  const fs::path shipped_calibration = fs::path(PDS_SCRIPTS_DIR).parent_path() / "config" / "diagnosis_null_calibration.yaml";
+  if (calibration == "default")
+    calibration = opt.domain == analysis::DiagnosisDomain::kSegmented &&
+                          opt.segment_window_s == analysis::DiagnosisOptions{}.segment_window_s
+                      ? shipped_calibration.string()
+                      : "none";
   opt.progress = [](const std::string& s) { std::cerr << "pds_diagnose: " << s << std::endl; };
   installInterruptHandler("pds_diagnose");
   // The report is staged and renamed: whatever stops the run, OUT is either what it was or complete.
   auto interrupted = [&] { return reportInterrupted("pds_diagnose", out_dir); };
   try {
     if (!weights.empty()) analysis::loadWeights(opt.compare, weights);
+    if (calibration != "none") {
+      opt.calibration = analysis::loadNullCalibration(calibration);
+      if (opt.calibration->domain != analysis::domainName(opt.domain))
+        throw InputError(calibration, "key domain",
+                         "measured in the " + opt.calibration->domain + " domain; this run's is " +
+                             analysis::domainName(opt.domain) + " (give a calibration of that domain or --calibration none)");
+      if (opt.domain == analysis::DiagnosisDomain::kSegmented && opt.calibration->segment_window_s != opt.segment_window_s)
+        throw InputError(calibration, "key segment_window_s",
+                         "measured with " + shortNumber(opt.calibration->segment_window_s) + " s windows; this run's are " +
+                             shortNumber(opt.segment_window_s) + " s (--segment-window-s or --calibration none)");
+    }
     dynamics::Scenario base = dynamics::loadScenario(model);
     for (const auto& o : overlays) dynamics::applyScenarioOverlay(base, o);
     replay::refuseRepeatedRecords(flights, "--flight");

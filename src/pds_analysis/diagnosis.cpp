@@ -24,6 +24,8 @@ constexpr int kHeldOutIterations = 8;
 constexpr double kActsFraction = 0.05;
 constexpr double kAeroStep = 0.01;  // finite-difference step of a table coefficient
 constexpr int kStartScanPoints = 8;  // intervals of the start scan across a parameter's bounds
+// A candidate whose start scan moves the cost by less than this fraction does not act on the flights.
+constexpr double kInertRelativeChange = 1e-7;
 
 double sumSquares(const std::vector<double>& r, const std::vector<char>* mask = nullptr) {
   double s = 0.0;
@@ -96,7 +98,10 @@ std::vector<double> startOf(const EffectCandidate& c) {
 // one start can miss the basin where the effect explains the data. So the fit starts from the best
 // of the default values and a coarse scan of the first presence parameter (from its null value
 // across its bounds), the others held at their defaults.
-std::vector<double> bestStart(const FlightSet& set, const EffectCandidate& cand, const CompareOptions& o, long& sims) {
+// `largest_change`: the largest relative change of the cost over the starts (0: the candidate does
+// not act on these flights at all).
+std::vector<double> bestStart(const FlightSet& set, const EffectCandidate& cand, const CompareOptions& o, long& sims,
+                              double base_cost, double& largest_change) {
   std::vector<std::vector<double>> starts{startOf(cand)};
   for (std::size_t i = 0; i < cand.fitted.size(); ++i) {
     const FittedParameter& fp = cand.fitted[i];
@@ -113,11 +118,16 @@ std::vector<double> bestStart(const FlightSet& set, const EffectCandidate& cand,
   }
   std::vector<double> best = starts.front();
   double best_cost = INFINITY;
+  largest_change = 0.0;
   std::vector<double> r;
   for (const auto& x : starts) {
     sims += static_cast<long>(set.use.size());
-    if (!setResiduals(set, cand, x, {}, o, r, nullptr)) continue;
+    if (!setResiduals(set, cand, x, {}, o, r, nullptr)) {
+      largest_change = INFINITY;
+      continue;
+    }
     const double c = sumSquares(r);
+    largest_change = std::max(largest_change, std::abs(c - base_cost) / std::max(base_cost, 1e-300));
     if (c < best_cost) {
       best_cost = c;
       best = x;
@@ -304,6 +314,14 @@ void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>&
   for (const ParameterEstimate& pe : v.params)
     if (std::isfinite(pe.z)) best_z = std::max(best_z, pe.z);
   v.score = v.held_out_reduction_pct - opt.parameter_penalty_pct * static_cast<double>(v.candidate.fitted.size());
+  if (opt.calibration) {
+    const double g = clippedHeldOut(v.held_out_reduction_pct);
+    const auto own = opt.calibration->held_out_pct.find(v.candidate.label);
+    if (own != opt.calibration->held_out_pct.end()) v.null_probability = predictiveExceedance(own->second, g);
+    v.null_probability_any = predictiveExceedance(opt.calibration->largest_held_out_pct, g);
+    v.significant = v.null_probability_any <= opt.false_alarm_rate;
+    return;
+  }
   v.significant = best_z >= opt.significance_z && v.held_out_reduction_pct >= opt.min_held_out_reduction_pct;
 }
 
@@ -321,7 +339,21 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
   LmResult fit;
   long start_sims = 0;
   try {
-    const std::vector<double> start = bestStart(all, cand, opt.compare, start_sims);
+    double largest_change = 0.0;
+    const std::vector<double> start = bestStart(all, cand, opt.compare, start_sims, cost_before, largest_change);
+    if (largest_change < kInertRelativeChange && !opt.refit_aero) {
+      // Across its whole range the candidate leaves the cost as it is (e.g. a stage these flights'
+      // effect-sensitive channels never see): nothing to fit, no gain to judge.
+      v.simulations = start_sims;
+      v.cost_after = cost_before;
+      v.inert = true;
+      for (std::size_t i = 0; i < cand.fitted.size(); ++i) {
+        const FittedParameter& fp = cand.fitted[i];
+        v.params.push_back({fp.name, fp.unit, start[i], NAN, fp.null_value, false, NAN});
+      }
+      scoreCandidate(v, {}, opt);
+      return v;
+    }
     if (opt.refit_aero) {
       fit = jointFit(flights, cand, start, opt, v);
     } else {
@@ -517,6 +549,12 @@ const char* domainName(DiagnosisDomain d) {
   return "?";
 }
 
+std::optional<DiagnosisDomain> domainByName(const std::string& name) {
+  for (DiagnosisDomain d : {DiagnosisDomain::kTrajectory, DiagnosisDomain::kEquationError, DiagnosisDomain::kSegmented})
+    if (name == domainName(d)) return d;
+  return std::nullopt;
+}
+
 CompareOptions diagnosisCompareOptions() {
   CompareOptions o;
   o.exclude_unreliable_wind = false;
@@ -626,6 +664,17 @@ void concludeDiagnosis(DiagnosisResult& res, const DiagnosisOptions& opt) {
         << (res.channel_cost.empty() ? std::string("?") : res.channel_cost.front().first) << " in "
         << (res.stage_cost.empty() ? std::string("?") : res.stage_cost.front().first);
   }
+  if (opt.calibration) {
+    why << "; calibrated on " << opt.calibration->largest_held_out_pct.size() << " null pairs (" << opt.calibration->source
+        << "): a held-out gain above " << predictiveBound(opt.calibration->largest_held_out_pct, opt.false_alarm_rate)
+        << "% appears with no effect present with probability " << opt.false_alarm_rate;
+    if (!res.ranking.empty() && std::isfinite(res.ranking.front().null_probability_any))
+      why << ", the leader's " << res.ranking.front().held_out_reduction_pct << "% with probability "
+          << res.ranking.front().null_probability_any;
+  } else {
+    why << "; uncalibrated: fixed thresholds (z >= " << opt.significance_z << ", held out >= "
+        << opt.min_held_out_reduction_pct << "%) set on pds_sim's own flights";
+  }
   if (res.aero_refit.done)
     why << " (judged against the table refitted alone: cost " << res.aero_refit.cost_prior_table << " with the prior table, "
         << res.aero_refit.cost_refitted << " refitted, " << res.aero_refit.coefficients.size() << " entries)";
@@ -636,6 +685,13 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const Diagno
   if (opt.domain == DiagnosisDomain::kEquationError) return diagnoseEquationError(given, opt);
   const auto t0 = std::chrono::steady_clock::now();
   if (given.empty()) throw std::invalid_argument("diagnose: no flight given");
+  if (opt.calibration && opt.calibration->domain != domainName(opt.domain))
+    throw std::invalid_argument("the null calibration " + opt.calibration->source + " was measured in the " +
+                                opt.calibration->domain + " domain, not " + domainName(opt.domain));
+  if (opt.calibration && opt.domain == DiagnosisDomain::kSegmented && opt.calibration->segment_window_s != opt.segment_window_s)
+    throw std::invalid_argument("the null calibration " + opt.calibration->source + " was measured with " +
+                                std::to_string(opt.calibration->segment_window_s) + " s segment windows, not " +
+                                std::to_string(opt.segment_window_s) + " s");
   DiagnosisResult res;
   res.domain = domainName(opt.domain);
   std::vector<DiagnosisFlight> in_view;

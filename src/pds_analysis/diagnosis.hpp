@@ -6,13 +6,16 @@
 #pragma once
 
 #include <functional>
+#include <cmath>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "pds_analysis/comparison.hpp"
 #include "pds_analysis/effect_candidates.hpp"
 #include "pds_analysis/levenberg_marquardt.hpp"
+#include "pds_analysis/null_calibration.hpp"
 
 namespace pds::analysis {
 
@@ -28,6 +31,7 @@ CompareOptions diagnosisCompareOptions();
 // flight that the model would fly into the other trim is still judged where it really flies.
 enum class DiagnosisDomain { kTrajectory, kEquationError, kSegmented };
 const char* domainName(DiagnosisDomain d);
+std::optional<DiagnosisDomain> domainByName(const std::string& name);
 
 struct DiagnosisOptions {
   DiagnosisDomain domain = DiagnosisDomain::kTrajectory;
@@ -41,11 +45,19 @@ struct DiagnosisOptions {
   double refit_relative = 0.3, refit_absolute_min = 0.05;
   int threads = 0;                       // 0: all cores
   double parameter_penalty_pct = 2.0;    // subtracted from the held-out reduction per fitted parameter
+  // The verdict. With a calibration (of this domain): a candidate is significant when a held-out gain
+  // as large appears on a null pair with probability <= false_alarm_rate (null_calibration.hpp).
+  // Without one (stated in the explanation): the fixed thresholds below, set on pds_sim's own flights.
+  std::optional<NullCalibration> calibration;
+  double false_alarm_rate = 0.05;
   double significance_z = 3.0;           // a presence parameter at least this many std errors from its null
   double min_held_out_reduction_pct = 20.0;
   double noise_factor = 2.0;             // cost below noise_factor x the noise floor: nothing to explain
   double window_s = 10.0;                // held-out windows for a single flight
   double segment_window_s = 8.0;         // kSegmented: each restart runs this long
+  // A second view of round 1 (diagnoseInRounds), uncalibrated: its leader is reported beside the
+  // deciding view's, and a disagreement is said; it decides nothing.
+  std::optional<DiagnosisDomain> witness;
   std::vector<std::string> only_effects; // empty: every registered effect
   LmOptions lm;
   std::function<void(const std::string&)> progress;
@@ -101,8 +113,12 @@ struct CandidateVerdict {
   double held_out_reduction_pct = 0.0;
   double score = 0.0;
   bool significant = false;
+  // With a calibration: the probability of a held-out gain this large with no effect present, for
+  // this candidate and for the largest of any candidate on a null pair (what the verdict uses).
+  double null_probability = NAN, null_probability_any = NAN;
   bool failed = false;
   std::string failure;
+  bool inert = false;  // the candidate does not change the cost anywhere in its range: not fitted
   long simulations = 0;
   long diverged_evaluations = 0;  // parameter sets where the model diverged: counted as infinite cost
   std::vector<double> lm_cost_history;

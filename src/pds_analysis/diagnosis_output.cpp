@@ -31,10 +31,13 @@ nlohmann::json candidateJson(const CandidateVerdict& v) {
                       {"held_out_reduction_pct", v.held_out_reduction_pct},
                       {"score", v.score},
                       {"significant", v.significant},
+                      {"null_probability", finiteOrNull(v.null_probability)},
+                      {"null_probability_any_candidate", finiteOrNull(v.null_probability_any)},
                       {"simulations", v.simulations},
                       {"diverged_evaluations", v.diverged_evaluations},
                       {"lm_cost_history", v.lm_cost_history}};
   if (v.failed) j["failure"] = v.failure;
+  if (v.inert) j["inert"] = "the cost does not change anywhere in the candidate's range: not fitted";
   if (!v.acts.stages.empty())
     j["acts"] = {{"t_since_release_s", {v.acts.t_start_s, v.acts.t_end_s}},
                  {"stages", v.acts.stages},
@@ -103,6 +106,17 @@ nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<Diagnos
                   {"significance_z", o.significance_z},
                   {"min_held_out_reduction_pct", o.min_held_out_reduction_pct},
                   {"held_out", flights.size() >= 2 ? "leave one flight out" : "alternate time windows"}};
+  if (o.domain == DiagnosisDomain::kSegmented) j["options"]["segment_window_s"] = o.segment_window_s;
+  if (o.calibration)
+    j["calibration"] = {{"source", o.calibration->source},
+                        {"generated_by", o.calibration->generated_by},
+                        {"null_pairs", o.calibration->largest_held_out_pct.size()},
+                        {"false_alarm_rate", o.false_alarm_rate},
+                        {"held_out_bound_pct", predictiveBound(o.calibration->largest_held_out_pct, o.false_alarm_rate)},
+                        {"rule", "significant: a held-out gain whose probability on a null pair (the largest of any "
+                                 "candidate, Student-t predictive) is at most false_alarm_rate"}};
+  else
+    j["calibration"] = {{"source", nullptr}, {"rule", "uncalibrated: z >= significance_z and held out >= min_held_out_reduction_pct"}};
   j["simulations"] = r.simulations;  // no wall time (pds_diagnose prints it): same inputs, same bytes
   return j;
 }
@@ -162,6 +176,19 @@ nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptio
                                                    : "a finding about the model's trim boundary: with this effect the "
                                                      "simulated drop leaves the flight's trim for the other basin"}});
   j["basin_changes"] = changes;
+  if (rounds.witness) {
+    const DiagnosisResult& w = *rounds.witness;
+    nlohmann::json top = nlohmann::json::array();
+    for (std::size_t i = 0; i < w.ranking.size() && i < 3; ++i)
+      top.push_back({{"label", w.ranking[i].candidate.label},
+                     {"held_out_reduction_pct", w.ranking[i].held_out_reduction_pct},
+                     {"significant_uncalibrated", w.ranking[i].significant}});
+    j["witness"] = {{"domain", w.domain},
+                    {"cost_before", w.cost_before},
+                    {"leaders", top},
+                    {"agrees_with_round_1", rounds.witnessAgrees()},
+                    {"note", "round 1 (the model as given) seen by a second view, uncalibrated; it decides nothing"}};
+  }
   j["simulations"] = rounds.simulations;
   return j;
 }

@@ -19,6 +19,11 @@ dynamics::Scenario DiagnosisRounds::withFound(dynamics::Scenario base) const {
   return base;
 }
 
+bool DiagnosisRounds::witnessAgrees() const {
+  if (!witness || witness->ranking.empty() || rounds.empty() || rounds.front().result.ranking.empty()) return false;
+  return witness->ranking.front().candidate.label == rounds.front().result.ranking.front().candidate.label;
+}
+
 const std::vector<DiagnosisFlight>& DiagnosisRounds::finalFlights() const {
   return stop == RoundsStop::kRoundLimit ? after_limit : rounds.back().flights;
 }
@@ -57,6 +62,19 @@ DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<Dia
       if (out.found.back().aero_refitted) out.table = out.found.back().table;
     }
     out.rounds.push_back(std::move(round));
+    if (k == 1 && opt.witness) {
+      if (opt.progress) opt.progress(std::string("round 1 seen by the ") + domainName(*opt.witness) + " view (a witness: it decides nothing)");
+      DiagnosisOptions w = opt;
+      w.domain = *opt.witness;
+      w.witness.reset();
+      w.calibration.reset();
+      out.witness = diagnose(out.rounds.front().flights, w);
+      out.simulations += out.witness->simulations;
+      if (opt.progress && !out.witness->ranking.empty())
+        opt.progress(std::string(out.witnessAgrees() ? "the views agree: " : "the views DISAGREE: ") + domainName(*opt.witness) +
+                     " leads with " + out.witness->ranking.front().candidate.label + ", " + domainName(opt.domain) + " with " +
+                     (out.rounds.front().result.ranking.empty() ? std::string("nothing") : out.rounds.front().result.ranking.front().candidate.label));
+    }
     if (!found) {
       out.stop = RoundsStop::kNothingSignificant;
       break;

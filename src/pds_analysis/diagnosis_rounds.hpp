@@ -48,6 +48,10 @@ struct DiagnosisRounds {
   std::vector<DiagnosisFlight> after_limit;
   std::vector<BasinChange> basin_changes;     // every flight a leader moved to the other trim
   RoundsStop stop = RoundsStop::kNothingSignificant;
+  // options.witness's view of round 1 (the model as given), when asked for.
+  std::optional<DiagnosisResult> witness;
+  // Whether the witness' leader is round 1's (its candidate label); false without a witness.
+  bool witnessAgrees() const;
   long simulations = 0;
   double wall_s = 0.0;
   const DiagnosisResult& last() const { return rounds.back().result; }

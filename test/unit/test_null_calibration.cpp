@@ -1,0 +1,70 @@
+// The verdict's null calibration (null_calibration.hpp): the Student-t distribution against known
+// values, the stated false-alarm rate of the prediction bound on normal null draws, and the reader's
+// errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include "pds_analysis/null_calibration.hpp"
+#include "pds_common/input_error.hpp"
+#include "temp_dir_support.hpp"
+
+namespace pds {
+namespace {
+
+TEST(StudentT, KnownValues) {
+  EXPECT_NEAR(analysis::studentTCdf(0.0, 5.0), 0.5, 1e-12);
+  EXPECT_NEAR(analysis::studentTCdf(1.0, 1.0), 0.75, 1e-10);        // Cauchy: 1/2 + atan(1)/pi
+  EXPECT_NEAR(analysis::studentTCdf(2.0, 2.0), 0.5 + 2.0 / (2.0 * std::sqrt(2.0 + 4.0)), 1e-10);  // 1/2 + t / (2 sqrt(2 + t^2))
+  EXPECT_NEAR(analysis::studentTCdf(2.228138851964, 10.0), 0.975, 1e-9);  // the tabulated 97.5 % point, 10 dof
+  EXPECT_NEAR(analysis::studentTCdf(1.959963984540, 1e7), 0.975, 1e-6);    // the normal limit
+  EXPECT_NEAR(analysis::studentTCdf(-1.5, 4.0), 1.0 - analysis::studentTCdf(1.5, 4.0), 1e-12);
+}
+
+// The bound's promise: a new null draw exceeds it with probability alpha, whatever the null's mean
+// and spread, when the null set is a normal sample of that size.
+TEST(NullCalibration, PredictionBoundHasTheStatedFalseAlarmRate) {
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> draw(8.0, 5.0);
+  const double alpha = 0.05;
+  const int trials = 40000;
+  int alarms = 0;
+  for (int k = 0; k < trials; ++k) {
+    std::vector<double> null(12);
+    for (double& x : null) x = draw(rng);
+    if (draw(rng) > analysis::predictiveBound(null, alpha)) ++alarms;
+  }
+  const double rate = static_cast<double>(alarms) / trials;
+  // 4 binomial standard errors of the rate at 40000 trials: 0.0044.
+  EXPECT_NEAR(rate, alpha, 4.0 * std::sqrt(alpha * (1.0 - alpha) / trials));
+}
+
+TEST(NullCalibration, ExceedanceAndBoundAreInverse) {
+  const std::vector<double> null{3.0, 9.5, 12.0, 4.2, 7.7, 10.1};
+  for (double a : {0.01, 0.05, 0.2}) EXPECT_NEAR(analysis::predictiveExceedance(null, analysis::predictiveBound(null, a)), a, 1e-9);
+  EXPECT_TRUE(std::isnan(analysis::predictiveExceedance({1.0, 2.0}, 3.0))) << "two values are not a null distribution";
+}
+
+TEST(NullCalibration, ReaderNamesTheKey) {
+  const test::TempDir dir("null_calibration");
+  const std::string path = (dir.path() / "cal.yaml").string();
+  auto write = [&](const std::string& text) { std::ofstream(path) << text; };
+  write("format: pds-null-calibration/1\ndomain: segmented\nsegment_window_s: 8\nlargest_held_out_pct: [1, 2, 3]\n"
+        "held_out_pct: {inflation_lag: [1, -500, 3]}\n");
+  const analysis::NullCalibration c = analysis::loadNullCalibration(path);
+  EXPECT_EQ(c.held_out_pct.at("inflation_lag")[1], -analysis::kHeldOutClip_pct) << "a gain below -100 % is clipped";
+  write("format: pds-null-calibration/1\ndomain: segmented\nlargest_held_out_pct: [1, 2, 3]\nheld_out_pct: {x: [1, 2]}\n");
+  try {
+    analysis::loadNullCalibration(path);
+    FAIL() << "a label with the wrong number of values was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("held_out_pct.x"), std::string::npos) << e.what();
+  }
+  write("format: pds-null-calibration/1\ndomain: segmented\nlargest_held_out_pct: [1, 2]\nheld_out_pct: {}\n");
+  EXPECT_THROW(analysis::loadNullCalibration(path), InputError);
+}
+
+}  // namespace
+}  // namespace pds
