@@ -50,7 +50,13 @@ function(pds_core_library name)
 endfunction()
 
 pds_core_library(pds_common)
-target_link_libraries(pds_common PUBLIC yaml-cpp)
+target_link_libraries(pds_common PUBLIC yaml-cpp CLI11::CLI11)
+# The tools' --version: package.xml's version, which catkin_package() read into pds_VERSION.
+if(NOT pds_VERSION)
+  message(FATAL_ERROR "pds_VERSION is not set: catkin_package() reads it from package.xml")
+endif()
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/pds_common/tool_main.cpp PROPERTIES
+  COMPILE_DEFINITIONS PDS_VERSION="${pds_VERSION}")
 
 pds_core_library(pds_staging)
 target_link_libraries(pds_staging PUBLIC pds_common)

@@ -21,7 +21,7 @@ best_rate() {
   local best=0 best_cpu=0 line
   for _ in $(seq "$repeat"); do
     line=$($prefix "$exe" --model "$root/config/v132.yaml" --study "$root/bench/sweep_bench.yaml" \
-      --out "$out/run" --no-report --fresh --quiet "$@" | grep '^ran ')
+      --out "$out/run" --no-plots --fresh --quiet "$@" | grep '^ran ')
     read -r best best_cpu < <(echo "$line" | awk -v b="$best" -v bc="$best_cpu" '{
       n = $2; wall = $5; cpu = $(NF-3); r = n / wall; rc = n / cpu
       print (r > b ? r : b), (rc > bc ? rc : bc) }')

@@ -11,7 +11,7 @@ for scenario in p3d5_like p3d3_like_pitch; do
   v=${scenario%_pitch}
   # The bundled files are this script's own: pds_sim replaces only files it listed itself.
   rm -f "$out/${v}_flight.csv" "$out/${v}_flight.yaml" "$out/${v}_flight_truth.yaml"
-  "$bin/pds_sim" "$root/config/$scenario.yaml" --overlay "$out/truth_overlay.yaml" --out "$out" --name "${v}_flight" \
+  "$bin/pds_sim" --model "$root/config/$scenario.yaml" --overlay "$out/truth_overlay.yaml" --out "$out" --name "${v}_flight" \
     --noise-seed 2026 > /dev/null
   rm -f "$out/${v}_flight_parafoil.csv" "$out/${v}_flight_summary.json" "$out/.${v}_flight.pds-output"
 done

@@ -13,7 +13,7 @@ model=$root/config/v132.yaml
 flights=(--flight "$root/data/synthetic/p3d5_like_flight" --flight "$root/data/synthetic/p3d3_like_flight")
 mkdir -p "$out"
 echo "[pds] 1/4 simulating the default V-132 drop"
-"$bin/pds_sim" "$model" --out "$out/sim"
+"$bin/pds_sim" --model "$model" --out "$out/sim"
 echo "[pds] 2/4 comparing the model with the bundled flights"
 "$bin/pds_compare" --model "$model" "${flights[@]}" --out "$out/compare_before"
 echo "[pds] 3/4 diagnosing the missing effects (in rounds)"

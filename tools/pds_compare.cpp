@@ -11,11 +11,11 @@
 #include "pds_analysis/record_scenario.hpp"
 #include "pds_analysis/run_summary.hpp"
 #include "pds_common/cli_checks.hpp"
-#include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_common/quoted_text.hpp"
 #include "pds_common/staged_output.hpp"
+#include "pds_common/tool_main.hpp"
 #include "pds_replay/number_text.hpp"
 
 namespace fs = std::filesystem;
@@ -38,6 +38,8 @@ std::string commandLine(int argc, char** argv) {
 struct Args {
   std::string model, out, weights_file, python = "/usr/bin/python3";
   std::vector<std::string> flights, model_records, overlays, weights;
+  bool quiet = false, no_plots = false;
+  std::function<void(const std::string&)> say;  // progress lines (none with --quiet)
 };
 
 analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const std::string& cmd) {
@@ -67,14 +69,14 @@ analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const
   std::vector<dynamics::Scenario> scenarios(n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::string of = position(i);
-    std::cerr << "reading and reducing flight" << of << " (" << a.flights[i] << ")...\n";
+    a.say("reading and reducing flight" + of + " (" + a.flights[i] + ")...");
     analysis::FlightComparison fc;
     fc.target = analysis::prepareFlight(replay::readDropRecord(a.flights[i]), o);
     fc.id = "f" + std::to_string(i + 1) + "_" + analysis::fileSafeName(fc.target.name);
     fc.geometry = aero::CanopyGeometry{fc.target.record.meta.line_length_m, fc.target.record.meta.chord_m,
                                        fc.target.record.meta.rigging_angle_deg * M_PI / 180.0};
     if (!a.model_records.empty()) {
-      std::cerr << "reducing model record" << of << " (" << a.model_records[i] << ")...\n";
+      a.say("reducing model record" + of + " (" + a.model_records[i] + ")...");
       fc.models.push_back(analysis::modelTrackFromRecord(replay::readDropRecord(a.model_records[i]), fc.target, o,
                                                           "model record " + fs::path(a.model_records[i]).stem().string()));
       fc.notes.push_back("model: the drop record " + a.model_records[i] + " (not simulated here)");
@@ -93,7 +95,7 @@ analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const
       if (base) table_source = &*base;
     } else {
       const dynamics::Scenario& sc = scenarios[i];
-      std::cerr << "simulating flight" << of << " (" << fc.target.name << ")...\n";
+      a.say("simulating flight" + of + " (" + fc.target.name + ")...");
       fc.models.push_back(analysis::simulateTrack(sc, {}, fc.target, o, "model " + base->name));
       table_source = &sc;
       if (!a.overlays.empty()) {
@@ -103,7 +105,7 @@ analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const
           dynamics::applyScenarioOverlay(with, ov);
           label += " + " + fs::path(ov).stem().string();
         }
-        std::cerr << "simulating flight" << of << " with the overlay...\n";
+        a.say("simulating flight" + of + " with the overlay...");
         fc.models.push_back(analysis::simulateTrack(with, {}, fc.target, o, label));
       }
     }
@@ -111,7 +113,7 @@ analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const
       fc.table = table_source->aero;
       fc.geometry = analysis::canopyGeometry(*table_source);
     }
-    std::cerr << "comparing" << of << "...\n";
+    a.say("comparing" + of + "...");
     for (const auto& m : fc.models)
       fc.reports.push_back(analysis::compareInDetail(fc.target, m, fc.table ? &*fc.table : nullptr, fc.geometry, o));
     fc.summary = analysis::plainSummary(fc.reports.front(), fc.reports.size() > 1 ? &fc.reports[1] : nullptr);
@@ -128,6 +130,7 @@ int main(int argc, char** argv) {
                "view. Writes OUT/report.html, OUT/plots/*.png, OUT/comparison.json and the aligned channels (CSV).\n"
                "ROS bags: convert them first with pds_bag_to_record (a simulated bag gives a model record).\n"
                "Single-threaded; the same inputs give byte-identical files."};
+  cli::setUpTool(app, "pds_compare");
   Args a;
   analysis::CompareOptions o;
   app.add_option("--model", a.model, "scenario YAML whose model is compared (e.g. config/v132.yaml); the record's metadata "
@@ -147,9 +150,12 @@ int main(int argc, char** argv) {
   app.add_option("--min-area-m2", o.coefficient_min_area_m2, "C_L and C_D are compared only where S' is at least this")
       ->check(cli::finiteIn(0, 1e5, "m^2"));
   app.add_option("--python", a.python, "python with matplotlib that draws the plots");
-  CLI11_PARSE(app, argc, argv);
+  cli::addNoPlotsFlag(app, a.no_plots, "report.html: comparison.json and the aligned channels only");
+  cli::addQuietFlag(app, a.quiet);
+  if (const auto status = cli::parseCommandLine(app, argc, argv)) return *status;
+  a.say = cli::progressLines("", a.quiet);
   installInterruptHandler("pds_compare");
-  try {
+  return cli::runGuarded("pds_compare", [&] {
     if (!a.weights_file.empty()) analysis::loadWeights(o, a.weights_file);
     for (const auto& w : a.weights) {
       const auto eq = w.find('=');
@@ -159,24 +165,14 @@ int main(int argc, char** argv) {
       analysis::setWeight(o, w.substr(0, eq), *v, "--weight " + quoteInput(w));
     }
     const analysis::ComparisonRun run = compare(a, o, commandLine(argc, argv));
-    std::cerr << "writing report...\n";
-    analysis::writeComparisonReport(run, a.out, fs::path(PDS_SCRIPTS_DIR) / "plot_comparison.py", a.python,
-                                    [](const std::string& s) { std::cerr << s << "\n"; });
+    a.say("writing report...");
+    analysis::writeComparisonReport(run, a.out, fs::path(PDS_SCRIPTS_DIR) / "plot_comparison.py",
+                                    a.no_plots ? "" : a.python, a.say);
     for (const auto& f : run.flights) std::cout << f.summary << "\n\n";
-    std::cout << "wrote " << (fs::path(a.out) / "report.html").string() << ", comparison.json, plots/\n";
+    if (a.no_plots)
+      std::cout << "wrote " << (fs::path(a.out) / "comparison.json").string() << " and the aligned channels (CSV)\n";
+    else
+      std::cout << "wrote " << (fs::path(a.out) / "report.html").string() << ", comparison.json, plots/\n";
     return 0;
-  } catch (const Interrupted&) {
-    return reportInterrupted("pds_compare", a.out);
-  } catch (const InputError& e) {
-    std::cerr << "pds_compare: error: " << e.what() << "\n";
-    return 2;
-  } catch (const dynamics::SimulationError& e) {
-    std::cerr << "pds_compare: the simulation failed at t = " << e.t_s() << " s (stage " << e.stage() + 1
-              << "): " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    if (interruptRequested()) return reportInterrupted("pds_compare", a.out);
-    std::cerr << "pds_compare: error: " << errorText(e) << "\n";
-    return 1;
-  }
+  }, [&] { return reportInterrupted("pds_compare", a.out); });
 }

@@ -14,11 +14,11 @@
 #include "pds_dynamics/effect_registry.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/cli_checks.hpp"
-#include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/interruption.hpp"
+#include "pds_common/tool_main.hpp"
 
 namespace fs = std::filesystem;
 using namespace pds;
@@ -32,8 +32,9 @@ int main(int argc, char** argv) {
                "per flight round by round), OUT/overlay.yaml (everything found, fitted) and OUT/comparison/ (the flights\n"
                "without and with it, plotted), atomically: an interrupted or failed run leaves OUT as it was. Same\n"
                "inputs, same bytes, whatever --threads. Ctrl-C stops after the current simulations (exit status 130)."};
+  cli::setUpTool(app, "pds_diagnose");
   std::string model, out_dir, weights, python = "/usr/bin/python3";
-  bool no_plots = false;
+  bool no_plots = false, quiet = false;
   std::vector<std::string> flights, overlays, only;
   analysis::DiagnosisOptions opt;
   app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml)")->required()->check(CLI::ExistingFile);
@@ -44,39 +45,39 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(dynamics::EffectRegistry::instance().ids()));
   int max_rounds = 4;
   app.add_option("--max-rounds", max_rounds, "at most this many rounds (1: one diagnosis of the model as given)")
-      ->capture_default_str()->check(cli::countIn(1, 20));
+      ->check(cli::countIn(1, 20));
   std::string domain = "trajectory";
   app.add_option("--domain", domain,
                  "where model and flight meet: trajectory (simulate each drop, compare the channels) or "
                  "equation_error (evaluate the model along the measured flight, compare C_L and C_D: no trim to "
                  "flip, for flights near a trim boundary; --refit-aero refits the C_L and C_D entries with each candidate)")
-      ->capture_default_str()
       ->check(CLI::IsMember({"trajectory", "equation_error"}));
   app.add_flag("--refit-aero", opt.refit_aero,
                "refit the aero table first (the base the candidates are judged against), then each candidate jointly "
                "with the table (slower: one joint fit per candidate)");
   app.add_option("--refit-coefficients", opt.refit_coefficients,
                  "with --refit-aero: only these table entries (e.g. CL@10deg CD@10deg; default: every visited one)");
-  app.add_option("--threads", opt.threads, "worker threads, one candidate each (0: all cores)")
-      ->capture_default_str()->check(cli::countIn(0, cli::kMaxThreads));
+  cli::addThreadsOption(app, opt.threads, "worker threads, one candidate each");
   app.add_option("--max-iterations", opt.lm.max_iterations,
                  "iteration limit of each candidate's fit (its held-out fits: at most 8)")
-      ->capture_default_str()->check(cli::countIn(1, cli::kMaxIterations));
+      ->check(cli::countIn(1, cli::kMaxIterations));
   app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
-  app.add_option("--python", python, "python with matplotlib for the leader's before/after plots")->capture_default_str();
-  app.add_flag("--no-plots", no_plots, "skip the before/after comparison and its plots");
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--python", python, "python with matplotlib for the leader's before/after plots");
+  cli::addNoPlotsFlag(app, no_plots, "the before/after comparison");
+  cli::addQuietFlag(app, quiet);
+  if (const auto status = cli::parseCommandLine(app, argc, argv)) return *status;
   opt.only_effects = only;
   opt.domain = domain == "equation_error" ? analysis::DiagnosisDomain::kEquationError : analysis::DiagnosisDomain::kTrajectory;
   if (!opt.refit_coefficients.empty() && !opt.refit_aero) {
     std::cerr << "pds_diagnose: error: --refit-coefficients needs --refit-aero\n";
-    return 2;
+    return cli::kExitUsage;
   }
-  opt.progress = [](const std::string& s) { std::cerr << "pds_diagnose: " << s << std::endl; };
+  const auto say = cli::progressLines("pds_diagnose: ", quiet);
+  opt.progress = say;
   installInterruptHandler("pds_diagnose");
   // The report is staged and renamed: whatever stops the run, OUT is either what it was or complete.
   auto interrupted = [&] { return reportInterrupted("pds_diagnose", out_dir); };
-  try {
+  return cli::runGuarded("pds_diagnose", [&] {
     if (!weights.empty()) analysis::loadWeights(opt.compare, weights);
     dynamics::Scenario base = dynamics::loadScenario(model);
     for (const auto& o : overlays) dynamics::applyScenarioOverlay(base, o);
@@ -84,7 +85,8 @@ int main(int argc, char** argv) {
     std::vector<analysis::DiagnosisFlight> prepared;
     for (std::size_t i = 0; i < flights.size(); ++i) {
       throwIfInterrupted();
-      std::cerr << "pds_diagnose: reading and reducing flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
+      say("reading and reducing flight " + std::to_string(i + 1) + "/" + std::to_string(flights.size()) + " (" +
+          flights[i] + ")");
       prepared.push_back(analysis::prepareDiagnosisFlight(base, replay::readDropRecord(flights[i]), opt.compare));
     }
     checkOutputFolder(out_dir);  // before the candidates' simulations, after every input's own check
@@ -97,7 +99,7 @@ int main(int argc, char** argv) {
       std::vector<analysis::BeforeAfterFlight> ba;
       for (const analysis::DiagnosisFlight& f : rounds.rounds.front().flights)
         ba.push_back({&f.target, f.scenario, rounds.withFound(f.scenario)});
-      std::cerr << "pds_diagnose: comparing the flights before and after adding" << found_label << "\n";
+      say("comparing the flights before and after adding" + found_label);
       before_after = analysis::beforeAfterComparison(ba, "model " + base.name, "model " + base.name + found_label +
                                                          (rounds.table ? " (table refitted with it)" : ""),
                                                      opt.compare, model, "everything found (overlay.yaml)");
@@ -132,14 +134,5 @@ int main(int argc, char** argv) {
     std::cout << rounds.simulations << " simulations in " << rounds.wall_s << " s" << " (domain " << rounds.last().domain << ")\n";
     std::cout << "wrote " << out_dir << "/diagnosis.json, report.html" << (rounds.found.empty() ? "" : ", overlay.yaml") << "\n";
     return 0;
-  } catch (const Interrupted&) {
-    return interrupted();
-  } catch (const InputError& e) {
-    std::cerr << "pds_diagnose: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    if (interruptRequested()) return interrupted();
-    std::cerr << "pds_diagnose: error: " << errorText(e) << "\n";
-    return 1;
-  }
+  }, interrupted);
 }

@@ -7,11 +7,11 @@
 #include "pds_analysis/aero_fit_output.hpp"
 #include "pds_analysis/run_summary.hpp"
 #include "pds_common/cli_checks.hpp"
-#include "pds_common/error_text.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_common/interruption.hpp"
+#include "pds_common/tool_main.hpp"
 
 using namespace pds;
 
@@ -24,10 +24,11 @@ int main(int argc, char** argv) {
                "OUT/curves.csv, OUT/plots/, OUT/comparison/ (the flights before and after) and OUT/report.html\n"
                "(atomically: an interrupted or failed fit leaves OUT as it was). Same inputs, same bytes, whatever\n"
                "--threads. Ctrl-C stops after the current simulation (exit status 130)."};
+  cli::setUpTool(app, "pds_fit");
   std::string model, out_dir, bounds_file, method = "lm", jacobian = "sensitivities", weights, python = "/usr/bin/python3";
   std::vector<std::string> flights, coefficients;
   double relative = 0.3, absolute_min = 0.05;
-  bool no_plots = false;
+  bool no_plots = false, quiet = false;
   analysis::AeroFitOptions opt;
   app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml); its table is the prior")->required()->check(CLI::ExistingFile);
   app.add_option("--flight", flights, "drop record (NAME.csv, NAME.yaml or the stem); repeat for a joint fit")->required();
@@ -35,29 +36,29 @@ int main(int argc, char** argv) {
   app.add_option("--bounds", bounds_file, "bounds YAML (pds-fit-bounds/1); default: every entry, prior -+ max(30%, 0.05)")
       ->check(CLI::ExistingFile);
   app.add_option("--coefficients", coefficients, "fit only these entries (e.g. CL@10deg CD@10deg)");
-  app.add_option("--method", method, "lm | random | trendline")->capture_default_str();
+  app.add_option("--method", method, "lm | random | trendline");
   app.add_option("--jacobian", jacobian,
                  "lm: sensitivities (CVODES forward sensitivities, one run per flight per Jacobian) | fd (finite "
-                 "differences, one run per flight per coefficient)")
-      ->capture_default_str();
+                 "differences, one run per flight per coefficient)");
   app.add_option("--starts", opt.starts, "lm: number of starts (the prior, then random within bounds)")
-      ->capture_default_str()->check(cli::countIn(1, cli::kMaxIterations));
+      ->check(cli::countIn(1, cli::kMaxIterations));
   app.add_option("--budget", opt.budget, "random: simulations (one per flight per trial)")
-      ->capture_default_str()->check(cli::countIn(1, 1000000000));
-  app.add_option("--seed", opt.seed, "random search and multi-start seed")->capture_default_str();
+      ->check(cli::countIn(1, 1000000000));
+  app.add_option("--seed", opt.seed, "random search and multi-start seed");
   app.add_option("--max-iterations", opt.lm.max_iterations, "lm: iteration limit (at least 1)")
-      ->capture_default_str()->check(cli::countIn(1, cli::kMaxIterations));
-  app.add_option("--threads", opt.lm.threads, "lm: Jacobian threads (0: all cores)")
-      ->capture_default_str()->check(cli::countIn(0, cli::kMaxThreads));
+      ->check(cli::countIn(1, cli::kMaxIterations));
+  cli::addThreadsOption(app, opt.lm.threads, "lm: Jacobian threads");
   app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
-  app.add_option("--python", python, "python with matplotlib for the plots")->capture_default_str();
-  app.add_flag("--no-plots", no_plots, "skip the PNG plots");
-  CLI11_PARSE(app, argc, argv);
-  opt.progress = [](const std::string& s) { std::cerr << "pds_fit: " << s << std::endl; };
+  app.add_option("--python", python, "python with matplotlib for the plots");
+  cli::addNoPlotsFlag(app, no_plots, "the before/after comparison");
+  cli::addQuietFlag(app, quiet);
+  if (const auto status = cli::parseCommandLine(app, argc, argv)) return *status;
+  const auto say = cli::progressLines("pds_fit: ", quiet);
+  opt.progress = say;
   installInterruptHandler("pds_fit");
   // Outputs are staged and renamed: whatever stops the fit, OUT is either what it was or complete.
   auto interrupted = [&] { return reportInterrupted("pds_fit", out_dir); };
-  try {
+  return cli::runGuarded("pds_fit", [&] {
     opt.method = analysis::fitMethodFromName(method);
     opt.jacobian = analysis::jacobianMethodFromName(jacobian);
     if (opt.starts < 1) throw InputError("--starts", "", "expected at least 1");
@@ -72,7 +73,8 @@ int main(int argc, char** argv) {
     analysis::AeroFitRun run;
     for (std::size_t i = 0; i < flights.size(); ++i) {
       throwIfInterrupted();
-      std::cerr << "pds_fit: reading and reducing flight " << i + 1 << "/" << flights.size() << " (" << flights[i] << ")\n";
+      say("reading and reducing flight " + std::to_string(i + 1) + "/" + std::to_string(flights.size()) + " (" +
+          flights[i] + ")");
       prepared.push_back(analysis::prepareFitFlight(base, replay::readDropRecord(flights[i]), opt.compare));
       run.flight_names.push_back(prepared.back().target.name);
     }
@@ -113,14 +115,5 @@ int main(int argc, char** argv) {
               << run.result.rejected_steps << " steps rejected, " << run.result.diverged_starts << " starts skipped\n"
               << "wrote " << out_dir << "/fitted_table.yaml, overlay.yaml, fit.json, report.html\n";
     return 0;
-  } catch (const Interrupted&) {
-    return interrupted();
-  } catch (const InputError& e) {
-    std::cerr << "pds_fit: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    if (interruptRequested()) return interrupted();  // e.g. the plot script got the Ctrl-C too
-    std::cerr << "pds_fit: error: " << errorText(e) << "\n";
-    return 1;
-  }
+  }, interrupted);
 }

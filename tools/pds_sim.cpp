@@ -10,10 +10,9 @@
 #include "pds_analysis/synthetic_truth.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/cli_checks.hpp"
-#include "pds_common/error_text.hpp"
-#include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_common/staged_output.hpp"
+#include "pds_common/tool_main.hpp"
 
 namespace fs = std::filesystem;
 using namespace pds;
@@ -24,9 +23,13 @@ int main(int argc, char** argv) {
                "(OUT/NAME_parafoil.csv) and OUT/NAME_summary.json. Single-threaded; the same inputs give byte-identical\n"
                "files (the wall time is only printed). A diverging run stops with the time, stage and state that went\n"
                "bad and writes nothing."};
+  cli::setUpTool(app, "pds_sim");
   std::string scenario_path, out_dir, name;
   std::vector<std::string> overlays;
-  app.add_option("scenario", scenario_path, "scenario YAML (format pds-scenario/1), e.g. config/v132.yaml")->required();
+  // --model as in every other tool; the positional form (pds_sim SCENARIO --out DIR) still works.
+  app.add_option("--model,scenario", scenario_path,
+                 "scenario YAML (format pds-scenario/1), e.g. config/v132.yaml; also accepted as the first argument")
+      ->required();
   app.add_option("--out", out_dir, "output directory (created if missing; other files in it are left alone, and "
                                    "NAME's files are replaced only when pds wrote them)")->required();
   app.add_option("--overlay", overlays, "scenario overlay YAML applied on top, in order (e.g. an effects overlay)");
@@ -35,12 +38,17 @@ int main(int argc, char** argv) {
   double noise_scale = 1.0;
   auto* noise_opt = app.add_option("--noise-seed", noise_seed,
                                    "write a synthetic flight: add sensor noise (seeded) to the record, and keep the truth "
-                                   "(effects, parameters, noise) in OUT/NAME_truth.yaml");
-  app.add_option("--noise-scale", noise_scale, "multiplies every sensor noise level (default 1)")
+                                   "(effects, parameters, noise) in OUT/NAME_truth.yaml; without it, no noise")
+                         ->default_str("");
+  app.add_option("--noise-scale", noise_scale, "multiplies every sensor noise level")
       ->check(cli::finiteIn(0, 1e6))->needs(noise_opt);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = cli::parseCommandLine(app, argc, argv)) return *status;
   installInterruptHandler("pds_sim");
-  try {
+  auto interrupted = [&] {
+    return reportInterrupted("pds_sim", StagedFileSet::hasPreviousOutput(out_dir, name),
+                             (fs::path(out_dir) / name).string() + ".*");
+  };
+  return cli::runGuarded("pds_sim", [&] {
     dynamics::Scenario sc = dynamics::loadScenario(scenario_path);
     for (const auto& o : overlays) dynamics::applyScenarioOverlay(sc, o);
     if (*name_opt) {
@@ -80,14 +88,5 @@ int main(int argc, char** argv) {
     std::cout << "wrote " << (fs::path(out_dir) / name).string() << ".csv/.yaml (drop record), " << name
               << "_parafoil.csv, " << name << "_summary.json" << (*noise_opt ? ", " + name + "_truth.yaml" : "") << "\n";
     return 0;
-  } catch (const Interrupted&) {
-    return reportInterrupted("pds_sim", StagedFileSet::hasPreviousOutput(out_dir, name),
-                             (fs::path(out_dir) / name).string() + ".*");
-  } catch (const InputError& e) {
-    std::cerr << "pds_sim: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "pds_sim: error: " << errorText(e) << "\n";
-    return 1;
-  }
+  }, interrupted);
 }

@@ -116,20 +116,23 @@ void writeComparisonReport(const ComparisonRun& run, const fs::path& out_dir, co
   auto say = [&](const std::string& s) {
     if (progress) progress(s);
   };
-  if (!fs::exists(plot_script)) throw std::runtime_error("plot script " + plot_script.string() + " does not exist");
-  if (::access(python.c_str(), X_OK) != 0)
+  const bool plots = !python.empty();  // no python: comparison.json and the aligned channels only
+  if (plots && !fs::exists(plot_script)) throw std::runtime_error("plot script " + plot_script.string() + " does not exist");
+  if (plots && ::access(python.c_str(), X_OK) != 0)
     throw std::runtime_error("the plots need " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)"
                              ", and " + python + " is not there");
   StagedOutput out(out_dir);
   const fs::path& staging = out.dir();
   {
-    fs::create_directories(staging / "plots");
     for (const FlightComparison& f : run.flights) {
       writeAlignedCsv(f, staging / alignedCsvName(f));
       if (f.table) writeTableCsv(f, staging / tableCsvName(f));
     }
     const std::string json = comparisonJson(run).dump(1);
     writeFileAtomically(staging / "comparison.json", [&](std::ostream& o) { o << json << '\n'; });
+  }
+  if (plots) {
+    fs::create_directories(staging / "plots");
     say("plotting (" + plot_script.string() + ")...");
     const int rc = pds::runProgram({python, plot_script.string(), staging.string()});
     if (rc != 0)

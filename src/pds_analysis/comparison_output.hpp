@@ -55,7 +55,8 @@ void writeTableCsv(const FlightComparison& f, const std::filesystem::path& path)
 // Writes everything into a fresh DIR.tmp-XXXXXX beside `out_dir`, runs `python` on `plot_script`
 // with the staging directory, checks that every PNG exists, then publishes the directory as
 // `out_dir` (replacing an old one). On any failure the staging directory is removed and the error is
-// rethrown (std::runtime_error naming what failed); `out_dir` is then untouched.
+// rethrown (std::runtime_error naming what failed); `out_dir` is then untouched. An empty `python`
+// writes comparison.json and the aligned channels only (no plots, no report.html).
 void writeComparisonReport(const ComparisonRun& run, const std::filesystem::path& out_dir,
                            const std::filesystem::path& plot_script, const std::string& python = "/usr/bin/python3",
                            const std::function<void(const std::string&)>& progress = {});

@@ -7,10 +7,9 @@
 #include <iostream>
 
 #include "pds_analysis/simulated_record.hpp"
-#include "pds_common/error_text.hpp"
-#include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_common/staged_output.hpp"
+#include "pds_common/tool_main.hpp"
 #include "pds_replay/record_bag_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
 
@@ -19,23 +18,6 @@ namespace pds::rosio {
 namespace fs = std::filesystem;
 
 namespace {
-// `out` is what a Ctrl-C keeps when it stops the tool: the previous output, if there is one.
-int guarded(const char* tool, const std::string& out, const std::function<bool()>& kept,
-            const std::function<void()>& body) {
-  try {
-    body();
-    return 0;
-  } catch (const Interrupted&) {
-    return reportInterrupted(tool, kept(), out);
-  } catch (const InputError& e) {
-    std::cerr << tool << ": error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << tool << ": error: " << errorText(e) << "\n";
-    return 1;
-  }
-}
-
 // A simulated drop's states carry the parafoil; a recorded one's are NaN there.
 bool holdsParafoilStates(const std::vector<pds::PdsState>& states) {
   for (const auto& s : states)
@@ -48,35 +30,44 @@ int recordToBagMain(int argc, char** argv) {
   CLI::App app{"Write a drop record (format pds-drop-record/1) as a bag: NS/state (pds/PdsState), NS/derived\n"
                "(pds/FlightDerived, the study's reduction), NS/vehicle/odom and NS/record_meta, stamped with\n"
                "the record's time. pds_bag_to_record converts back."};
+  cli::setUpTool(app, "pds_record_to_bag");
   std::string record, bag, ns = "/flight", world = "world";
   app.add_option("record", record, "drop record: NAME.csv, NAME.yaml or the stem")->required();
   app.add_option("bag", bag, "bag to write (replaced atomically)")->required();
-  app.add_option("--namespace", ns, "topic namespace (default /flight)");
-  app.add_option("--world-frame", world, "world frame of the odometry (default world)");
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--namespace", ns, "topic namespace");
+  app.add_option("--world-frame", world, "world frame of the odometry");
+  if (const auto status = cli::parseCommandLine(app, argc, argv)) return *status;
   installInterruptHandler("pds_record_to_bag");
-  return guarded("pds_record_to_bag", bag, [&] { return fs::is_regular_file(bag); }, [&] {
+  // A Ctrl-C keeps the previous bag, if there is one.
+  auto interrupted = [&] { return reportInterrupted("pds_record_to_bag", fs::is_regular_file(bag), bag); };
+  return cli::runGuarded("pds_record_to_bag", [&] {
     const replay::DropRecord r = replay::readDropRecord(record);
     checkBagOutput(bag);
     writeRecordBag(r, bag, ns, world);
     std::cout << "wrote " << bag << ": " << r.size() << " samples of '" << r.meta.name << "' under " << ns << "\n";
-  });
+    return 0;
+  }, interrupted);
 }
 
 int bagToRecordMain(int argc, char** argv) {
   CLI::App app{"Write the drop a bag holds (NS/state and NS/record_meta, from pds_record_to_bag, pds_replay or a\n"
                "recorded simulation) as a drop record OUT/NAME.csv + OUT/NAME.yaml; for a simulated drop also\n"
                "OUT/NAME_parafoil.csv, in the format pds_sim writes."};
+  cli::setUpTool(app, "pds_bag_to_record");
   std::string bag, out, name, ns;
   app.add_option("bag", bag, "bag to read")->required();
   app.add_option("--out", out, "output directory (created if missing; other files in it are left alone, and NAME's files "
                                    "are replaced only when pds wrote them)")->required();
   auto* name_opt = app.add_option("--name", name, "file stem (default: the record's name)");
   app.add_option("--namespace", ns, "topic namespace (default: the first of /flight and /pds the bag holds)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = cli::parseCommandLine(app, argc, argv)) return *status;
   installInterruptHandler("pds_bag_to_record");
-  auto kept = [&] { return !name.empty() && StagedFileSet::hasPreviousOutput(out, name); };
-  return guarded("pds_bag_to_record", (fs::path(out) / name).string() + ".*", kept, [&] {
+  // A Ctrl-C keeps NAME's previous files, if there are any.
+  auto interrupted = [&] {
+    const bool kept = !name.empty() && StagedFileSet::hasPreviousOutput(out, name);
+    return reportInterrupted("pds_bag_to_record", kept, (fs::path(out) / name).string() + ".*");
+  };
+  return cli::runGuarded("pds_bag_to_record", [&] {
     const BagDrop drop = readBagDrop(bag, ns);
     replay::DropRecord r = recordFromStates(drop.states, drop.meta);
     if (!*name_opt) {
@@ -101,7 +92,8 @@ int bagToRecordMain(int argc, char** argv) {
     staged.publish();
     std::cout << "wrote " << (fs::path(out) / name).string() << ".csv/.yaml: " << r.size() << " samples"
               << (parafoil ? ", " + name + "_parafoil.csv" : "") << "\n";
-  });
+    return 0;
+  }, interrupted);
 }
 
 }  // namespace pds::rosio

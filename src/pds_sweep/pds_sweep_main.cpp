@@ -5,6 +5,7 @@
 #include "pds_common/cli_checks.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_common/staged_output.hpp"
+#include "pds_common/tool_main.hpp"
 #include "pds_sweep/cluster.hpp"
 #include "pds_sweep/sweep_driver.hpp"
 
@@ -16,24 +17,22 @@ int main(int argc, char** argv) {
                "peak line load, peak q*S' and peak vehicle acceleration into OUT/results.csv, OUT/summary.json and\n"
                "OUT/report.html. Finished runs are kept in OUT.partial: an interrupted sweep (Ctrl-C) resumes when\n"
                "run again. Across machines: mpirun -np N pds_sweep ... (same results, same order)."};
+  pds::cli::setUpTool(app, "pds_sweep");
   app.add_option("--model", o.model, "scenario YAML (format pds-scenario/1), e.g. config/v132.yaml")->required();
   app.add_option("--study", o.study, "study YAML (format pds-study/1), e.g. config/studies/pitch_grid.yaml")->required();
   app.add_option("--out", o.out, pds::kOutputFolderHelp)->required();
-  app.add_option("--threads", o.threads, "threads per rank (default: the cores of the machine shared by its ranks)")
-      ->check(pds::cli::countIn(1, pds::cli::kMaxThreads));
+  pds::cli::addThreadsOption(app, o.threads, "threads per rank", "all cores, shared by the ranks on one machine");
   app.add_flag("--fresh", o.fresh, "discard OUT.partial and start again instead of resuming");
-  app.add_flag("--no-report", [&](std::int64_t) { o.report = false; }, "write the table and summary only, no plots");
-  app.add_flag("--quiet", o.quiet, "no progress lines");
+  bool no_plots = false;
+  pds::cli::addNoPlotsFlag(app, no_plots, "the report: the table and summary only");
+  app.add_flag("--no-report", no_plots, "")->group("");  // the old name of --no-plots, kept for old commands
+  pds::cli::addQuietFlag(app, o.quiet);
   app.add_option("--python", o.python, "python with matplotlib for the report");
   app.add_option("--plot-script", o.plot_script, "report script (default: the source tree's scripts/plot_sweep.py)");
   app.add_option("--stop-after", o.stop_after, "")->group("")->check(CLI::NonNegativeNumber);  // for tests
   app.add_option("--round", o.round_size, "")->group("")->check(CLI::NonNegativeNumber);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = cluster.rank() == 0 ? app.exit(e) : (e.get_exit_code() ? 2 : 0);
-    return rc ? 2 : 0;
-  }
+  if (const auto status = pds::cli::parseCommandLine(app, argc, argv, cluster.rank() == 0)) return *status;
+  o.report = !no_plots;
   pds::installInterruptHandler("pds_sweep");  // the runs in progress finish; a second Ctrl-C ends at once
   return pds::sweep::runSweep(cluster, o);
 }

@@ -726,3 +726,74 @@ cases:
     names: "--flight"
     wrong: "the same flight given twice, as NAME.yaml and as its stem"
     message: ["the same drop record as --flight", "give each flight once"]
+  # ---- Usage errors exit 2 in every tool: an unknown flag, a missing option ----
+  - case: cli_unknown_flag_sim
+    kind: cli
+    tool: pds_sim
+    args: ["{model}", "--out", "{out}", "--no-such-option"]
+    names: "--no-such-option"
+    wrong: "an unknown flag"
+    message: ["not expected", "--no-such-option"]
+  - case: cli_unknown_flag_compare
+    kind: cli
+    tool: pds_compare
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--no-such-option"]
+    names: "--no-such-option"
+    wrong: "an unknown flag"
+    message: ["not expected", "--no-such-option"]
+  - case: cli_unknown_flag_fit
+    kind: cli
+    tool: pds_fit
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--no-such-option"]
+    names: "--no-such-option"
+    wrong: "an unknown flag"
+    message: ["not expected", "--no-such-option"]
+  - case: cli_unknown_flag_diagnose
+    kind: cli
+    tool: pds_diagnose
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--no-such-option"]
+    names: "--no-such-option"
+    wrong: "an unknown flag"
+    message: ["not expected", "--no-such-option"]
+  - case: cli_unknown_flag_sweep
+    kind: cli
+    tool: pds_sweep
+    args: ["--model", "{model}", "--study", "{study}", "--out", "{out}", "--no-such-option"]
+    names: "--no-such-option"
+    wrong: "an unknown flag"
+    message: ["not expected", "--no-such-option"]
+  - case: cli_unknown_flag_record_to_bag
+    kind: cli
+    tool: pds_record_to_bag
+    args: ["{flight}", "{out}/flight.bag", "--no-such-option"]
+    names: "--no-such-option"
+    wrong: "an unknown flag"
+    message: ["not expected", "--no-such-option"]
+  - case: cli_unknown_flag_bag_to_record
+    kind: cli
+    tool: pds_bag_to_record
+    args: ["{out}/flight.bag", "--out", "{out}", "--no-such-option"]
+    names: "--no-such-option"
+    wrong: "an unknown flag"
+    message: ["not expected", "--no-such-option"]
+  - case: cli_sweep_missing_study
+    kind: cli
+    tool: pds_sweep
+    args: ["--model", "{model}", "--out", "{out}"]
+    names: "--study"
+    wrong: "no --study"
+    message: ["--study is required"]
+  - case: cli_sweep_threads_negative
+    kind: cli
+    tool: pds_sweep
+    args: ["--model", "{model}", "--study", "{study}", "--out", "{out}", "--threads", "-1"]
+    names: "--threads"
+    wrong: "--threads -1"
+    message: ["expected a whole number from 0 to 4096", "'-1'"]
+  - case: cli_sim_model_twice
+    kind: cli
+    tool: pds_sim
+    args: ["{model}", "--model", "{model}", "--out", "{out}"]
+    names: "--model"
+    wrong: "the scenario given twice, as the first argument and as --model"
+    message: ["--model", "received 2"]

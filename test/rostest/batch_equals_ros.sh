@@ -21,6 +21,6 @@ timeout 120 roslaunch -p "$port" pds deployment.launch scenario:="$scenario" rec
   bag:="$work/ros.bag" > "$work/roslaunch.log" 2>&1 || true
 test -f "$work/ros.bag" || { echo "no bag written; roslaunch said:"; tail -40 "$work/roslaunch.log"; exit 1; }
 
-"$devel/lib/pds/pds_sim" "$scenario" --out "$work/batch" --name drop > "$work/pds_sim.log"
+"$devel/lib/pds/pds_sim" --model "$scenario" --out "$work/batch" --name drop > "$work/pds_sim.log"
 "$devel/lib/pds/pds_bag_to_record" "$work/ros.bag" --namespace /pds --out "$work/ros" --name drop
 /usr/bin/python3 "$here/compare_runs.py" --tolerance 1e-9 "$work/batch/drop" "$work/ros/drop"

@@ -1,7 +1,7 @@
 // The bad-input corpus (test/bad_inputs/cases.yaml): every tool that reads a kind of file is run, as
 // a real process, on every malformed case of that kind. Each must refuse it with a normal non-zero
 // exit and a message naming the file, the line or key and what was expected; none may crash, hang
-// or leave output behind.
+// or leave output behind. A bad command line (kind cli) is a usage error: exit status 2.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -106,7 +106,7 @@ const std::map<std::string, std::vector<Reader>>& readers() {
        }},
       {"pds_diagnose", [](const std::string& in, const std::string& out) { return V{"--model", in, "--flight", kFlight, "--out", out}; }},
       {"pds_sweep", [](const std::string& in, const std::string& out) {
-         return V{"--model", in, "--study", kStudy, "--out", out, "--no-report", "--quiet"};
+         return V{"--model", in, "--study", kStudy, "--out", out, "--no-plots", "--quiet"};
        }},
   };
   static const std::map<std::string, std::vector<Reader>> all{
@@ -127,7 +127,7 @@ const std::map<std::string, std::vector<Reader>>& readers() {
          }}}},
       {"study",
        {{"pds_sweep", [](const std::string& in, const std::string& out) {
-          return V{"--model", kModel, "--study", in, "--out", out, "--no-report", "--quiet"};
+          return V{"--model", kModel, "--study", in, "--out", out, "--no-plots", "--quiet"};
         }}}},
       {"fit_bounds",
        {{"pds_fit", [](const std::string& in, const std::string& out) {
@@ -315,6 +315,9 @@ TEST_P(ToolOnBadInput, IsRefusedWithAClearMessageAndNoOutput) {
   ASSERT_TRUE(o.exited) << "ended by signal " << o.code;
   EXPECT_NE(o.code, 0);
   EXPECT_NE(o.code, 127) << "could not be started";
+  if (c.kind == kCliKind) {
+    EXPECT_EQ(o.code, 2) << "a usage error exits 2, in every tool";
+  }
   EXPECT_NE(o.err.find(c.names), std::string::npos) << "the message does not name " << c.names;
   for (const auto& f : c.fragments) EXPECT_NE(o.err.find(f), std::string::npos) << "missing '" << f << "'";
   for (const char* crash : {"terminate called", "Aborted", "Segmentation fault", "core dumped", "what():",
