@@ -1,8 +1,11 @@
-// The default diagnosis (in rounds) on the mismatch bench (issue 15, section 1): pds_diagnose on
-// every case's LOW/HIGH pair, as a process (3-6 min on 2 cores; scripts/run_foreign_bench.sh makes
-// the full table). Asserted: nothing found on the null case, and at least kHitFloor cases whose first
-// found effect is the expected one: the count measured in doc/foreign_bench.md, a floor to raise as
-// the diagnosis improves (issue 15 asks for 8 of 8).
+// The default diagnosis on the mismatch bench (issue 15, sections 1-2): pds_diagnose (segmented
+// view, verdict calibrated on the separate null set test/foreign/null_calibration.yaml) on every
+// case's LOW/HIGH pair, as a process, round 1 only and without the trajectory witness (a hit is
+// round 1's significant leader; the witness decides nothing): about 10 min on 2 cores;
+// scripts/run_foreign_bench.sh makes the full table in rounds. Asserted: nothing found on the two
+// cases that expect nothing (the null and the effect no candidate models), and at least kHitFloor
+// cases whose first found effect is an expected one: the count measured in doc/foreign_bench.md, a
+// floor to raise as the diagnosis improves (issue 15 asks for 8 of 8).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,7 +32,8 @@ TEST(ForeignBenchDiagnosis, DefaultDiagnosisHitsAndNamesNothingOnTheNull) {
     const auto run = pds::test::runTool("pds_diagnose",
                                         {"--model", (src / "config/v132.yaml").string(), "--flight",
                                          (dir.path() / drops[0].name).string(), "--flight",
-                                         (dir.path() / drops[1].name).string(), "--out", out.string(), "--no-plots"},
+                                         (dir.path() / drops[1].name).string(), "--out", out.string(), "--no-plots",
+                                         "--max-rounds", "1", "--witness", "none"},
                                         dir.path() / (c.id + ".log"));
     ASSERT_EQ(run.status, 0) << c.id << ": " << run.output;
     std::ifstream in(out / "diagnosis.json");
@@ -37,9 +41,7 @@ TEST(ForeignBenchDiagnosis, DefaultDiagnosisHitsAndNamesNothingOnTheNull) {
     const bool found = !d.at("found").empty();
     const std::string leader = found ? d.at("found")[0].at("effect").get<std::string>() : "";
     if (c.expect == std::vector<std::string>{"none"}) {
-      if (c.id == "null_effect") {
-        EXPECT_FALSE(found) << "null case: named " << leader;
-      }
+      EXPECT_FALSE(found) << c.id << " expects no effect: named " << leader;
       continue;
     }
     ++effect_cases;
