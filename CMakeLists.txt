@@ -33,6 +33,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED CONFIG)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
 include(cmake/pds_messages.cmake OPTIONAL)
@@ -50,7 +51,7 @@ function(pds_core_library name)
 endfunction()
 
 pds_core_library(pds_common)
-target_link_libraries(pds_common PUBLIC yaml-cpp)
+target_link_libraries(pds_common PUBLIC yaml-cpp fmt::fmt)
 
 pds_core_library(pds_staging)
 target_link_libraries(pds_staging PUBLIC pds_common)
@@ -116,4 +117,5 @@ include(cmake/pds_bench.cmake OPTIONAL)
 include(cmake/pds_sweep.cmake OPTIONAL)
 if(CATKIN_ENABLE_TESTING)
   include(cmake/pds_determinism.cmake OPTIONAL)  # after pds_sweep: the tool tests depend on every tool
+  include(cmake/pds_reports.cmake OPTIONAL)
 endif()

@@ -7,7 +7,6 @@ Coefficient plots: C_L, C_D and Cm_conf against parafoil alpha, flight-derived a
 (reduced from the simulated drop, and the aero table)."""
 import array
 import csv
-import json
 import math
 import os
 import sys
@@ -19,6 +18,8 @@ try:
 except ImportError as e:  # no silent fallback: the report needs its plots
     sys.stderr.write("plot_comparison.py: matplotlib is missing (%s); install python3-matplotlib\n" % e)
     sys.exit(3)
+
+from plot_common import output_dir, save, wrapped  # noqa: E402  (beside this script)
 
 MODEL_COLOURS = ["tab:blue", "tab:red"]
 STAGE_COLOURS = ["tab:gray", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:olive",
@@ -38,40 +39,50 @@ def read_csv(path):
     return cols
 
 
+DEPLOYMENT_WINDOW_S = 30.0  # the right-hand panels: the first seconds after release, where the stages happen
+
+
 def shade_stages(ax, starts, t_end):
     for k, t0 in enumerate(starts):
         t1 = starts[k + 1] if k + 1 < len(starts) else t_end
         if k % 2 == 0:
             ax.axvspan(t0, t1, color="0.92", zorder=0)
-        ax.text(t0, 1.0, " %d" % (k + 1), transform=ax.get_xaxis_transform(), va="top", fontsize=8, color="0.4")
+        ax.text(t0, 1.0, " %d" % (k + 1), transform=ax.get_xaxis_transform(), va="top", fontsize=8, color="0.4",
+                clip_on=True)
 
 
 def channel_plot(spec, flight, data, channels, out):
+    """The whole drop on the left, the deployment window (the first DEPLOYMENT_WINDOW_S) on the right."""
     name = spec["channel"]
     info = channels[name]
     t = data["t_rel_s"]
-    unit = info["unit"]
-    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(9, 5.2), gridspec_kw={"height_ratios": [3, 1.3]})
-    for ax in (top, bottom):
-        shade_stages(ax, flight["stage_starts_s"], t[-1])
+    fig, axes = plt.subplots(2, 2, sharex="col", sharey="row", figsize=(12, 5.2),
+                             gridspec_kw={"height_ratios": [3, 1.3], "width_ratios": [1.5, 1]})
     used = data[name + "_used"]
     fl = data[name + "_flight"]
-    top.plot(t, fl, color="0.6", lw=0.8, label="flight (not compared)" if 0 in used else "flight")
-    if 0 in used and 1 in used:
-        top.plot(t, [v if u == 1 else math.nan for v, u in zip(fl, used)], color="k", lw=0.9, label="flight (compared)")
-    for m, model in enumerate(flight["models"]):
-        col = MODEL_COLOURS[m % len(MODEL_COLOURS)]
-        top.plot(t, data["%s_model%d" % (name, m)], color=col, lw=1.1, label=model["label"])
-        bottom.plot(t, data["%s_residual%d" % (name, m)], color=col, lw=0.8)
-    bottom.axhline(0.0, color="k", lw=0.6)
-    top.set_ylabel("%s [%s]" % (name, unit))
-    bottom.set_ylabel("model - flight")
-    bottom.set_xlabel("time since release [s]")
-    top.set_title(spec["title"], fontsize=10)
-    top.legend(fontsize=8, loc="best")
-    fig.tight_layout()
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
+    for col in (0, 1):
+        top, bottom = axes[0][col], axes[1][col]
+        for ax in (top, bottom):
+            shade_stages(ax, flight["stage_starts_s"], t[-1])
+        top.plot(t, fl, color="0.6", lw=0.8, label="flight (not compared)" if 0 in used else "flight")
+        if 0 in used and 1 in used:
+            top.plot(t, [v if u == 1 else math.nan for v, u in zip(fl, used)], color="k", lw=0.9,
+                     label="flight (compared)")
+        for m, model in enumerate(flight["models"]):
+            colour = MODEL_COLOURS[m % len(MODEL_COLOURS)]
+            top.plot(t, data["%s_model%d" % (name, m)], color=colour, lw=1.1, label=model["label"])
+            bottom.plot(t, data["%s_residual%d" % (name, m)], color=colour, lw=0.8)
+        bottom.axhline(0.0, color="k", lw=0.6)
+        bottom.set_xlabel(spec["x_label"])
+    t0 = t[0] if len(t) else 0.0
+    axes[0][0].set_title("whole drop", fontsize=9)
+    axes[0][1].set_title("deployment window: the first %g s after release" % DEPLOYMENT_WINDOW_S, fontsize=9)
+    axes[0][1].set_xlim(min(t0, 0.0), min(DEPLOYMENT_WINDOW_S, t[-1]) if len(t) else DEPLOYMENT_WINDOW_S)
+    axes[0][0].set_ylabel(wrapped(spec["y_label"]))
+    axes[1][0].set_ylabel("model \u2212 flight" + ("" if info["unit"] == "-" else " [%s]" % info["unit"]))
+    axes[0][0].legend(fontsize=8, loc="best")
+    fig.suptitle(spec["title"], fontsize=10)
+    save(fig, out, 80)
 
 
 def by_stage(data, x, y, mask=None):
@@ -98,14 +109,12 @@ def coefficient_plot(spec, flight, data, table, out):
                 label="flight, " + ("pre-deployment" if s == 0 else "stage %d" % s))
     if table:
         ax.plot(table["alpha_deg"], table[coeff], "k-", lw=1.6, label="model table")
-    ax.set_xlabel("parafoil alpha [deg]")
-    ax.set_ylabel(coeff)
+    ax.set_xlabel(spec["x_label"])
+    ax.set_ylabel(wrapped(spec["y_label"]))
     ax.set_title(spec["title"], fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, markerscale=3, loc="best")
-    fig.tight_layout()
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
+    save(fig, out, 90)
 
 
 def cm_conf_plot(spec, flight, data, table, out):
@@ -116,25 +125,17 @@ def cm_conf_plot(spec, flight, data, table, out):
     if table:
         ax.plot(table["alpha_deg"], table["cm_conf"], "k-", lw=1.6, label="model table")
     ax.axhline(0.0, color="k", lw=0.6)
-    ax.set_xlabel("parafoil alpha [deg]")
-    ax.set_ylabel("Cm_conf")
+    ax.set_xlabel(spec["x_label"])
+    ax.set_ylabel(wrapped(spec["y_label"]))
     ax.set_title(spec["title"], fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, markerscale=3, loc="best")
-    fig.tight_layout()
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
+    save(fig, out, 90)
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.stderr.write("usage: plot_comparison.py DIR (a pds_compare output directory)\n")
-        return 2
-    root = sys.argv[1]
-    with open(os.path.join(root, "comparison.json")) as f:
-        run = json.load(f)
+    root, run = output_dir("plot_comparison.py", "pds_compare", "comparison.json")
     channels = {c["name"]: c for c in run["channels"]}
-    os.makedirs(os.path.join(root, "plots"), exist_ok=True)
     for flight in run["flights"]:
         data = read_csv(os.path.join(root, flight["aligned_csv"]))
         table = read_csv(os.path.join(root, flight["table_csv"])) if flight["table_csv"] else None

@@ -11,6 +11,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from plot_common import save, wrapped  # noqa: E402  (beside this script)
 
 COLORS = ["tab:green", "tab:orange", "tab:purple", "tab:brown"]
 
@@ -52,23 +53,19 @@ def main(out):
             ax.axhline(0.0, color="gray", lw=0.5)
             for t in fit["trims"]["fitted"]:
                 ax.plot([t["alpha_deg"]], [0.0], "bo" if t["stable"] else "bs", mfc="b" if t["stable"] else "none")
-        ax.set_xlabel("parafoil alpha, deg")
-        ax.set_ylabel(name)
+        ax.set_xlabel(fit["plot_labels"]["alpha"])
+        ax.set_ylabel(wrapped(fit["plot_labels"]["y"][name]))
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "plots", name + ".png"), dpi=90)
-        plt.close(fig)
+        save(fig, os.path.join(out, "plots", name + ".png"), 90)
     fig, ax = plt.subplots(figsize=(8, 3.5))
     h = fit["cost_history"]
     ax.plot([p["simulations"] for p in h], [p["cost"] for p in h], "o-", ms=3)
     ax.set_xlabel("simulations")
-    ax.set_ylabel("cost")
+    ax.set_ylabel("trajectory cost, sum over the flights")
     ax.set_yscale("log")
     ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "plots", "cost.png"), dpi=90)
-    plt.close(fig)
+    save(fig, os.path.join(out, "plots", "cost.png"), 90)
 
 
 if __name__ == "__main__":

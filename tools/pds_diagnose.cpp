@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(cli::countIn(1, cli::kMaxIterations));
   app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
   app.add_option("--python", python, "python with matplotlib for the leader's before/after plots")->capture_default_str();
-  app.add_flag("--no-plots", no_plots, "skip the before/after comparison and its plots");
+  app.add_flag("--no-plots", no_plots, "no plots: no candidate charts, no before/after comparison");
   CLI11_PARSE(app, argc, argv);
   opt.only_effects = only;
   opt.domain = domain == "equation_error" ? analysis::DiagnosisDomain::kEquationError : analysis::DiagnosisDomain::kTrajectory;
@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
                                                          (rounds.table ? " (table refitted with it)" : ""),
                                                      opt.compare, model, "everything found (overlay.yaml)");
     }
-    analysis::writeDiagnosisReport(rounds, opt, model, overlays, out_dir, before_after ? &*before_after : nullptr, python);
+    analysis::writeDiagnosisReport(rounds, opt, model, overlays, out_dir, before_after ? &*before_after : nullptr,
+                                   no_plots ? "" : python);
     for (std::size_t k = 0; k < rounds.rounds.size(); ++k) {
       const analysis::DiagnosisResult& result = rounds.rounds[k].result;
       std::cout << "round " << k + 1 << ": verdict " << result.verdict << "\n  " << result.explanation << "\n";

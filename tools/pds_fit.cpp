@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
     run.bounds_source = bounds_file.empty() ? "default: relative 0.3, absolute_min 0.05" : bounds_file;
     for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
     run.geometry = analysis::canopyGeometry(base);
+    run.compare = opt.compare;
     run.trim_lo_rad = base.trim_search_lo_rad;
     run.trim_hi_rad = base.trim_search_hi_rad;
     if (!no_plots) {

@@ -15,6 +15,10 @@ struct CanopyGeometry {
   double rigging_angle_rad = 0.0;  // canopy chord pitched nose-down from the normal to the lines
 };
 
+// Axis labels of the moment coefficients (the force coefficients' are in the comparison channels).
+inline constexpr const char* kCmLabel = "pitching moment coefficient C_M (quarter chord)";
+inline constexpr const char* kCmConfLabel = "moment coefficient about the confluence point Cm_conf";
+
 // Cm_conf = C_M + (R/c) (C_D cos(alpha + mu) - C_L sin(alpha + mu)): the aero force acting at the
 // quarter chord, a distance R above the confluence point along the lines, transferred to the
 // confluence point; alpha + mu is the angle of the relative wind to the line-normal axis.

@@ -10,7 +10,10 @@
 #include <iomanip>
 #include <sstream>
 
+#include "pds_analysis/cost_text.hpp"
 #include "pds_common/angles.hpp"
+#include "pds_common/readable_number.hpp"
+#include "pds_common/run_index.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/child_process.hpp"
 #include "pds_common/staged_output.hpp"
@@ -24,15 +27,20 @@ namespace {
 constexpr double kCurveStep_deg = 0.5;
 const char* const kPlots[] = {"CL", "CD", "CM", "Cm_conf"};
 
+// The y axis label of each plot of kPlots (fit.json carries them to plot_fit.py).
+std::string plotLabel(int k) {
+  switch (k) {
+    case 0: return axisLabel(channelInfo(Channel::kCL));
+    case 1: return axisLabel(channelInfo(Channel::kCD));
+    case 2: return aero::kCmLabel;
+    default: return aero::kCmConfLabel;
+  }
+}
+
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-std::string num(double v, int precision = 4) {
-  if (!std::isfinite(v)) return "-";
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
+// Coefficients and costs: 4 significant digits; 0 where a value is 1e-9 of the table's unit.
+std::string num(double v, int digits = 4) { return significantText(v, digits); }
 
 std::vector<aero::Trim> trimsOf(const AeroFitRun& run, const aero::AeroTable& t) {
   return aero::findTrims(t, run.geometry, run.trim_lo_rad, run.trim_hi_rad);
@@ -153,6 +161,10 @@ json aeroFitJson(const AeroFitRun& run) {
     ranges.push_back({{"flight", f < run.flight_names.size() ? run.flight_names[f] : std::to_string(f)}, {"alpha_deg", fr}});
   }
   j["visited_alpha_ranges"] = ranges;
+  json labels = json::object();
+  for (int k = 0; k < 4; ++k) labels[kPlots[k]] = plotLabel(k);
+  j["plot_labels"] = {{"alpha", axisLabel(channelInfo(Channel::kAlphaParafoil))}, {"y", labels}};
+  j["cost_definition"] = "trajectory cost summed over the flights; each flight's: " + trajectoryCostText(run.compare);
   j["trims"] = {{"prior", trimsJson(trimsOf(run, r.prior))}, {"fitted", trimsJson(trimsOf(run, r.table))}};
   return j;
 }
@@ -162,12 +174,22 @@ std::string aeroFitHtml(const AeroFitRun& run, bool with_plots) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>pds_fit: " << r.method
     << "</title><style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
-       "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}.unvisited{color:#999}</style></head><body>\n";
+       "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}.unvisited{color:#999}"
+       ".costs{background:#fbf8ee;border-left:4px solid #b08a2e;padding:0.4em 1em;font-size:0.92em}</style></head><body>\n";
   h << "<h1>Aero table fit (" << r.method << ")</h1>\n<p>Model " << run.model_source << "; flights:";
   for (const auto& f : run.flight_names) h << " " << f;
-  h << ".<br>Cost " << num(r.initial_cost) << " &rarr; " << num(r.final_cost) << " in " << r.simulations
-    << " simulations (" << r.stop_reason << "; " << r.diverged_trials
-    << " trial tables diverged, counted as infinite cost). Jacobian: " << r.jacobian << ".</p>\n";
+  h << ".<br>Trajectory cost summed over the flights: <b>" << num(r.initial_cost) << "</b> with the prior table &rarr; <b>"
+    << num(r.final_cost) << "</b> fitted, in " << r.simulations << " simulations (" << r.stop_reason << "; "
+    << r.diverged_trials << " trial tables diverged, counted as infinite cost). Jacobian: " << r.jacobian << ".";
+  if (r.flight_cost_before.size() == run.flight_names.size() && r.flight_cost_after.size() == run.flight_names.size()) {
+    h << " Per flight:";
+    for (std::size_t f = 0; f < run.flight_names.size(); ++f)
+      h << (f ? ";" : "") << " " << htmlEscape(run.flight_names[f]) << " " << num(r.flight_cost_before[f]) << " &rarr; "
+        << num(r.flight_cost_after[f]);
+    h << ".";
+  }
+  h << "<br><a href=\"index.html\">Every page of this run</a>.</p>\n<p class=costs>Each flight's trajectory cost: "
+    << htmlEscape(trajectoryCostText(run.compare)) << ". " << htmlEscape(windRuleDifference(run.compare)) << "</p>\n";
   h << "<h2>Trims (Cm_conf = 0)</h2><table><tr><th>table</th><th>alpha, deg (stable / unstable)</th></tr>\n";
   for (const auto& [label, tab] : {std::pair<const char*, const aero::AeroTable*>{"prior", &r.prior}, {"fitted", &r.table}}) {
     h << "<tr><td>" << label << "</td><td>";
@@ -177,14 +199,15 @@ std::string aeroFitHtml(const AeroFitRun& run, bool with_plots) {
   h << "</table>\n<h2>Alpha ranges visited (S' &ge; 20 m&sup2;)</h2><ul>\n";
   for (std::size_t f = 0; f < r.visited_ranges.size(); ++f) {
     h << "<li>" << (f < run.flight_names.size() ? run.flight_names[f] : std::to_string(f)) << ":";
-    for (const AlphaRange& a : r.visited_ranges[f]) h << " [" << a.lo_deg << ", " << a.hi_deg << "]";
+    for (const AlphaRange& a : r.visited_ranges[f]) h << " [" << fixedText(a.lo_deg, 1) << ", " << fixedText(a.hi_deg, 1) << "]";
     h << " deg</li>\n";
   }
   h << "</ul>\n";
   if (with_plots) {
     h << "<h2>Fitted table against the prior (band: &plusmn;2&sigma;; shaded: alpha visited)</h2>\n";
-    for (const char* p : kPlots) h << "<img src=\"plots/" << p << ".png\" width=\"640\">\n";
-    h << "<img src=\"plots/cost.png\" width=\"640\">\n";
+    for (int k = 0; k < 4; ++k)
+      h << "<img src=\"plots/" << kPlots[k] << ".png\" width=\"640\" alt=\"" << htmlEscape(plotLabel(k)) << "\">\n";
+    h << "<img src=\"plots/cost.png\" width=\"640\" alt=\"trajectory cost against simulations\">\n";
   } else {
     h << "<p>No plots (no python given).</p>\n";
   }
@@ -194,7 +217,7 @@ std::string aeroFitHtml(const AeroFitRun& run, bool with_plots) {
     const char* status = c.fitted_flag ? (c.at_bound ? "fitted, at bound" : "fitted")
                          : !c.selected ? "not selected"
                                        : "unvisited: left at prior";
-    h << "<tr" << (c.selected && !c.visited ? " class=\"unvisited\"" : "") << "><td>" << c.name << "</td><td>" << c.alpha_deg
+    h << "<tr" << (c.selected && !c.visited ? " class=\"unvisited\"" : "") << "><td>" << c.name << "</td><td>" << num(c.alpha_deg)
       << "</td><td>" << num(c.prior) << "</td><td>" << num(c.fitted) << "</td><td>" << num(c.std_error, 2) << "</td><td>"
       << (c.selected ? "[" + num(c.lower) + ", " + num(c.upper) + "]" : std::string("-")) << "</td><td>" << status << "</td></tr>\n";
   }
@@ -250,21 +273,19 @@ void writeAeroFitOutputs(const AeroFitRun& run, const fs::path& out_dir, const f
     const bool plots = !python.empty();
     if (plots) {
       if (progress) progress("plotting (" + plot_script.string() + ")...");
-      const int rc = pds::runProgram({python, plot_script.string(), staging.string()});
-      if (rc != 0)
-        throw std::runtime_error("the plot script " + plot_script.string() + " failed (exit status " + std::to_string(rc) +
-                                 "); it needs " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)");
+      pds::runPlotScript(python, plot_script.string(), staging.string());
       for (const char* p : kPlots)
         if (!fs::exists(staging / "plots" / (std::string(p) + ".png")))
           throw std::runtime_error(std::string("the plot script did not write plots/") + p + ".png");
     }
     if (plots && run.before_after) {
       if (progress) progress("comparing the flights before and after the fit...");
-      writeComparisonReport(*run.before_after, staging / "comparison", plot_script.parent_path() / "plot_comparison.py",
-                            python);
+      writeComparisonFiles(*run.before_after, staging / "comparison", plot_script.parent_path() / "plot_comparison.py",
+                           python);
     }
     const std::string html = aeroFitHtml(run, plots);
     writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });
+    writeRunIndex(staging, "pds_fit: aero table fit (" + run.result.method + ")", "Command: " + run.command_line);
   }
   out.publish();
 }

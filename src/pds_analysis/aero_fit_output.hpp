@@ -24,6 +24,7 @@ struct AeroFitRun {
   std::vector<std::string> flight_names;
   std::string model_source, bounds_source, command_line;
   aero::CanopyGeometry geometry;
+  CompareOptions compare;  // what the fit's cost counts
   double trim_lo_rad = -20.0 * M_PI / 180.0, trim_hi_rad = 100.0 * M_PI / 180.0;
   // The flights against the prior and the fitted table (written to comparison/ with the plots).
   std::optional<ComparisonRun> before_after;

@@ -20,6 +20,7 @@ ComparisonRun beforeAfterComparison(const std::vector<BeforeAfterFlight>& flight
   run.options = o;
   run.model_source = model_source;
   run.overlays = {change};
+  run.index_link = "../index.html";  // written into the fit's or the diagnosis' comparison/
   for (std::size_t i = 0; i < flights.size(); ++i) {
     const BeforeAfterFlight& b = flights[i];
     FlightComparison fc;

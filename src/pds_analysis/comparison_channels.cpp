@@ -36,6 +36,10 @@ std::optional<Channel> channelByName(const std::string& name) {
   return std::nullopt;
 }
 
+std::string axisLabel(const ChannelInfo& c) {
+  return std::string(c.unit) == "-" ? c.label : std::string(c.label) + " [" + c.unit + "]";
+}
+
 ChannelSeries channelsFromReduction(const replay::DropRecord& rec, const replay::FlightReduction& red) {
   ChannelSeries s;
   channelsFromReduction(rec, red, s);

@@ -57,6 +57,9 @@ struct ChannelInfo {
 const std::array<ChannelInfo, kChannelCount>& channelInfos();
 inline const ChannelInfo& channelInfo(Channel c) { return channelInfos()[index(c)]; }
 std::optional<Channel> channelByName(const std::string& name);
+// The axis label of a plot of the channel: "true parafoil pitch [deg]" ("lift coefficient C_L" when
+// it has no unit). The plot scripts get it from the JSON: labels are made here only.
+std::string axisLabel(const ChannelInfo& c);
 
 // One vector per channel (SI), each as long as the record.
 using ChannelSeries = std::array<std::vector<double>, kChannelCount>;

@@ -1,49 +1,33 @@
 // report.html (declared in comparison_output.hpp): one page, the PNGs beside it in plots/.
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
+#include "pds_analysis/cost_text.hpp"
 #include "pds_common/angles.hpp"
+#include "pds_common/readable_number.hpp"
 #include "pds_analysis/comparison_output.hpp"
 
 namespace pds::analysis {
-
-std::string htmlEscape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
 
 namespace {
 
 std::string esc(const std::string& s) { return htmlEscape(s); }
 
-std::string num(double v, int prec) {
-  if (!std::isfinite(v)) return "&ndash;";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", prec, v);
-  return b;
-}
-std::string signedNum(double v, int prec) { return std::isfinite(v) && v >= 0 ? "+" + num(v, prec) : num(v, prec); }
+std::string num(double v, int decimals) { return fixedText(v, decimals); }
+std::string signedNum(double v, int decimals) { return fixedText(v, decimals, true); }
+std::string cost(double v) { return significantText(v, 4); }
 
 const char* kStyle = R"(<style>
 body{font-family:sans-serif;max-width:1300px;margin:1em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:0.5em 0 1.5em 0;font-size:0.9em}
 th,td{border:1px solid #bbb;padding:3px 7px;text-align:right}
-th{background:#eee} td.l,th.l{text-align:left}
+th{background:#eee} td.l,th.l{text-align:left} th[colspan]{text-align:center;font-weight:normal}
 .summary{background:#f4f7fb;border-left:4px solid #3a6ea5;padding:0.6em 1em}
 .neg{color:#a00}.pos{color:#060}
 img{max-width:100%;border:1px solid #ddd;margin:4px 0}
 .plots{display:grid;grid-template-columns:repeat(auto-fill,minmax(600px,1fr));gap:8px}
 .note{color:#555;font-size:0.9em}
+.costs{background:#fbf8ee;border-left:4px solid #b08a2e;padding:0.4em 1em;margin:0.8em 0;font-size:0.92em}
 </style>)";
 
 void channelTable(std::ostream& h, const FlightComparison& f, const CompareOptions& o) {
@@ -52,7 +36,7 @@ void channelTable(std::ostream& h, const FlightComparison& f, const CompareOptio
   for (const auto& r : f.reports) {
     const std::string l = two ? "<br>" + esc(r.model_label) : "";
     h << "<th>RMSE" << l << "</th><th>fit %" << l << "</th><th>Theil U" << l << "</th><th>max |err| @ t" << l
-      << "</th><th>bias" << l << "</th><th>cost" << l << "</th>";
+      << "</th><th>bias" << l << "</th><th>channel cost" << l << "</th>";
   }
   h << "<th class=l>not compared</th></tr>\n";
   for (const ChannelInfo& i : channelInfos()) {
@@ -66,7 +50,7 @@ void channelTable(std::ostream& h, const FlightComparison& f, const CompareOptio
       h << "<td>" << num(m.rmse * i.display_per_si, p) << "</td><td>" << num(m.fit_percent, 1) << "</td><td>"
         << num(m.theil_u, 3) << "</td><td>" << num(m.max_abs_error * i.display_per_si, p) << " @ "
         << num(m.max_error_t_s, 2) << " s</td><td>" << signedNum(m.bias * i.display_per_si, p) << "</td><td>"
-        << num(r.channels[c].cost, 2) << "</td>";
+        << cost(r.channels[c].cost) << "</td>";
     }
     std::string why;
     if (base.excluded.flight_missing) why += std::to_string(base.excluded.flight_missing) + " flight NaN ";
@@ -84,14 +68,14 @@ void stageTable(std::ostream& h, const FlightComparison& f, const CompareOptions
     if (o.weight[index(i.id)] > 0.0) cols.push_back(i.id);
   for (const auto& r : f.reports) {
     if (f.reports.size() > 1) h << "<p><b>" << esc(r.model_label) << "</b></p>";
-    h << "<table><tr><th class=l>stage</th><th>from</th><th>cost</th>";
-    for (Channel c : cols)
-      h << "<th>" << channelInfo(c).name << "<br>RMSE [" << channelInfo(c).unit << "]</th><th>" << channelInfo(c).name
-        << "<br>fit %</th>";
+    h << "<table><tr><th class=l rowspan=2>stage</th><th rowspan=2>from [s]</th><th rowspan=2>stage cost</th>";
+    for (Channel c : cols) h << "<th colspan=2>" << esc(channelInfo(c).label) << "</th>";
+    h << "</tr>\n<tr>";
+    for (Channel c : cols) h << "<th>RMSE [" << channelInfo(c).unit << "]</th><th>fit %</th>";
     h << "</tr>\n";
     for (std::size_t b = 0; b < r.bucket_cost.size(); ++b) {
       h << "<tr><td class=l>" << stageBucketLabel(static_cast<int>(b)) << "</td><td>" << num(r.bucket_start_s[b], 2)
-        << " s</td><td>" << num(r.bucket_cost[b], 2) << "</td>";
+        << "</td><td>" << cost(r.bucket_cost[b]) << "</td>";
       for (Channel c : cols) {
         const FitMetrics& m = r.channels[index(c)].by_stage[b];
         h << "<td>" << num(m.rmse * channelInfo(c).display_per_si, 3) << "</td><td>" << num(m.fit_percent, 1) << "</td>";
@@ -129,7 +113,7 @@ void windowTable(std::ostream& h, const ComparisonReport& r) {
   h << "<table><tr><th>from [s]</th><th>to [s]</th><th>mean weighted r&sup2;</th><th class=l>mostly</th><th>share</th>"
        "<th class=l>stages</th></tr>\n";
   for (const ResidualWindow& w : r.worst_windows)
-    h << "<tr><td>" << num(w.start_s, 2) << "</td><td>" << num(w.end_s, 2) << "</td><td>" << num(w.mean_weighted_sq, 1)
+    h << "<tr><td>" << num(w.start_s, 2) << "</td><td>" << num(w.end_s, 2) << "</td><td>" << cost(w.mean_weighted_sq)
       << "</td><td class=l>" << esc(channelInfo(w.dominant).label) << "</td><td>" << num(100.0 * w.dominant_share, 0)
       << " %</td><td class=l>" << stageBucketLabel(w.first_bucket)
       << (w.last_bucket != w.first_bucket ? " to " + stageBucketLabel(w.last_bucket) : "") << "</td></tr>\n";
@@ -141,7 +125,7 @@ void alphaTable(std::ostream& h, const ComparisonReport& r, const CompareOptions
   const double width = o.alpha_bin_deg;
   h << "<table><tr><th>parafoil &alpha; [deg]</th><th>n</th>";
   const Channel cols[] = {Channel::kTrueParafoilPitch, Channel::kVz, Channel::kVh, Channel::kCL, Channel::kCD};
-  for (Channel c : cols) h << "<th>" << channelInfo(c).name << " RMSE [" << channelInfo(c).unit << "]</th>";
+  for (Channel c : cols) h << "<th>" << esc(channelInfo(c).label) << "<br>RMSE [" << channelInfo(c).unit << "]</th>";
   h << "</tr>\n";
   for (std::size_t k = 0; k < r.alpha_bin_lo_rad.size(); ++k) {
     const double lo = r.alpha_bin_lo_rad[k] * kRadToDeg;
@@ -155,15 +139,43 @@ void alphaTable(std::ostream& h, const ComparisonReport& r, const CompareOptions
 }
 }  // namespace
 
+std::string comparisonTitle(const ComparisonRun& run) {
+  return run.overlays.empty() ? "model against flight" : "model against flight, before and after " + run.overlays.front();
+}
+
+// What every cost on the page counts, and the total of each model over the flights.
+void costDefinitions(std::ostream& h, const ComparisonRun& run) {
+  h << "<div class=costs><b>What the costs count.</b><ul><li><b>Trajectory cost</b> (of a flight, in each summary): "
+    << esc(trajectoryCostText(run.options)) << ". " << esc(windRuleDifference(run.options))
+    << "</li><li><b>Channel cost</b>: one channel's term of it (weight &times; that mean); a flight's channel costs add "
+       "up to its trajectory cost.</li><li><b>Stage cost</b>: the same formula over one stage's samples alone (means, so "
+       "the stage costs do not add up to the flight's cost).</li><li><b>Mean weighted r&sup2;</b> of a window: the mean "
+       "over its samples of each sample's share of the trajectory cost (over the whole flight this mean is the "
+       "trajectory cost).</li></ul>";
+  if (!run.flights.empty()) {
+    const std::size_t models = run.flights.front().reports.size();
+    h << "Trajectory cost summed over the " << run.flights.size() << " flight(s):";
+    for (std::size_t m = 0; m < models; ++m) {
+      double total = 0.0;
+      for (const FlightComparison& f : run.flights) total += f.reports[m].residuals.cost;
+      h << (m ? "; " : " ") << esc(run.flights.front().reports[m].model_label) << " <b>" << cost(total) << "</b>";
+    }
+    h << ".";
+  }
+  h << "</div>\n";
+}
+
 std::string comparisonHtml(const ComparisonRun& run) {
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>pds_compare: model against flight</title>" << kStyle
-    << "</head><body>\n<h1>Model against flight</h1>\n<p class=note>Model: " << esc(run.model_source);
+  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>pds_compare: " << esc(comparisonTitle(run))
+    << "</title>" << kStyle << "</head><body>\n<h1>Model against flight</h1>\n<p class=note>Model: "
+    << esc(run.model_source);
   for (const auto& o : run.overlays) h << " + overlay " << esc(o);
-  h << "<br>Command: <code>" << esc(run.command_line) << "</code><br>Cost = &sum;<sub>c</sub> w<sub>c</sub> "
-       "mean<sub>t</sub>((model &minus; flight)/scale<sub>c</sub>)&sup2;; residual = model &minus; flight; fit % = 100 (1 "
+  h << "<br>Command: <code>" << esc(run.command_line) << "</code><br>Residual = model &minus; flight; fit % = 100 (1 "
        "&minus; ||y &minus; &ycirc;|| / ||y &minus; mean y||) (MATLAB <code>compare</code>); times are seconds since "
-       "release. All numbers are in comparison.json.</p>\n";
+       "release. All numbers are in comparison.json; <a href=\"" << esc(run.index_link)
+    << "\">every page of this run</a>.</p>\n";
+  costDefinitions(h, run);
   for (const FlightComparison& f : run.flights) {
     h << "<h2>" << esc(f.target.name) << "</h2>\n<p class=summary>" << esc(f.summary) << "</p>\n";
     if (!f.notes.empty() || !f.target.reduction.notes.empty()) {

@@ -2,6 +2,7 @@
 // metrics are in the channel's display unit (given as "unit"); times are seconds since release.
 #include <cmath>
 
+#include "pds_analysis/cost_text.hpp"
 #include "pds_common/angles.hpp"
 #include "pds_analysis/comparison_output.hpp"
 
@@ -118,6 +119,7 @@ json optionsJson(const CompareOptions& o) {
           {"smoothing_window_s", o.smoothing_window_s},
           {"smoothing_order", o.smoothing_order},
           {"coefficient_min_area_m2", o.coefficient_min_area_m2},
+          {"exclude_unreliable_wind", o.exclude_unreliable_wind},
           {"alpha_bin_deg", o.alpha_bin_deg},
           {"window_s", o.window_s},
           {"top_windows", o.top_windows},
@@ -127,9 +129,8 @@ json optionsJson(const CompareOptions& o) {
 
 nlohmann::json comparisonJson(const ComparisonRun& run) {
   json j = {{"format", "pds-comparison/1"},
-            {"cost_definition",
-             "cost = sum_c w_c * mean_t ((model_c - flight_c) / scale_c)^2 over samples where both are finite and the "
-             "flight sample is usable (Vh: FADS wind reliable; CL, CD: S' >= coefficient_min_area_m2); angles wrapped"},
+            {"cost_definition", "trajectory cost = " + trajectoryCostText(run.options) + "; angles wrapped to +-180 deg" +
+                                    (run.options.exclude_unreliable_wind ? "" : ". " + windRuleDifference(run.options))},
             {"model_source", run.model_source},
             {"overlays", run.overlays},
             {"command_line", run.command_line},
@@ -153,7 +154,8 @@ nlohmann::json comparisonJson(const ComparisonRun& run) {
     fj["stage_starts_s"] = starts;
     json plots = json::array();
     for (const PlotSpec& p : plotSpecs(f))
-      plots.push_back({{"file", p.file}, {"kind", p.kind}, {"channel", p.channel}, {"title", p.title}});
+      plots.push_back({{"file", p.file}, {"kind", p.kind}, {"channel", p.channel}, {"title", p.title},
+                       {"x_label", p.x_label}, {"y_label", p.y_label}});
     fj["plots"] = plots;
     json models = json::array();
     for (std::size_t m = 0; m < f.reports.size(); ++m) {
@@ -168,7 +170,7 @@ nlohmann::json comparisonJson(const ComparisonRun& run) {
   j["total_cost"] = totals;
   json ch = json::array();
   for (const ChannelInfo& i : channelInfos())
-    ch.push_back({{"name", i.name}, {"label", i.label}, {"unit", i.unit}, {"angle", i.angle}});
+    ch.push_back({{"name", i.name}, {"label", i.label}, {"axis_label", axisLabel(i)}, {"unit", i.unit}, {"angle", i.angle}});
   j["channels"] = ch;
   return j;
 }

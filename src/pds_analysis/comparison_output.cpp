@@ -30,19 +30,30 @@ void put(std::ostream& o, double v) {
   o << b;
 }
 
+void checkPlotter(const fs::path& plot_script, const std::string& python) {
+  if (!fs::exists(plot_script)) throw std::runtime_error("plot script " + plot_script.string() + " does not exist");
+  if (::access(python.c_str(), X_OK) != 0)
+    throw std::runtime_error("the plots need " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)"
+                             ", and " + python + " is not there");
+}
 }  // namespace
 
 std::string alignedCsvName(const FlightComparison& f) { return f.id + "_aligned.csv"; }
 std::string tableCsvName(const FlightComparison& f) { return f.id + "_table.csv"; }
 
 std::vector<PlotSpec> plotSpecs(const FlightComparison& f) {
+  const std::string time = "time since release [s]";
+  const std::string alpha = axisLabel(channelInfo(Channel::kAlphaParafoil));
   std::vector<PlotSpec> p;
   for (const ChannelInfo& i : channelInfos())
-    p.push_back({"plots/" + f.id + "_" + i.name + ".png", "channel", i.name, f.target.name + ": " + i.label});
-  p.push_back({"plots/" + f.id + "_CL_alpha.png", "coefficient", "CL", f.target.name + ": C_L against parafoil alpha"});
-  p.push_back({"plots/" + f.id + "_CD_alpha.png", "coefficient", "CD", f.target.name + ": C_D against parafoil alpha"});
+    p.push_back({"plots/" + f.id + "_" + i.name + ".png", "channel", i.name, f.target.name + ": " + i.label, time,
+                 axisLabel(i)});
+  p.push_back({"plots/" + f.id + "_CL_alpha.png", "coefficient", "CL", f.target.name + ": C_L against parafoil alpha",
+               alpha, axisLabel(channelInfo(Channel::kCL))});
+  p.push_back({"plots/" + f.id + "_CD_alpha.png", "coefficient", "CD", f.target.name + ": C_D against parafoil alpha",
+               alpha, axisLabel(channelInfo(Channel::kCD))});
   p.push_back({"plots/" + f.id + "_cm_conf_alpha.png", "cm_conf", "cm_conf",
-               f.target.name + ": Cm_conf against parafoil alpha"});
+               f.target.name + ": Cm_conf against parafoil alpha", alpha, aero::kCmConfLabel});
   return p;
 }
 
@@ -111,36 +122,34 @@ void writeTableCsv(const FlightComparison& f, const fs::path& path) {
   });
 }
 
-void writeComparisonReport(const ComparisonRun& run, const fs::path& out_dir, const fs::path& plot_script,
-                           const std::string& python, const std::function<void(const std::string&)>& progress) {
+void writeComparisonFiles(const ComparisonRun& run, const fs::path& dir, const fs::path& plot_script,
+                          const std::string& python, const std::function<void(const std::string&)>& progress) {
   auto say = [&](const std::string& s) {
     if (progress) progress(s);
   };
-  if (!fs::exists(plot_script)) throw std::runtime_error("plot script " + plot_script.string() + " does not exist");
-  if (::access(python.c_str(), X_OK) != 0)
-    throw std::runtime_error("the plots need " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)"
-                             ", and " + python + " is not there");
-  StagedOutput out(out_dir);
-  const fs::path& staging = out.dir();
-  {
-    fs::create_directories(staging / "plots");
-    for (const FlightComparison& f : run.flights) {
-      writeAlignedCsv(f, staging / alignedCsvName(f));
-      if (f.table) writeTableCsv(f, staging / tableCsvName(f));
-    }
-    const std::string json = comparisonJson(run).dump(1);
-    writeFileAtomically(staging / "comparison.json", [&](std::ostream& o) { o << json << '\n'; });
-    say("plotting (" + plot_script.string() + ")...");
-    const int rc = pds::runProgram({python, plot_script.string(), staging.string()});
-    if (rc != 0)
-      throw std::runtime_error("the plot script " + plot_script.string() + " failed (exit status " + std::to_string(rc) +
-                               "); it needs " + python + " with matplotlib (Debian: apt-get install python3-matplotlib)");
-    for (const FlightComparison& f : run.flights)
-      for (const PlotSpec& p : plotSpecs(f))
-        if (!fs::exists(staging / p.file)) throw std::runtime_error("the plot script did not write " + p.file);
-    const std::string html = comparisonHtml(run);
-    writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });
+  checkPlotter(plot_script, python);
+  fs::create_directories(dir / "plots");
+  for (const FlightComparison& f : run.flights) {
+    writeAlignedCsv(f, dir / alignedCsvName(f));
+    if (f.table) writeTableCsv(f, dir / tableCsvName(f));
   }
+  const std::string json = comparisonJson(run).dump(1);
+  writeFileAtomically(dir / "comparison.json", [&](std::ostream& o) { o << json << '\n'; });
+  say("plotting (" + plot_script.string() + ")...");
+  pds::runPlotScript(python, plot_script.string(), dir.string());
+  for (const FlightComparison& f : run.flights)
+    for (const PlotSpec& p : plotSpecs(f))
+      if (!fs::exists(dir / p.file)) throw std::runtime_error("the plot script did not write " + p.file);
+  const std::string html = comparisonHtml(run);
+  writeFileAtomically(dir / "report.html", [&](std::ostream& o) { o << html; });
+}
+
+void writeComparisonReport(const ComparisonRun& run, const fs::path& out_dir, const fs::path& plot_script,
+                           const std::string& python, const std::function<void(const std::string&)>& progress) {
+  checkPlotter(plot_script, python);
+  StagedOutput out(out_dir);
+  writeComparisonFiles(run, out.dir(), plot_script, python, progress);
+  writeRunIndex(out.dir(), "pds_compare: " + comparisonTitle(run), "Command: " + run.command_line);
   out.publish();
 }
 

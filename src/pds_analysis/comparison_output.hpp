@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "pds_analysis/comparison_report.hpp"
+#include "pds_common/run_index.hpp"
 
 namespace pds::analysis {
 
@@ -33,6 +34,7 @@ struct ComparisonRun {
   std::string model_source;            // scenario file or model record
   std::vector<std::string> overlays;   // overlay files (the "after" model)
   std::string command_line;
+  std::string index_link = "index.html";  // the run's index page, relative to report.html
 };
 
 // File names inside the output directory (relative), shared by the JSON, the HTML and the plotter.
@@ -43,19 +45,27 @@ struct PlotSpec {
   std::string kind;     // "channel", "coefficient", "cm_conf"
   std::string channel;  // channel name, or "CL" / "CD" for coefficient plots
   std::string title;
+  std::string x_label, y_label;  // for people, with the unit
 };
 std::vector<PlotSpec> plotSpecs(const FlightComparison& f);
 
 nlohmann::json comparisonJson(const ComparisonRun& run);
-std::string htmlEscape(const std::string& s);  // < > & " as entities
+// "model against flight", with what the second model adds when there is one.
+std::string comparisonTitle(const ComparisonRun& run);
 std::string comparisonHtml(const ComparisonRun& run);
 void writeAlignedCsv(const FlightComparison& f, const std::filesystem::path& path);
 void writeTableCsv(const FlightComparison& f, const std::filesystem::path& path);
 
-// Writes everything into a fresh DIR.tmp-XXXXXX beside `out_dir`, runs `python` on `plot_script`
-// with the staging directory, checks that every PNG exists, then publishes the directory as
-// `out_dir` (replacing an old one). On any failure the staging directory is removed and the error is
-// rethrown (std::runtime_error naming what failed); `out_dir` is then untouched.
+// Writes the comparison's files into `dir` (created), runs `python` on `plot_script` with it and
+// checks that every PNG exists. For a comparison inside another tool's output (its comparison/).
+void writeComparisonFiles(const ComparisonRun& run, const std::filesystem::path& dir,
+                          const std::filesystem::path& plot_script, const std::string& python = "/usr/bin/python3",
+                          const std::function<void(const std::string&)>& progress = {});
+
+// pds_compare's output: writeComparisonFiles and index.html into a fresh DIR.tmp-XXXXXX beside
+// `out_dir`, then published as `out_dir` (replacing an old one). On any failure the staging
+// directory is removed and the error is rethrown (std::runtime_error naming what failed); `out_dir`
+// is then untouched.
 void writeComparisonReport(const ComparisonRun& run, const std::filesystem::path& out_dir,
                            const std::filesystem::path& plot_script, const std::string& python = "/usr/bin/python3",
                            const std::function<void(const std::string&)>& progress = {});

@@ -1,21 +1,17 @@
 // The plain-language summary of a comparison report (declared in comparison_report.hpp).
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "pds_analysis/comparison_report.hpp"
+#include "pds_common/readable_number.hpp"
 
 namespace pds::analysis {
 
 namespace {
-std::string num(double v, int prec) {
-  if (!std::isfinite(v)) return "n/a";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", prec, v);
-  return b;
-}
+std::string num(double v, int decimals) { return fixedText(v, decimals); }
+std::string cost(double v) { return significantText(v, 4); }
 
 std::string display(Channel c, double si, int prec) {
   const ChannelInfo& i = channelInfo(c);
@@ -58,7 +54,7 @@ std::string describe(const ComparisonReport& r, const Deviation& d) {
   std::string s = num(std::abs(d.diff), 3) + (d.diff < 0 ? " below " : " above ") +
                   (d.vs_table ? "the table's" : "the model's") + " in " + where;
   if (!d.vs_table && std::isfinite(d.table_diff))
-    s += " (" + std::string(d.table_diff < 0 ? "" : "+") + num(d.table_diff, 3) + " against the table at the flight's alpha)";
+    s += " (" + fixedText(d.table_diff, 3, true) + " against the table at the flight's alpha)";
   return s;
 }
 
@@ -77,7 +73,7 @@ std::string coefficientSentence(const ComparisonReport& r, bool lift) {
 }  // namespace
 
 std::string plainSummary(const ComparisonReport& r, const ComparisonReport* after) {
-  std::string s = r.flight_name + " against " + r.model_label + ": weighted cost " + num(r.residuals.cost, 2) + ".";
+  std::string s = r.flight_name + " against " + r.model_label + ": trajectory cost " + cost(r.residuals.cost) + ".";
   // Worst channel: the largest share of the cost.
   const ChannelComparison* worst = nullptr;
   for (const ChannelComparison& c : r.channels)
@@ -95,8 +91,8 @@ std::string plainSummary(const ComparisonReport& r, const ComparisonReport* afte
   if (!r.bucket_cost.empty() && r.bucket_cost[wb] > 0.0) {
     const double end = wb + 1 < r.bucket_start_s.size() ? r.bucket_start_s[wb + 1] : NAN;
     s += " The worst stage is " + stageBucketLabel(static_cast<int>(wb)) + " (" + num(r.bucket_start_s[wb], 1) + "-" +
-         (std::isfinite(end) ? num(end, 1) : std::string("end")) + " s), where the cost formula gives " +
-         num(r.bucket_cost[wb], 1) + ".";
+         (std::isfinite(end) ? num(end, 1) : std::string("end")) + " s), where the cost's formula over that stage's samples gives " +
+         cost(r.bucket_cost[wb]) + ".";
   }
   if (!r.worst_windows.empty()) {
     const ResidualWindow& w = r.worst_windows.front();
@@ -112,16 +108,16 @@ std::string plainSummary(const ComparisonReport& r, const ComparisonReport* afte
     s += drag + ".";
   }
   if (after) {
-    s += " With " + after->model_label + " the cost goes from " + num(r.residuals.cost, 2) + " to " +
-         num(after->residuals.cost, 2) + " (" + (after->residuals.cost <= r.residuals.cost ? "better" : "worse") + ")";
+    s += " With " + after->model_label + " the cost goes from " + cost(r.residuals.cost) + " to " +
+         cost(after->residuals.cost) + " (" + (after->residuals.cost <= r.residuals.cost ? "better" : "worse") + ")";
     std::size_t best = 0;
     double best_change = 0.0;
     for (std::size_t b = 0; b < r.bucket_cost.size() && b < after->bucket_cost.size(); ++b)
       if (std::abs(after->bucket_cost[b] - r.bucket_cost[b]) > std::abs(best_change))
         best_change = after->bucket_cost[b] - r.bucket_cost[b], best = b;
     if (best_change != 0.0)
-      s += "; the largest change is in " + stageBucketLabel(static_cast<int>(best)) + " (" + num(r.bucket_cost[best], 1) +
-           " to " + num(after->bucket_cost[best], 1) + ")";
+      s += "; the largest change is in " + stageBucketLabel(static_cast<int>(best)) + " (" + cost(r.bucket_cost[best]) +
+           " to " + cost(after->bucket_cost[best]) + ")";
     s += ".";
   }
   return s;

@@ -4,7 +4,10 @@
 #include <iomanip>
 #include <sstream>
 
+#include "pds_analysis/cost_text.hpp"
 #include "pds_common/angles.hpp"
+#include "pds_common/readable_number.hpp"
+#include "pds_common/run_index.hpp"
 
 namespace pds::analysis {
 
@@ -198,100 +201,168 @@ std::string foundOverlayYaml(const DiagnosisRounds& r, const std::string& proven
 }
 
 namespace {
-// One round: its verdict, flights, ranking, leader and the base model's residual signature.
-void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights) {
-  h << "<p class=\"verdict\">Verdict: <b>" << r.verdict << "</b>. " << r.explanation << "</p>";
+std::string esc(const std::string& s) { return htmlEscape(s); }
+std::string cost(double v) { return significantText(v, 4); }
+std::string pct(double v) { return percentText(v); }
+
+std::string trimText(const dynamics::TrimOutcome& t) {
+  return std::string(trimName(t)) + " trim, " + fixedText(degrees(t.settled_alpha_rad), 1) + "&deg;";
+}
+
+// Vh samples the diagnosis compares and pds_compare does not (FADS wind flagged unreliable), per flight.
+std::string keptWindSamples(const std::vector<DiagnosisFlight>& flights) {
+  std::string s;
+  for (const DiagnosisFlight& f : flights) {
+    std::size_t n = 0;
+    for (bool u : f.target.reduction.wind_unreliable) n += u ? 1 : 0;
+    s += (s.empty() ? "" : ", ") + esc(f.target.name) + " " + std::to_string(n) + " of " +
+         std::to_string(f.target.reduction.wind_unreliable.size());
+  }
+  return s;
+}
+
+// What every cost on the page counts.
+void costDefinitions(std::ostream& h, const DiagnosisRounds& rounds, const DiagnosisOptions& o) {
+  const bool equation = rounds.last().domain == "equation_error";
+  h << "<div class=\"costs\"><b>What the costs count.</b><ul><li><b>Trajectory cost</b> of a flight (the table "
+       "below, the flights of each round): its free simulation against the record, "
+    << esc(trajectoryCostText(o.compare)) << ".";
+  if (!o.compare.exclude_unreliable_wind)
+    h << " <b>Why it differs from pds_compare's</b> for the same model and flights: " << esc(windRuleDifference(o.compare))
+      << " Vh samples flagged unreliable, kept here: " << keptWindSamples(rounds.rounds.front().flights) << ".";
+  h << "</li><li><b>Cost before / after</b> in a ranking: "
+    << (equation ? "the equation-error cost summed over the flights: (C<sub>flight</sub> &minus; C<sub>predicted</sub>) "
+                   "q S' / (M g) over 0.01, squared and summed over C<sub>L</sub> and C<sub>D</sub> samples (force errors "
+                   "in 1 % of the weight)"
+                 : "the trajectory cost summed over the flights")
+    << ", with the round's base model and with the candidate fitted to all flights together. <b>Reduction</b>: 100 "
+       "(before &minus; after) / before. <b>Held-out reduction</b>: the same on data the candidate was not fitted to ("
+    << (rounds.rounds.front().flights.size() >= 2 ? "fitted without a flight, scored on it"
+                                                   : "fitted on alternate 10 s windows, scored on the others")
+    << "). <b>Score</b>: the held-out reduction less " << fixedText(o.parameter_penalty_pct, 1)
+    << " points per fitted parameter.</li><li><b>Noise floor</b>: the cost a perfect model would score against the "
+       "flights' sensor noise.</li><li><b>Residual signature</b>: the round's base cost summed by channel, by stage and "
+       "by 10&deg; parafoil-alpha bin.</li></ul></div>";
+}
+
+// One round: its verdict, flights, ranking (with its chart), leader and the base model's residual signature.
+void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights,
+               const std::string& chart) {
+  h << "<p class=\"verdict\">Verdict: <b>" << r.verdict << "</b>. " << esc(r.explanation) << "</p>";
   if (r.domain == "equation_error")
     h << "<p>Domain: <b>equation error</b>. The model is evaluated along each measured flight, not simulated: the "
          "study's C<sub>L</sub> and C<sub>D</sub> from F = Ma against what the model predicts the reduction would report "
          "at the flight's own alpha, stage and speed (costs in force errors of 1 % of the weight). The before/after "
          "plots below are simulated drops.</p>";
-  h << "<p>Flights:";
-  for (const DiagnosisFlight& f : flights) h << " " << f.target.name << " (cost " << f.cost_before << ", noise floor " << f.noise_cost << ")";
-  h << ". Candidates fitted to all flights together; held-out: "
+  h << "<p>Flights (trajectory cost, noise floor):";
+  for (const DiagnosisFlight& f : flights)
+    h << " " << esc(f.target.name) << " (" << cost(f.cost_before) << ", " << cost(f.noise_cost) << ")";
+  h << ". Ranking cost before: " << cost(r.cost_before) << " (noise floor " << cost(r.noise_cost) << "). Candidates fitted "
+    << "to all flights together; held-out: "
     << (flights.size() >= 2 ? "fitted without a flight, scored on it" : "fitted on alternate 10 s windows, scored on the others")
     << ". Simulations: " << r.simulations << ".</p>";
-  h << "<h3>Ranking</h3><table><tr><th>#</th><th>candidate</th><th>fitted parameters</th><th>cost before</th>"
+  h << "<h3>Ranking</h3>";
+  if (!chart.empty())
+    h << "<img src=\"" << chart << "\" width=\"760\" alt=\"held-out reduction of each candidate\"><br>";
+  h << "<table><tr><th>#</th><th>candidate</th><th>fitted parameters</th><th>cost before</th>"
        "<th>cost after</th><th>reduction %</th><th>held-out reduction %</th><th>score</th><th>significant</th></tr>";
   for (std::size_t i = 0; i < r.ranking.size(); ++i) {
     const CandidateVerdict& v = r.ranking[i];
-    h << "<tr" << (v.significant ? " class=\"sig\"" : "") << "><td>" << i + 1 << "</td><td class=\"l\">" << v.candidate.label
+    h << "<tr" << (v.significant ? " class=\"sig\"" : "") << "><td>" << i + 1 << "</td><td class=\"l\">" << esc(v.candidate.label)
       << "</td><td class=\"l\">";
-    for (const ParameterEstimate& p : v.params) h << p.name << " = " << p.value << " &plusmn; " << p.std_error << " " << p.unit << "<br>";
-    h << "</td><td>" << v.cost_before << "</td><td>" << v.cost_after << "</td><td>" << v.cost_reduction_pct << "</td><td>"
-      << v.held_out_reduction_pct << "</td><td>" << v.score << "</td><td>" << (v.significant ? "yes" : "no") << "</td></tr>";
+    for (const ParameterEstimate& p : v.params)
+      h << esc(p.name) << " = " << significantText(p.value, 4) << " &plusmn; " << significantText(p.std_error, 2) << " "
+        << esc(p.unit) << "<br>";
+    if (v.failed) h << "failed: " << esc(v.failure);
+    h << "</td><td>" << cost(v.cost_before) << "</td><td>" << significantText(v.cost_after, 4, v.cost_before) << "</td><td>"
+      << pct(v.cost_reduction_pct) << "</td><td>" << pct(v.held_out_reduction_pct) << "</td><td>" << pct(v.score)
+      << "</td><td>" << (v.significant ? "yes" : "no") << "</td></tr>";
   }
   h << "</table>";
   if (r.verdict == "effect_found") {
     const CandidateVerdict& v = r.ranking.front();
-    h << "<h3>Leader: " << v.candidate.label << "</h3><p>" << v.candidate.description << "</p><ul>";
-    h << "<li>acts from t = " << v.acts.t_start_s << " to " << v.acts.t_end_s << " s after release, in stage(s)";
+    h << "<h3>Leader: " << esc(v.candidate.label) << "</h3><p>" << esc(v.candidate.description) << "</p><ul>";
+    h << "<li>acts from t = " << fixedText(v.acts.t_start_s, 1) << " to " << fixedText(v.acts.t_end_s, 1)
+      << " s after release, in stage(s)";
     for (int s : v.acts.stages) h << " " << s;
-    h << ", at parafoil alpha " << v.acts.alpha_lo_deg << " to " << v.acts.alpha_hi_deg << " deg</li>";
+    h << ", at parafoil alpha " << fixedText(v.acts.alpha_lo_deg, 1) << " to " << fixedText(v.acts.alpha_hi_deg, 1)
+      << " deg</li>";
     h << "<li>channels it changes most:";
-    for (std::size_t i = 0; i < v.acts.channels.size() && i < 4; ++i) h << " " << v.acts.channels[i];
+    for (std::size_t i = 0; i < v.acts.channels.size() && i < 4; ++i) {
+      const std::optional<Channel> c = channelByName(v.acts.channels[i]);
+      h << (i ? ", " : " ") << esc(c ? channelInfo(*c).label : v.acts.channels[i]);
+    }
     h << "</li><li>confounded with table coefficients:";
-    for (const auto& [entry, corr] : v.confounded) h << " " << entry << " (|corr| " << corr << ")";
+    for (const auto& [entry, corr] : v.confounded) h << " " << esc(entry) << " (|corr| " << fixedText(corr, 2) << ")";
+    if (v.confounded.empty()) h << " none";
     h << "</li></ul><p>The overlay <code>overlay.yaml</code> adds it with these parameters.</p>";
   }
-  h << "<h3>Residual signature of the round's base model</h3><table><tr><th>where</th><th>cost</th></tr>";
+  h << "<h3>Residual signature of the round's base model</h3><table><tr><th class=\"l\">where</th><th>cost</th></tr>";
   for (const auto* group : {&r.channel_cost, &r.stage_cost, &r.alpha_bin_cost})
-    for (std::size_t i = 0; i < group->size() && i < 6; ++i)
-      h << "<tr><td class=\"l\">" << (*group)[i].first << "</td><td>" << (*group)[i].second << "</td></tr>";
+    for (std::size_t i = 0; i < group->size() && i < 6; ++i) {
+      const std::optional<Channel> c = channelByName((*group)[i].first);
+      h << "<tr><td class=\"l\">" << esc(c ? channelInfo(*c).label : (*group)[i].first) << "</td><td>"
+        << cost((*group)[i].second) << "</td></tr>";
+    }
   h << "</table>";
 }
 }  // namespace
 
-std::string diagnosisHtml(const DiagnosisRounds& rounds, const std::string& compare_link, const std::string& found_plots_html) {
+std::string candidateChartFile(std::size_t round) { return "plots/candidates_round" + std::to_string(round) + ".png"; }
+
+std::string diagnosisHtml(const DiagnosisRounds& rounds, const DiagnosisOptions& options, const std::string& compare_link,
+                          const std::string& found_plots_html, bool candidate_charts) {
   std::ostringstream h;
-  h << std::setprecision(4);
-  h << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>pds diagnosis</title><style>"
-       "body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}"
+  h << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>pds_diagnose: which physical effect is missing?</title><style>"
+       "body{font-family:sans-serif;max-width:70em;margin:2em auto;padding:0 1em}table{border-collapse:collapse}"
        "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}th{background:#eee}"
-       "td.l{text-align:left}.sig{background:#dfd}.verdict{font-size:1.3em;padding:.5em;background:#eef}"
-       ".worse{background:#fdd}</style></head><body><h1>Which physical effect is missing?</h1>";
+       "td.l,th.l{text-align:left}.sig{background:#dfd}.verdict{font-size:1.3em;padding:.5em;background:#eef}"
+       ".worse{background:#fdd}.costs{background:#fbf8ee;border-left:4px solid #b08a2e;padding:0.4em 1em;"
+       "font-size:0.92em}img{max-width:100%}</style></head><body><h1>Which physical effect is missing?</h1>";
   h << "<p class=\"verdict\">Found: <b>";
   if (rounds.found.empty()) h << "nothing";
-  for (std::size_t k = 0; k < rounds.found.size(); ++k) h << (k ? ", then " : "") << rounds.found[k].candidate.label;
+  for (std::size_t k = 0; k < rounds.found.size(); ++k) h << (k ? ", then " : "") << esc(rounds.found[k].candidate.label);
   h << "</b> in " << rounds.rounds.size() << " round(s); the last round's verdict: <b>" << rounds.last().verdict << "</b> ("
     << (rounds.stop == RoundsStop::kRoundLimit ? "stopped at the round limit" : "nothing significant remains") << ").</p>";
+  h << "<p>";
   if (!compare_link.empty())
-    h << "<p><a href=\"" << compare_link << "\">Model against flight, before and after adding everything found</a> "
-         "(channels, stages, coefficients).</p>";
-  // The error round by round: each flight's free-simulation cost (what pds_compare reports) and trim.
-  h << "<h2>The error, round by round</h2><p>Each flight's trajectory cost (the weighted squared error of its free "
-       "simulation against the record, as pds_compare counts it) and where that simulation settles (parafoil alpha "
-       "over its last " << dynamics::kSettlingWindow_s << " s), with the model as given, then after adding each round's "
-       "leader. Red: the error rose; bold: the simulation settles in the other trim than the flight.</p>"
-       "<table><tr><th>flight</th><th>the flight settles</th><th>model as given</th>";
-  for (const CandidateVerdict& v : rounds.found) h << "<th>+ " << v.candidate.label << "</th>";
+    h << "<a href=\"" << compare_link << "\">Model against flight, before and after adding everything found</a> "
+         "(channels, stages, coefficients). ";
+  h << "<a href=\"index.html\">Every page of this run</a>; every number is in <code>diagnosis.json</code>.</p>";
+  costDefinitions(h, rounds, options);
+  // The error round by round: each flight's free-simulation cost and trim.
+  h << "<h2>The error, round by round</h2><p>Each flight's trajectory cost (its free simulation against the record) "
+       "and where that simulation settles (parafoil alpha over its last " << dynamics::kSettlingWindow_s << " s), with "
+       "the model as given, then after adding each round's leader. Red: the error rose; bold: the simulation settles in "
+       "the other trim than the flight.</p><table><tr><th class=\"l\">flight</th><th>the flight settles</th>"
+       "<th>model as given</th>";
+  for (const CandidateVerdict& v : rounds.found) h << "<th>+ " << esc(v.candidate.label) << "</th>";
   h << "</tr>";
   const std::vector<const std::vector<DiagnosisFlight>*> models = rounds.flightsByModel();
-  auto trimText = [](const dynamics::TrimOutcome& t) {
-    std::ostringstream o;
-    o << std::setprecision(3) << trimName(t) << " trim, " << degrees(t.settled_alpha_rad) << "&deg;";
-    return o.str();
-  };
+  std::vector<double> totals(models.size(), 0.0);
   for (std::size_t i = 0; i < models.front()->size(); ++i) {
     const DiagnosisFlight& flight = (*models.front())[i];
-    h << "<tr><td class=\"l\">" << flight.target.name << "</td><td>" << trimText(flight.flight_trim) << "</td>";
+    h << "<tr><td class=\"l\">" << esc(flight.target.name) << "</td><td>" << trimText(flight.flight_trim) << "</td>";
     double prev = flight.cost_before;
     for (std::size_t k = 0; k < models.size(); ++k) {
       const DiagnosisFlight& m = (*models[k])[i];
       const bool other_basin = m.model_trim.high_trim != m.flight_trim.high_trim;
       h << "<td" << (k > 0 && m.cost_before > prev ? " class=\"worse\"" : "") << ">" << (other_basin ? "<b>" : "")
-        << m.cost_before << "<br><small>" << trimText(m.model_trim) << "</small>" << (other_basin ? "</b>" : "") << "</td>";
+        << cost(m.cost_before) << "<br><small>" << trimText(m.model_trim) << "</small>" << (other_basin ? "</b>" : "") << "</td>";
       prev = m.cost_before;
+      totals[k] += m.cost_before;
     }
     h << "</tr>";
   }
-  h << "</table>";
+  h << "<tr><td class=\"l\">sum over the flights</td><td></td>";
+  for (double t : totals) h << "<td><b>" << cost(t) << "</b></td>";
+  h << "</tr></table>";
   if (!rounds.basin_changes.empty()) {
     h << "<h3>Changes of trim basin</h3><ul>";
     for (const BasinChange& c : rounds.basin_changes)
-      h << "<li>Round " << c.round << ": adding " << c.leader << " moves the simulated drop of "
-        << (*models.front())[c.flight].target.name << " from the " << trimText(c.before) << " to the " << trimText(c.after)
-        << "; the flight itself settles at the " << trimText(c.flight_trim)
+      h << "<li>Round " << c.round << ": adding " << esc(c.leader) << " moves the simulated drop of "
+        << esc((*models.front())[c.flight].target.name) << " from the " << trimText(c.before) << " to the "
+        << trimText(c.after) << "; the flight itself settles at the " << trimText(c.flight_trim)
         << (c.intoFlightTrim() ? " (the effect brings it to its trim)."
                                : ": <b>the model's trim boundary is in the way</b> (the effect mends other flights and "
                                  "sends this one to the other basin).")
@@ -302,7 +373,7 @@ std::string diagnosisHtml(const DiagnosisRounds& rounds, const std::string& comp
     h << "<h3>Before and after adding everything found, in the channels the first leader changes most</h3>\n" << found_plots_html;
   for (std::size_t k = 0; k < rounds.rounds.size(); ++k) {
     h << "<h2>Round " << k + 1 << "</h2>";
-    roundHtml(h, rounds.rounds[k].result, rounds.rounds[k].flights);
+    roundHtml(h, rounds.rounds[k].result, rounds.rounds[k].flights, candidate_charts ? candidateChartFile(k + 1) : "");
   }
   h << "</body></html>\n";
   return h.str();

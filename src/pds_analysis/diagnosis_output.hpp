@@ -17,10 +17,12 @@ nlohmann::json diagnosisJson(const DiagnosisResult& result, const std::vector<Di
 nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptions& options);
 // `effects:` overlay adding every effect found, in order (empty text when nothing was found).
 std::string foundOverlayYaml(const DiagnosisRounds& rounds, const std::string& provenance);
-// What was found, each flight's error round by round, then each round's ranking, leader and
-// signature; links the before/after comparison when `compare_link` is not empty and shows
-// `found_plots_html` (its <img> tags).
-std::string diagnosisHtml(const DiagnosisRounds& rounds, const std::string& compare_link,
-                          const std::string& found_plots_html = "");
+// The bar chart of round `round`'s candidates (1-based), drawn by scripts/plot_diagnosis.py.
+std::string candidateChartFile(std::size_t round);
+// What was found, what each cost counts, each flight's error round by round, then each round's
+// ranking (with its chart when `candidate_charts`), leader and signature; links the before/after
+// comparison when `compare_link` is not empty and shows `found_plots_html` (its <img> tags).
+std::string diagnosisHtml(const DiagnosisRounds& rounds, const DiagnosisOptions& options, const std::string& compare_link,
+                          const std::string& found_plots_html = "", bool candidate_charts = false);
 
 }  // namespace pds::analysis

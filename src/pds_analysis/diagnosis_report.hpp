@@ -1,6 +1,7 @@
 // Writes a diagnosis in rounds into DIR completely or not at all (staging directory, then rename).
-// With `before_after` (the flights without and with everything found), that comparison goes into
-// DIR/comparison/ with its plots (drawn by `python`), and the report shows the first leader's channels.
+// `python` (with matplotlib) draws each round's candidate chart; with `before_after` (the flights
+// without and with everything found) that comparison goes into DIR/comparison/ with its plots, and
+// the report shows the first leader's channels. `python` empty: no plots, no comparison/.
 #pragma once
 
 #include <filesystem>

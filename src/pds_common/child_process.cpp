@@ -45,4 +45,11 @@ int runProgram(const std::vector<std::string>& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
+void runPlotScript(const std::string& python, const std::string& script, const std::string& dir) {
+  const int rc = runProgram({python, script, dir});
+  if (rc != 0)
+    throw std::runtime_error("the plot script " + script + " failed (exit status " + std::to_string(rc) + "); it needs " +
+                             python + " with matplotlib (Debian: apt-get install python3-matplotlib)");
+}
+
 }  // namespace pds

@@ -12,4 +12,8 @@ namespace pds {
 // Throws std::runtime_error when it cannot be started.
 int runProgram(const std::vector<std::string>& args);
 
+// Runs `python script dir` (a plot script drawing into `dir`); throws std::runtime_error naming the
+// script, its exit status and what it needs when it fails.
+void runPlotScript(const std::string& python, const std::string& script, const std::string& dir);
+
 }  // namespace pds

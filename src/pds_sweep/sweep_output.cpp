@@ -11,6 +11,7 @@
 
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/child_process.hpp"
+#include "pds_common/run_index.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_sweep/sweep_summary.hpp"
 
@@ -39,12 +40,10 @@ void writeSweepOutputs(const fs::path& out_arg, const Study& study, const dynami
     writeFileAtomically(staging / "study.yaml", [&](std::ostream& s) { s << study.text; });
     if (o.extra_table_writer) o.extra_table_writer(table, staging);
     if (o.report) {
-      const int rc = pds::runProgram({o.python, o.plot_script.string(), staging.string()});
-      if (rc != 0)
-        throw std::runtime_error("the plot script " + o.plot_script.string() + " failed (exit status " +
-                                 std::to_string(rc) + "); it needs " + o.python + " with matplotlib");
+      pds::runPlotScript(o.python, o.plot_script.string(), staging.string());
       if (!fs::exists(staging / "report.html")) throw std::runtime_error("the plot script did not write report.html");
     }
+    writeRunIndex(staging, "pds_sweep: " + study.name, "Command: " + o.command_line);
   }
   out.publish();
 }

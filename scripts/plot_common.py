@@ -1,0 +1,31 @@
+"""What the pds plot scripts share (imported from beside them): reading the output directory they
+draw into, axis labels that fit (the labels come from the JSON the tools write, made from the C++
+tables), and saving a figure."""
+import json
+import os
+import sys
+import textwrap
+
+
+def wrapped(label, width=34):
+    """An axis label on as many lines as it needs to fit beside the axis."""
+    return "\n".join(textwrap.wrap(label, width))
+
+
+def output_dir(script, tool, json_name):
+    """The directory argument (its plots/ made) and its JSON, or exits 2 with the usage."""
+    if len(sys.argv) != 2:
+        sys.stderr.write("usage: %s DIR (a %s output directory)\n" % (script, tool))
+        sys.exit(2)
+    root = sys.argv[1]
+    with open(os.path.join(root, json_name)) as f:
+        data = json.load(f)
+    os.makedirs(os.path.join(root, "plots"), exist_ok=True)
+    return root, data
+
+
+def save(fig, out, dpi):
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    fig.savefig(out, dpi=dpi)
+    plt.close(fig)

@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""The candidate charts of a pds_diagnose output directory: for each round, a bar per candidate of
+its held-out reduction of the cost (the ranking's order, significant ones green), with the
+reduction a candidate needs to be found. Usage: plot_diagnosis.py DIR (reads DIR/diagnosis.json,
+writes DIR/plots/candidates_round<k>.png, k = 1, 2, ...)."""
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError as e:  # no silent fallback: the report needs its plots
+    sys.stderr.write("plot_diagnosis.py: matplotlib is missing (%s); install python3-matplotlib\n" % e)
+    sys.exit(3)
+
+from plot_common import output_dir, save  # noqa: E402  (beside this script)
+
+# Reductions below this are drawn to it (a candidate can make the cost many times worse: -2000 %),
+# with the value written beside the bar; a reduction is at most 100 %.
+FLOOR_PCT = -100.0
+
+
+def candidate_chart(round_, options, out):
+    ranking = round_["ranking"]
+    labels = [c["label"] + (" (failed)" if "failure" in c else "") for c in ranking]
+    values = [c["held_out_reduction_pct"] if c["held_out_reduction_pct"] is not None else math.nan for c in ranking]
+    colours = ["tab:green" if c["significant"] else ("tab:gray" if "failure" in c else "tab:blue") for c in ranking]
+    fig, ax = plt.subplots(figsize=(9.5, 0.45 * max(len(ranking), 1) + 1.6))
+    drawn = [max(v, FLOOR_PCT) if math.isfinite(v) else 0.0 for v in values]
+    y = list(range(len(ranking)))
+    ax.barh(y, drawn, color=colours)
+    for k, (v, d) in enumerate(zip(values, drawn)):
+        text = "%.1f %%" % v if math.isfinite(v) else "n/a"
+        ax.text(d + (1.5 if d >= 0 else -1.5), k, text, va="center", ha="left" if d >= 0 else "right", fontsize=8)
+    ax.axvline(0.0, color="k", lw=0.8)
+    need = options["min_held_out_reduction_pct"]
+    ax.axvline(need, color="tab:green", lw=1.0, ls="--", label="needed to be found: %g %%" % need)
+    ax.set_yticks(y)
+    ax.set_yticklabels(labels, fontsize=8)
+    ax.invert_yaxis()  # the leader on top
+    ax.set_xlim(FLOOR_PCT - 45.0, 135.0)
+    cost = "equation-error cost" if round_["domain"] == "equation_error" else "trajectory cost"
+    ax.set_xlabel("held-out reduction of the %s [%%] (bars end at %g %%)" % (cost, FLOOR_PCT))
+    ax.set_title("Round %d: %s" % (round_["round"], round_["verdict"].replace("_", " ")), fontsize=10)
+    ax.legend(fontsize=8, loc="lower right")
+    ax.grid(axis="x", alpha=0.3)
+    save(fig, out, 80)
+
+
+def main():
+    root, diagnosis = output_dir("plot_diagnosis.py", "pds_diagnose", "diagnosis.json")
+    for r in diagnosis["rounds"]:
+        candidate_chart(r, diagnosis["options"], os.path.join(root, "plots", "candidates_round%d.png" % r["round"]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
