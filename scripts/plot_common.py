@@ -12,6 +12,13 @@ def wrapped(label, width=34):
     return "\n".join(textwrap.wrap(label, width))
 
 
+def percent_text(v):
+    """A percentage as the pages print it (pds_common/readable_number.hpp, percentText): one decimal,
+    never "-0.0"."""
+    s = "%.1f" % v
+    return "0.0" if s == "-0.0" else s
+
+
 def output_dir(script, tool, json_name):
     """The directory argument (its plots/ made) and its JSON, or exits 2 with the usage."""
     if len(sys.argv) != 2:

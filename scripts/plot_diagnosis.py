@@ -15,7 +15,7 @@ except ImportError as e:  # no silent fallback: the report needs its plots
     sys.stderr.write("plot_diagnosis.py: matplotlib is missing (%s); install python3-matplotlib\n" % e)
     sys.exit(3)
 
-from plot_common import output_dir, save  # noqa: E402  (beside this script)
+from plot_common import output_dir, percent_text, save  # noqa: E402  (beside this script)
 
 # Reductions below this are drawn to it (a candidate can make the cost many times worse: -2000 %),
 # with the value written beside the bar; a reduction is at most 100 %.
@@ -32,7 +32,7 @@ def candidate_chart(round_, options, out):
     y = list(range(len(ranking)))
     ax.barh(y, drawn, color=colours)
     for k, (v, d) in enumerate(zip(values, drawn)):
-        text = "%.1f %%" % v if math.isfinite(v) else "n/a"
+        text = percent_text(v) + " %" if math.isfinite(v) else "n/a"
         ax.text(d + (1.5 if d >= 0 else -1.5), k, text, va="center", ha="left" if d >= 0 else "right", fontsize=8)
     ax.axvline(0.0, color="k", lw=0.8)
     need = options["min_held_out_reduction_pct"]

@@ -323,7 +323,8 @@ class Report:
                  f"</code>: {s['kind'].replace('_', ' ')}, {s['runs']} runs of {fmt(s['duration_s'])} s over "
                  f"{', '.join(html.escape(p) for p in self.params)}. Low/high trims split at {fmt(s['trim_split_alpha_deg'])} deg; "
                  "the table's trims: " + ", ".join(f"{t['alpha_deg']:.2f} deg ({'stable' if t['stable'] else 'unstable'})"
-                                                   for t in self.trims) + ".</p>",
+                                                   for t in self.trims) + ". <a href='index.html'>Every page of this "
+                 "run</a>.</p>",
                  "<table><tr><th>variant</th><th>low</th><th>high</th><th>diverged</th><th>invalid</th></tr>"]
         for v, c in s["counts"].items():
             parts.append(f"<tr><td>{v}</td><td>{c['low']}</td><td>{c['high']}</td><td>{c['diverged']}</td>"

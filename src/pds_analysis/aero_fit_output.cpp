@@ -172,8 +172,8 @@ json aeroFitJson(const AeroFitRun& run) {
 std::string aeroFitHtml(const AeroFitRun& run, bool with_plots) {
   const AeroFitResult& r = run.result;
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>pds_fit: " << r.method
-    << "</title><style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
+  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>pds_fit: aero table fit (" << r.method
+    << ")</title><style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
        "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}.unvisited{color:#999}"
        ".costs{background:#fbf8ee;border-left:4px solid #b08a2e;padding:0.4em 1em;font-size:0.92em}</style></head><body>\n";
   h << "<h1>Aero table fit (" << r.method << ")</h1>\n<p>Model " << run.model_source << "; flights:";
@@ -285,7 +285,7 @@ void writeAeroFitOutputs(const AeroFitRun& run, const fs::path& out_dir, const f
     }
     const std::string html = aeroFitHtml(run, plots);
     writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });
-    writeRunIndex(staging, "pds_fit: aero table fit (" + run.result.method + ")", "Command: " + run.command_line);
+    writeRunIndex(staging, "pds_fit: aero table fit (" + run.result.method + ")", "Model: " + run.model_source);
   }
   out.publish();
 }

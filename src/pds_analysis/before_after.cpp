@@ -45,7 +45,7 @@ std::string beforeAfterPlotsHtml(const ComparisonRun& run, const std::string& fo
     for (const PlotSpec& p : plotSpecs(f)) {
       if (p.kind != "channel") continue;
       if (!channels.empty() && std::find(channels.begin(), channels.end(), p.channel) == channels.end()) continue;
-      h += "<img src=\"" + folder + "/" + p.file + "\" width=\"560\" alt=\"" + htmlEscape(p.title) + "\">\n";
+      h += "<img src=\"" + folder + "/" + p.file + "\" width=\"760\" alt=\"" + htmlEscape(p.title) + "\">\n";
     }
   return h;
 }

@@ -149,7 +149,7 @@ void writeComparisonReport(const ComparisonRun& run, const fs::path& out_dir, co
   checkPlotter(plot_script, python);
   StagedOutput out(out_dir);
   writeComparisonFiles(run, out.dir(), plot_script, python, progress);
-  writeRunIndex(out.dir(), "pds_compare: " + comparisonTitle(run), "Command: " + run.command_line);
+  writeRunIndex(out.dir(), "pds_compare: " + comparisonTitle(run), "Model: " + run.model_source);
   out.publish();
 }
 

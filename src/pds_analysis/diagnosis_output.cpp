@@ -228,7 +228,7 @@ void costDefinitions(std::ostream& h, const DiagnosisRounds& rounds, const Diagn
        "below, the flights of each round): its free simulation against the record, "
     << esc(trajectoryCostText(o.compare)) << ".";
   if (!o.compare.exclude_unreliable_wind)
-    h << " <b>Why it differs from pds_compare's</b> for the same model and flights: " << esc(windRuleDifference(o.compare))
+    h << " <b>Why it differs from pds_compare's:</b> " << esc(windRuleDifference(o.compare))
       << " Vh samples flagged unreliable, kept here: " << keptWindSamples(rounds.rounds.front().flights) << ".";
   h << "</li><li><b>Cost before / after</b> in a ranking: "
     << (equation ? "the equation-error cost summed over the flights: (C<sub>flight</sub> &minus; C<sub>predicted</sub>) "

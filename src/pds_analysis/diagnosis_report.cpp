@@ -46,9 +46,9 @@ void writeDiagnosisReport(const DiagnosisRounds& rounds, const DiagnosisOptions&
     }
     const std::string html = diagnosisHtml(rounds, options, plots_html.empty() ? "" : "comparison/report.html", plots_html, charts);
     writeFileAtomically(staging / "report.html", [&](std::ostream& o) { o << html; });
-    std::string command = "pds_diagnose --model " + model_path;
-    for (const auto& o : overlays) command += " --overlay " + o;
-    writeRunIndex(staging, "pds_diagnose: which physical effect is missing?", command);
+    std::string model = "Model: " + model_path;
+    for (const auto& o : overlays) model += " + overlay " + o;
+    writeRunIndex(staging, "pds_diagnose: which physical effect is missing?", model);
   }
   out.publish();
 }

@@ -12,7 +12,7 @@ namespace pds {
 std::string htmlEscape(const std::string& s);
 
 // Writes DIR/index.html. `title` heads the page (e.g. "pds_compare run"), `note` (plain text, may
-// be empty) follows it.
+// be empty) follows it. No command line: runs that differ only in --threads write the same index.
 void writeRunIndex(const std::filesystem::path& dir, const std::string& title, const std::string& note = "");
 
 }  // namespace pds

@@ -43,7 +43,7 @@ void writeSweepOutputs(const fs::path& out_arg, const Study& study, const dynami
       pds::runPlotScript(o.python, o.plot_script.string(), staging.string());
       if (!fs::exists(staging / "report.html")) throw std::runtime_error("the plot script did not write report.html");
     }
-    writeRunIndex(staging, "pds_sweep: " + study.name, "Command: " + o.command_line);
+    writeRunIndex(staging, "pds_sweep: " + study.name);
   }
   out.publish();
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The report pages, looked at in a browser: pds_compare, pds_fit and pds_diagnose run as processes
-on the sample drops (test/data/shared_records) into a temporary folder, then every run's index.html
+on the sample drops (test/data/shared_records), and pds_sweep on a small study (test/sweep/report.yaml),
+into a temporary folder, then every run's index.html
 and every page it links are opened in headless Chromium (a screenshot each) and checked:
 
 - the index links every page of its run, and each of its links resolves;
@@ -213,6 +214,8 @@ def main():
                                 "--flight", os.path.join(records, "p3d5_like")]),
             "diagnose": ("pds_diagnose", ["--model", model] + flights +
                          ["--effects", "inflation_lag", "stage_lift_loss", "--max-rounds", "1", "--max-iterations", "2"]),
+            "sweep": ("pds_sweep", ["--model", model, "--study", os.path.join(a.source, "test", "sweep", "report.yaml"),
+                                    "--quiet"]),
         }
         failures = []
         for name, (tool, args) in runs.items():
