@@ -58,6 +58,8 @@ class Report:
         self.summary = json.load(open(os.path.join(out_dir, "summary.json")))
         self.rows = read_rows(os.path.join(out_dir, "results.csv"))
         self.params = self.summary["parameters"]
+        # Axis labels for people, made by pds_sweep from the parameter paths (parameterLabel).
+        self.label = self.summary.get("parameter_labels", {})
         self.variants = self.summary["variants"]
         self.split = self.summary["trim_split_alpha_deg"]
         self.trims = self.summary.get("table_trims", [])
@@ -111,8 +113,8 @@ class Report:
                 if pts:
                     ax.scatter([p[0] for p in pts], [p[1] for p in pts], marker="x" if status == "diverged" else "s",
                                color=OUTCOME_COLOURS[status], label=status, zorder=3)
-            ax.set_xlabel(px)
-            ax.set_ylabel(py)
+            ax.set_xlabel(self.label.get(px, px))
+            ax.set_ylabel(self.label.get(py, py))
             title = f"settled trim ({variant}); black line: {self.split:g} deg low/high boundary"
             if fixed:
                 title += "\n" + ", ".join(f"{k} = {v:g}" for k, v in fixed.items())
@@ -150,7 +152,7 @@ class Report:
             for iv in axis["low_everywhere"]:
                 ax.axvspan(iv["from"], iv["to"], color="tab:green", alpha=0.12)
                 notes.append(range_text(p, iv))
-            ax.set_xlabel(p)
+            ax.set_xlabel(self.label.get(p, p))
             ax.set_ylabel("settled parafoil alpha (deg)")
             ax.set_title(f"low trim along {p}" + ("" if len(self.params) == 1 else " (green: low in every slice)"))
             ax.legend(loc="best", fontsize=8)
@@ -203,7 +205,7 @@ class Report:
                         ax.fill_between(x, [min(by[v]) for v in x], [max(by[v]) for v in x], color=colour, alpha=0.15)
                 ax.set_ylabel(label)
                 ax.legend(fontsize=8)
-            axs[-1, 0].set_xlabel(p)
+            axs[-1, 0].set_xlabel(self.label.get(p, p))
             axs[0, 0].set_title(f"load envelope along {p}" + (" (band: min..max over the other parameters)"
                                                               if len(self.params) > 1 else ""))
             pngs.append(self.save(fig, f"loads_{a}"))
@@ -293,7 +295,7 @@ class Report:
                        [number(r["settled_alpha_deg"]) if r["status"] == "ok" else self.split for r in rows],
                        c=[OUTCOME_COLOURS.get(outcome(r), "k") for r in rows], s=10)
             self.trim_lines(ax)
-            ax.set_xlabel(p)
+            ax.set_xlabel(self.label.get(p, p))
             ax.set_ylabel("settled alpha (deg)")
         notes = []
         for variant, mc in self.summary["monte_carlo"].items():

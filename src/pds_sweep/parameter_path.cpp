@@ -220,4 +220,35 @@ void combineStagesNumbered(staging::StageSchedule& schedule, std::vector<int> nu
   }
 }
 
+std::string parameterLabel(const std::string& path) {
+  static const std::pair<const char*, const char*> kUnits[] = {
+      {"_deg", "deg"}, {"_rad", "rad"}, {"_kgm2", "kg m\u00b2"}, {"_kg", "kg"}, {"_m2", "m\u00b2"}, {"_mps", "m/s"},
+      {"_pa", "Pa"}, {"_hz", "Hz"}, {"_n", "N"}, {"_m", "m"}, {"_s", "s"}};
+  std::vector<std::string> parts;
+  std::stringstream in(path);
+  for (std::string part; std::getline(in, part, '.');) parts.push_back(part);
+  std::string unit;
+  if (!parts.empty())
+    for (const auto& [suffix, name] : kUnits) {
+      const std::string& last = parts.back();
+      const std::size_t n = std::char_traits<char>::length(suffix);
+      if (last.size() > n && last.compare(last.size() - n, n, suffix) == 0) {
+        parts.back() = last.substr(0, last.size() - n);
+        unit = name;
+        break;
+      }
+    }
+  static const std::regex kIndexed(R"(([A-Za-z_]+)s\[(\d+)\])");  // stages[1] -> stage 2
+  std::string label;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    std::string part = parts[k];
+    std::smatch m;
+    if (std::regex_match(part, m, kIndexed)) part = m[1].str() + " " + std::to_string(std::stoul(m[2].str()) + 1);
+    else if (k + 1 < parts.size() && std::regex_match(parts[k + 1], kIndexed)) continue;  // staging.stages[1]: "stage 2"
+    std::replace(part.begin(), part.end(), '_', ' ');
+    label += (label.empty() ? "" : " ") + part;
+  }
+  return unit.empty() ? label : label + " [" + unit + "]";
+}
+
 }  // namespace pds::sweep

@@ -45,4 +45,8 @@ class ParameterPath {
 // staging.combine). Throws std::invalid_argument for a number out of range or listed twice.
 void combineStagesNumbered(staging::StageSchedule& schedule, std::vector<int> stage_numbers);
 
+// The path for people, as the report's axes show it: "initial.pitch_deg" -> "initial pitch [deg]",
+// "staging.stages[1].start_s" -> "stage 2 start [s]" (the YAML's 0-based index as the stage's number).
+std::string parameterLabel(const std::string& path);
+
 }  // namespace pds::sweep

@@ -274,6 +274,9 @@ json sweepSummary(const Study& study, const dynamics::Scenario& sc, const std::v
   j["runs"] = results.size();
   j["points"] = study.pointCount();
   j["parameters"] = study.parameterNames();
+  json labels = json::object();
+  for (const std::string& p : study.parameterNames()) labels[p] = parameterLabel(p);
+  j["parameter_labels"] = labels;
   j["duration_s"] = study.duration_s.value_or(sc.duration_s);
   j["trim_split_alpha_deg"] = sc.trim_split_alpha_rad * kRadToDeg;
   json trims = json::array();

@@ -110,3 +110,12 @@ TEST(SweepParameters, AnEffectParameterDrawnOutOfBoundsIsAnInvalidRun) {
   }
   EXPECT_EQ(out_of_bounds, 3) << "expected some of 200 samples of N(1.4, 0.2) above 1.5";
 }
+
+TEST(SweepParameters, AxisLabelsReadAsWordsWithTheUnitAndTheStageNumber) {
+  EXPECT_EQ(parameterLabel("initial.pitch_deg"), "initial pitch [deg]");
+  EXPECT_EQ(parameterLabel("staging.stages[1].start_s"), "stage 2 start [s]");
+  EXPECT_EQ(parameterLabel("staging.stages[0].area_m2"), "stage 1 area [m\u00b2]");
+  EXPECT_EQ(parameterLabel("vehicle.mass_kg"), "vehicle mass [kg]");
+  EXPECT_EQ(parameterLabel("effects.stage_lift_loss.factor"), "effects stage lift loss factor");
+  EXPECT_EQ(parameterLabel("aero.CL@10deg"), "aero CL@10deg");
+}
