@@ -73,6 +73,10 @@ def channel_plot(spec, flight, data, channels, out):
             top.plot(t, data["%s_model%d" % (name, m)], color=colour, lw=1.1, label=model["label"])
             bottom.plot(t, data["%s_residual%d" % (name, m)], color=colour, lw=0.8)
         bottom.axhline(0.0, color="k", lw=0.6)
+        if not any(v == v for m in range(len(flight["models"])) for v in data["%s_residual%d" % (name, m)]):
+            bottom.set_ylim(-1.0, 1.0)  # no residual at all: say so rather than scale an empty axis
+            bottom.text(0.5, 0.75, "no sample compared (see the channel table)", transform=bottom.transAxes,
+                        ha="center", va="center", fontsize=8, color="0.3")
         bottom.set_xlabel(spec["x_label"])
     t0 = t[0] if len(t) else 0.0
     axes[0][0].set_title("whole drop", fontsize=9)

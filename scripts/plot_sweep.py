@@ -154,7 +154,7 @@ class Report:
                 notes.append(range_text(p, iv))
             ax.set_xlabel(self.label.get(p, p))
             ax.set_ylabel("settled parafoil alpha (deg)")
-            ax.set_title(f"low trim along {p}" + ("" if len(self.params) == 1 else " (green: low in every slice)"))
+            ax.set_title(f"low trim along {self.label.get(p, p)}" + ("" if len(self.params) == 1 else " (green: low in every slice)"))
             ax.legend(loc="best", fontsize=8)
             png = self.save(fig, f"range_{a}")
             if not notes:
@@ -171,7 +171,7 @@ class Report:
         if len(keys) > MAX_LINES:
             step = math.ceil(len(keys) / MAX_LINES)
             keys = keys[::step]
-        return [(", ".join(f"{q}={v:g}" for q, v in zip(others, k)), groups[k]) for k in keys]
+        return [(", ".join(f"{self.label.get(q, q)} = {v:g}" for q, v in zip(others, k)), groups[k]) for k in keys]
 
     # ---- load envelopes ----
     def load_envelopes(self):
@@ -206,7 +206,7 @@ class Report:
                 ax.set_ylabel(label)
                 ax.legend(fontsize=8)
             axs[-1, 0].set_xlabel(self.label.get(p, p))
-            axs[0, 0].set_title(f"load envelope along {p}" + (" (band: min..max over the other parameters)"
+            axs[0, 0].set_title(f"load envelope along {self.label.get(p, p)}" + (" (band: min..max over the other parameters)"
                                                               if len(self.params) > 1 else ""))
             pngs.append(self.save(fig, f"loads_{a}"))
         self.sections.append(("Load envelopes", pngs, [self.envelope_table()]))
