@@ -6,16 +6,21 @@ and every page it links are opened in headless Chromium (a screenshot each) and 
 
 - the index links every page of its run, and each of its links resolves;
 - every page links back to its run's index;
+- no table cell shows rounding noise (1e-10 and below) or a negative zero;
+- the comparison plots' y labels are for people ("true parafoil pitch [deg]"), not channel ids;
 - every <img> on a page names a file that exists and decodes as a PNG (a broken image);
 - no image is an empty plot: nearly one colour, or without a single pixel in colour (every pds plot
   draws its data in colour, its axes and text in grey);
 - the screenshot of each page decodes and is not blank (the page rendered).
 
-The checker is first run on a page made to fail (a missing image, a blank PNG): it must report both.
+The checker is first run on a page made to fail (a missing image, a blank PNG, raw numbers): it
+must report each.
 Usage: test_report_pages.py --bin DIR_OF_TOOLS --source SOURCE_DIR [--keep DIR]."""
 import argparse
 import html.parser
+import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -40,7 +45,8 @@ SCREEN_W, SCREEN_H = 1300, 3000
 class Links(html.parser.HTMLParser):
     def __init__(self):
         super().__init__()
-        self.images, self.links = [], []
+        self.images, self.links, self.cells = [], [], []
+        self.in_cell = False
 
     def handle_starttag(self, tag, attrs):
         a = dict(attrs)
@@ -48,6 +54,22 @@ class Links(html.parser.HTMLParser):
             self.images.append(a["src"])
         if tag == "a" and "href" in a:
             self.links.append(a["href"])
+        if tag == "td":
+            self.in_cell = True
+            self.cells.append("")
+
+    def handle_endtag(self, tag):
+        if tag == "td":
+            self.in_cell = False
+
+    def handle_data(self, data):
+        if self.in_cell:
+            self.cells[-1] += data
+
+
+# A table cell showing rounding noise (1e-10 and below) or a negative zero: the numbers were not
+# put through the pages' formatter.
+RAW_NUMBER = re.compile(r"\d[eE]-(1\d|[2-9]\d|\d{3})\b|(^|[^\d.])-0(\.0+)?(?![\d.])")
 
 
 def parse(page):
@@ -107,6 +129,9 @@ def page_problems(page, index):
             problems.append("<img src=%s>: no such file" % src)
             continue
         problems += ["<img src=%s>: %s" % (src, p) for p in image_problems(path)]
+    for cell in parsed.cells:
+        if RAW_NUMBER.search(cell):
+            problems.append("a table cell shows an unformatted number: %r" % cell.strip())
     if index and os.path.abspath(page) != os.path.abspath(index):
         back = [h for h in parsed.links if os.path.normpath(os.path.join(base, h)) == os.path.normpath(index)]
         if not back:
@@ -128,6 +153,23 @@ def screenshot(chromium, page, out, profile):
     return []
 
 
+def label_problems(run_dir):
+    """Every comparison's plots carry axis labels for people, not the channels' ids."""
+    problems = []
+    for root, _, files in os.walk(run_dir):
+        if "comparison.json" not in files:
+            continue
+        with open(os.path.join(root, "comparison.json")) as f:
+            run = json.load(f)
+        ids = {c["name"] for c in run["channels"]}
+        for flight in run["flights"]:
+            for spec in flight["plots"]:
+                y = spec.get("y_label", "")
+                if not y or y.split(" [")[0] in ids or " " not in y:
+                    problems.append("%s: y label %r is not for people" % (spec["file"], y))
+    return problems
+
+
 def run_problems(run_dir, chromium, shots, profile):
     """Every problem of one run directory, and how many pages and images were checked."""
     index = os.path.join(run_dir, "index.html")
@@ -146,6 +188,7 @@ def run_problems(run_dir, chromium, shots, profile):
             p = os.path.normpath(os.path.join(root, f))
             if f.endswith(".html") and p != os.path.normpath(index) and p not in pages:
                 problems.append("index.html does not link %s" % os.path.relpath(p, run_dir))
+    problems += label_problems(run_dir)
     images = 0
     for page in [index] + pages:
         name = os.path.relpath(page, run_dir)
@@ -158,7 +201,7 @@ def run_problems(run_dir, chromium, shots, profile):
 
 
 def negative_control(tmp, chromium, shots, profile):
-    """A run made to fail: the checker must find its missing image and its blank plot."""
+    """A run made to fail: the checker must find its missing image, its blank plot and its two raw numbers."""
     d = os.path.join(tmp, "broken_run")
     os.makedirs(os.path.join(d, "plots"))
     fig = plt.figure(figsize=(3, 2))
@@ -166,13 +209,15 @@ def negative_control(tmp, chromium, shots, profile):
     plt.close(fig)
     with open(os.path.join(d, "report.html"), "w") as f:
         f.write('<html><head><title>broken</title></head><body><h1>broken</h1><a href="index.html">index</a>'
-                '<img src="plots/missing.png"><img src="plots/blank.png"></body></html>')
+                '<img src="plots/missing.png"><img src="plots/blank.png">'
+                '<table><tr><td>-4.446e-14</td><td>-0.0</td></tr></table></body></html>')
     with open(os.path.join(d, "index.html"), "w") as f:
         f.write('<html><body><h1>index</h1><a href="report.html">report</a></body></html>')
     problems, _, _ = run_problems(d, chromium, shots, profile)
     missing = any("missing.png>: no such file" in p for p in problems)
     blank = any("blank.png>" in p and ("one colour" in p or "empty plot" in p) for p in problems)
-    return missing and blank, problems
+    raw = sum("unformatted number" in p for p in problems) == 2
+    return missing and blank and raw, problems
 
 
 def run_tool(bin_dir, tool, args, log):
