@@ -22,9 +22,13 @@ from plot_common import output_dir, percent_text, save  # noqa: E402  (beside th
 FLOOR_PCT = -100.0
 
 
-def candidate_chart(round_, options, out):
+COST_NAMES = {"equation_error": "equation-error cost", "segmented": "segmented cost"}
+
+
+def candidate_chart(round_, need, need_label, out):
     ranking = round_["ranking"]
-    labels = [c["label"] + (" (failed)" if "failure" in c else "") for c in ranking]
+    labels = [c["label"] + (" (failed)" if "failure" in c else " (not fitted: inert)" if "inert" in c else "")
+              for c in ranking]
     values = [c["held_out_reduction_pct"] if c["held_out_reduction_pct"] is not None else math.nan for c in ranking]
     colours = ["tab:green" if c["significant"] else ("tab:gray" if "failure" in c else "tab:blue") for c in ranking]
     fig, ax = plt.subplots(figsize=(9.5, 0.45 * max(len(ranking), 1) + 1.6))
@@ -35,13 +39,12 @@ def candidate_chart(round_, options, out):
         text = percent_text(v) + " %" if math.isfinite(v) else "n/a"
         ax.text(d + (1.5 if d >= 0 else -1.5), k, text, va="center", ha="left" if d >= 0 else "right", fontsize=8)
     ax.axvline(0.0, color="k", lw=0.8)
-    need = options["min_held_out_reduction_pct"]
-    ax.axvline(need, color="tab:green", lw=1.0, ls="--", label="needed to be found: %g %%" % need)
+    ax.axvline(need, color="tab:green", lw=1.0, ls="--", label=need_label)
     ax.set_yticks(y)
     ax.set_yticklabels(labels, fontsize=8)
     ax.invert_yaxis()  # the leader on top
     ax.set_xlim(FLOOR_PCT - 45.0, 135.0)
-    cost = "equation-error cost" if round_["domain"] == "equation_error" else "trajectory cost"
+    cost = COST_NAMES.get(round_["domain"], "trajectory cost")
     ax.set_xlabel("held-out reduction of the %s [%%] (bars end at %g %%)" % (cost, FLOOR_PCT))
     ax.set_title("Round %d: %s" % (round_["round"], round_["verdict"].replace("_", " ")), fontsize=10)
     ax.legend(fontsize=8, loc="lower right")
@@ -51,8 +54,16 @@ def candidate_chart(round_, options, out):
 
 def main():
     root, diagnosis = output_dir("plot_diagnosis.py", "pds_diagnose", "diagnosis.json")
+    calibration = diagnosis.get("calibration", {})
+    if calibration.get("source"):
+        need = calibration["held_out_bound_pct"]
+        need_label = "needed to be found: %s %% (calibrated, false-alarm rate %g)" % (percent_text(need),
+                                                                                       calibration["false_alarm_rate"])
+    else:
+        need = diagnosis["options"]["min_held_out_reduction_pct"]
+        need_label = "needed to be found: %s %% (and z >= %g)" % (percent_text(need), diagnosis["options"]["significance_z"])
     for r in diagnosis["rounds"]:
-        candidate_chart(r, diagnosis["options"], os.path.join(root, "plots", "candidates_round%d.png" % r["round"]))
+        candidate_chart(r, need, need_label, os.path.join(root, "plots", "candidates_round%d.png" % r["round"]))
     return 0
 
 

@@ -1,11 +1,13 @@
 #include "pds_analysis/diagnosis_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
 #include "pds_analysis/cost_text.hpp"
 #include "pds_common/angles.hpp"
+#include "pds_common/physical_bounds.hpp"
 #include "pds_common/readable_number.hpp"
 #include "pds_common/run_index.hpp"
 
@@ -248,26 +250,41 @@ std::string keptWindSamples(const std::vector<DiagnosisFlight>& flights) {
   return s;
 }
 
+// What the ranking's costs are in `domain`.
+std::string rankingCostText(const std::string& domain, const DiagnosisOptions& o) {
+  if (domain == "equation_error")
+    return "the equation-error cost summed over the flights: (C<sub>flight</sub> &minus; C<sub>predicted</sub>) q S' / "
+           "(M g) over 0.01, squared and summed over C<sub>L</sub> and C<sub>D</sub> samples (force errors in 1 % of the "
+           "weight)";
+  if (domain == "segmented")
+    return "the segmented cost summed over the flights: the trajectory cost's formula with each sample scored against "
+           "a run of the model restarted from the record's state (runs of " + shortNumber(o.segment_window_s) +
+           " s, one every " + shortNumber(0.5 * o.segment_window_s) + " s), so a drop the model would fly into the other "
+           "trim is still judged where the flight is; it is not the trajectory cost of the table above";
+  return "the trajectory cost summed over the flights (the table above)";
+}
+
 // What every cost on the page counts.
 void costDefinitions(std::ostream& h, const DiagnosisRounds& rounds, const DiagnosisOptions& o) {
-  const bool equation = rounds.last().domain == "equation_error";
   h << "<div class=\"costs\"><b>What the costs count.</b><ul><li><b>Trajectory cost</b> of a flight (the table "
        "below, the flights of each round): its free simulation against the record, "
     << esc(trajectoryCostText(o.compare)) << ".";
   if (!o.compare.exclude_unreliable_wind)
     h << " <b>Why it differs from pds_compare's:</b> " << esc(windRuleDifference(o.compare))
       << " Vh samples flagged unreliable, kept here: " << keptWindSamples(rounds.rounds.front().flights) << ".";
-  h << "</li><li><b>Cost before / after</b> in a ranking: "
-    << (equation ? "the equation-error cost summed over the flights: (C<sub>flight</sub> &minus; C<sub>predicted</sub>) "
-                   "q S' / (M g) over 0.01, squared and summed over C<sub>L</sub> and C<sub>D</sub> samples (force errors "
-                   "in 1 % of the weight)"
-                 : "the trajectory cost summed over the flights")
-    << ", with the round's base model and with the candidate fitted to all flights together. <b>Reduction</b>: 100 "
+  h << "</li><li><b>Cost before / after</b> in a ranking: " << rankingCostText(rounds.last().domain, o)    << ", with the round's base model and with the candidate fitted to all flights together. <b>Reduction</b>: 100 "
        "(before &minus; after) / before. <b>Held-out reduction</b>: the same on data the candidate was not fitted to ("
     << (rounds.rounds.front().flights.size() >= 2 ? "fitted without a flight, scored on it"
                                                    : "fitted on alternate 10 s windows, scored on the others")
     << "). <b>Score</b>: the held-out reduction less " << fixedText(o.parameter_penalty_pct, 1)
-    << " points per fitted parameter.</li><li><b>Noise floor</b>: the cost a perfect model would score against the "
+    << " points per fitted parameter. <b>Significant</b>: "
+    << (o.calibration ? "a held-out gain this large appears with no effect present (the null probability, the "
+                        "largest of any candidate on a null pair of " + esc(o.calibration->source) + ") at most " +
+                            fixedText(100.0 * o.false_alarm_rate, 1) + " % of the time"
+                      : "its presence parameter is at least " + shortNumber(o.significance_z) +
+                            " standard errors from its null and its held-out reduction at least " +
+                            percentText(o.min_held_out_reduction_pct) + " % (uncalibrated)")
+    << ".</li><li><b>Noise floor</b>: the cost a perfect model would score against the "
        "flights' sensor noise.</li><li><b>Residual signature</b>: the round's base cost summed by channel, by stage and "
        "by 10&deg; parafoil-alpha bin.</li></ul></div>";
 }
@@ -284,15 +301,19 @@ void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<Diag
   h << "<p>Flights (trajectory cost, noise floor):";
   for (const DiagnosisFlight& f : flights)
     h << " " << esc(f.target.name) << " (" << cost(f.cost_before) << ", " << cost(f.noise_cost) << ")";
-  h << ". Ranking cost before: " << cost(r.cost_before) << " (noise floor " << cost(r.noise_cost) << "). Candidates fitted "
+  h << ". Ranking cost before (" << r.domain << "): " << cost(r.cost_before) << " (noise floor " << cost(r.noise_cost)
+    << "). Candidates fitted "
     << "to all flights together; held-out: "
     << (flights.size() >= 2 ? "fitted without a flight, scored on it" : "fitted on alternate 10 s windows, scored on the others")
     << ". Simulations: " << r.simulations << ".</p>";
   h << "<h3>Ranking</h3>";
   if (!chart.empty())
     h << "<img src=\"" << chart << "\" width=\"760\" alt=\"held-out reduction of each candidate\"><br>";
+  const bool calibrated = std::any_of(r.ranking.begin(), r.ranking.end(),
+                                      [](const CandidateVerdict& v) { return std::isfinite(v.null_probability_any); });
   h << "<table><tr><th>#</th><th>candidate</th><th>fitted parameters</th><th>cost before</th>"
-       "<th>cost after</th><th>reduction %</th><th>held-out reduction %</th><th>score</th><th>significant</th></tr>";
+       "<th>cost after</th><th>reduction %</th><th>held-out reduction %</th><th>score</th>"
+    << (calibrated ? "<th>null probability</th>" : "") << "<th>significant</th></tr>";
   for (std::size_t i = 0; i < r.ranking.size(); ++i) {
     const CandidateVerdict& v = r.ranking[i];
     h << "<tr" << (v.significant ? " class=\"sig\"" : "") << "><td>" << i + 1 << "</td><td class=\"l\">" << esc(v.candidate.label)
@@ -301,9 +322,11 @@ void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<Diag
       h << esc(p.name) << " = " << significantText(p.value, 4) << " &plusmn; " << significantText(p.std_error, 2) << " "
         << esc(p.unit) << "<br>";
     if (v.failed) h << "failed: " << esc(v.failure);
+    if (v.inert) h << "not fitted: the cost does not change anywhere in its range";
     h << "</td><td>" << cost(v.cost_before) << "</td><td>" << significantText(v.cost_after, 4, v.cost_before) << "</td><td>"
-      << pct(v.cost_reduction_pct) << "</td><td>" << pct(v.held_out_reduction_pct) << "</td><td>" << pct(v.score)
-      << "</td><td>" << (v.significant ? "yes" : "no") << "</td></tr>";
+      << pct(v.cost_reduction_pct) << "</td><td>" << pct(v.held_out_reduction_pct) << "</td><td>" << pct(v.score) << "</td>";
+    if (calibrated) h << "<td>" << significantText(v.null_probability_any, 2) << "</td>";
+    h << "<td>" << (v.significant ? "yes" : "no") << "</td></tr>";
   }
   h << "</table>";
   if (r.verdict == "effect_found") {
@@ -356,6 +379,14 @@ std::string diagnosisHtml(const DiagnosisRounds& rounds, const DiagnosisOptions&
     h << "<a href=\"" << compare_link << "\">Model against flight, before and after adding everything found</a> "
          "(channels, stages, coefficients). ";
   h << "<a href=\"index.html\">Every page of this run</a>; every number is in <code>diagnosis.json</code>.</p>";
+  if (rounds.witness) {
+    const DiagnosisResult& w = *rounds.witness;
+    h << "<p>A second view of round 1 (the " << w.domain << " domain, uncalibrated; it decides nothing) ranks first:";
+    for (std::size_t i = 0; i < w.ranking.size() && i < 3; ++i)
+      h << (i ? ", " : " ") << esc(w.ranking[i].candidate.label) << " (held out " << pct(w.ranking[i].held_out_reduction_pct)
+        << " %)";
+    h << ". It " << (rounds.witnessAgrees() ? "agrees" : "<b>disagrees</b>") << " with round 1's leader.</p>";
+  }
   costDefinitions(h, rounds, options);
   // The error round by round: each flight's free-simulation cost and trim.
   h << "<h2>The error, round by round</h2><p>Each flight's trajectory cost (its free simulation against the record) "

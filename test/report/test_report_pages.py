@@ -258,7 +258,8 @@ def main():
             "fit": ("pds_fit", ["--model", model, "--coefficients", "CL@10deg", "CD@10deg", "--max-iterations", "1",
                                 "--flight", os.path.join(records, "p3d5_like")]),
             "diagnose": ("pds_diagnose", ["--model", model] + flights +
-                         ["--effects", "inflation_lag", "stage_lift_loss", "--max-rounds", "1", "--max-iterations", "2"]),
+                         ["--effects", "inflation_lag", "stage_lift_loss", "--max-rounds", "1", "--max-iterations", "2",
+                          "--domain", "trajectory", "--calibration", "none"]),  # the fastest view: under 2 min in all
             "sweep": ("pds_sweep", ["--model", model, "--study", os.path.join(a.source, "test", "sweep", "report.yaml"),
                                     "--quiet"]),
         }
