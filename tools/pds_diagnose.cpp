@@ -139,7 +139,8 @@ int main(int argc, char** argv) {
                                                          (rounds.table ? " (table refitted with it)" : ""),
                                                      opt.compare, model, "everything found (overlay.yaml)");
     }
-    analysis::writeDiagnosisReport(rounds, opt, model, overlays, out_dir, before_after ? &*before_after : nullptr, python);
+    analysis::writeDiagnosisReport(rounds, opt, model, overlays, out_dir, before_after ? &*before_after : nullptr,
+                                   no_plots ? "" : python);
     for (std::size_t k = 0; k < rounds.rounds.size(); ++k) {
       const analysis::DiagnosisResult& result = rounds.rounds[k].result;
       std::cout << "round " << k + 1 << ": verdict " << result.verdict << "\n  " << result.explanation << "\n";

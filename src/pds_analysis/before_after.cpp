@@ -20,6 +20,7 @@ ComparisonRun beforeAfterComparison(const std::vector<BeforeAfterFlight>& flight
   run.options = o;
   run.model_source = model_source;
   run.overlays = {change};
+  run.index_link = "../index.html";  // written into the fit's or the diagnosis' comparison/
   for (std::size_t i = 0; i < flights.size(); ++i) {
     const BeforeAfterFlight& b = flights[i];
     FlightComparison fc;
@@ -44,7 +45,7 @@ std::string beforeAfterPlotsHtml(const ComparisonRun& run, const std::string& fo
     for (const PlotSpec& p : plotSpecs(f)) {
       if (p.kind != "channel") continue;
       if (!channels.empty() && std::find(channels.begin(), channels.end(), p.channel) == channels.end()) continue;
-      h += "<img src=\"" + folder + "/" + p.file + "\" width=\"560\" alt=\"" + htmlEscape(p.title) + "\">\n";
+      h += "<img src=\"" + folder + "/" + p.file + "\" width=\"760\" alt=\"" + htmlEscape(p.title) + "\">\n";
     }
   return h;
 }

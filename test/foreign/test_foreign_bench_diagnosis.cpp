@@ -19,7 +19,7 @@
 #include "foreign_bench.hpp"
 
 namespace {
-constexpr int kHitFloor = 1;
+constexpr int kHitFloor = 4;
 
 TEST(ForeignBenchDiagnosis, DefaultDiagnosisHitsAndNamesNothingOnTheNull) {
   const std::filesystem::path src(PDS_SOURCE_DIR);
