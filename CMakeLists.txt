@@ -27,7 +27,7 @@ if(PDS_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs nav_msgs rosgraph_msgs
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs nav_msgs rosgraph_msgs sensor_msgs
   visualization_msgs std_srvs tf2 tf2_ros tf2_msgs tf2_geometry_msgs tf2_eigen topic_tools message_generation rostest)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED CONFIG)
@@ -37,8 +37,15 @@ find_package(Threads REQUIRED)
 
 include(cmake/pds_messages.cmake OPTIONAL)
 
-catkin_package(CATKIN_DEPENDS roscpp rosbag std_msgs geometry_msgs nav_msgs rosgraph_msgs visualization_msgs std_srvs
-  tf2_msgs tf2_ros topic_tools message_runtime)
+# Exported for other packages: the core libraries (static; dependents first, as the linker needs
+# them), their headers (src/pds_*/ here, include/pds_*/ installed) and the system libraries they
+# call (sundials, yaml-cpp; Eigen's headers). pds_ros (ROS conversions and node classes) too.
+catkin_package(INCLUDE_DIRS src
+  LIBRARIES pds_ros pds_analysis pds_dynamics pds_replay pds_aero pds_staging pds_common
+    -lsundials_cvodes -lsundials_nvecserial -lyaml-cpp -pthread
+  CATKIN_DEPENDS roscpp rosbag std_msgs geometry_msgs nav_msgs rosgraph_msgs sensor_msgs visualization_msgs std_srvs
+    tf2_msgs tf2_ros topic_tools message_runtime
+  DEPENDS EIGEN3)
 
 # ---- ROS-free core libraries: they link no catkin library, so no ros/ include can build. ----
 function(pds_core_library name)
@@ -117,3 +124,4 @@ include(cmake/pds_sweep.cmake OPTIONAL)
 if(CATKIN_ENABLE_TESTING)
   include(cmake/pds_determinism.cmake OPTIONAL)  # after pds_sweep: the tool tests depend on every tool
 endif()
+include(cmake/pds_install.cmake)  # last: installs every tool and node defined above

@@ -3,5 +3,3 @@
 find_package(nlohmann_json REQUIRED)
 pds_core_library(pds_analysis)
 target_link_libraries(pds_analysis PUBLIC pds_dynamics pds_replay nlohmann_json::nlohmann_json Threads::Threads)
-# pds_compare runs scripts/plot_comparison.py from the source tree.
-target_compile_definitions(pds_analysis PUBLIC PDS_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

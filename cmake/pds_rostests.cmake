@@ -31,3 +31,11 @@ catkin_add_gtest(test_ros_conversions test/ros/test_conversions.cpp WORKING_DIRE
 target_link_libraries(test_ros_conversions pds_ros ${GTEST_MAIN_LIBRARIES})
 target_compile_definitions(test_ros_conversions PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PDS_SHARED_RECORDS_DIR="${PROJECT_SOURCE_DIR}/test/data/shared_records")
+
+# How a launch ends: a clean end is not reported as a death, the bag starts with the drop, and a
+# flight that cannot be read fails the run checker (test/launch_end/).
+add_test(NAME rostest_launch_end
+  COMMAND ${PROJECT_SOURCE_DIR}/test/launch_end/launch_end.sh ${CATKIN_DEVEL_PREFIX}
+    ${PROJECT_SOURCE_DIR}/test/rostest/scenarios/short_p3d5.yaml ${PROJECT_SOURCE_DIR}/test/data/shared_records/p3d5_like
+    ${CMAKE_BINARY_DIR}/launch_end)
+set_tests_properties(rostest_launch_end PROPERTIES ENVIRONMENT "${pds_rostest_env}" TIMEOUT 300)

@@ -31,7 +31,6 @@ enable_language(C)
 find_package(MPI COMPONENTS C QUIET)
 add_executable(pds_sweep_tool ${pds_sweep_dir}/pds_sweep_main.cpp ${pds_sweep_dir}/sweep_driver.cpp)
 target_link_libraries(pds_sweep_tool PRIVATE pds_sweep CLI11::CLI11)
-target_compile_definitions(pds_sweep_tool PRIVATE PDS_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 set_target_properties(pds_sweep_tool PROPERTIES OUTPUT_NAME pds_sweep
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 if(MPI_C_FOUND)

@@ -2,9 +2,14 @@
   <!-- A simulated X-38 V-132 deployment: pds_aero, pds_staging and pds_dynamics in /pds, a recorded
        drop replayed beside it in /flight (flight:=), a bag of every pds topic and tf (record:=true)
        and rviz (rviz:=true). Sim time (/clock, use_sim_time) runs as fast as the computation
-       allows. The launch ends by itself when the drop ends (and, with record:=true, once the bag
-       holds every message of it). Every node is required: when one dies mid-drop, roslaunch ends
-       the whole scenario, and the recorder closes what it holds as BAG.partial (readable).
+       allows, from the scenario's start (the deployment, in time since vehicle release), so a bag
+       starts with the drop. The launch ends by itself when the drop ends (and, with record:=true,
+       once the bag holds every message of it): the dynamics node then ends roslaunch as Ctrl-C
+       would, roslaunch exits 0 and reports no death. Every node is required: when one dies or
+       fails (a flight that cannot be read), roslaunch ends the whole scenario with a red
+       "REQUIRED process [...] has died!" after the node's FATAL message naming the cause, and the
+       recorder closes what it holds as BAG.partial (readable). roslaunch itself exits 0 either
+       way: test/rostest/run_checker.py is the check that fails on a failed run.
        Example: roslaunch pds deployment.launch flight:=$(rospack find pds)/test/data/shared_records/p3d5_like record:=true -->
   <arg name="scenario" default="$(find pds)/config/p3d5_like.yaml" doc="scenario YAML"/>
   <arg name="flight" default="" doc="drop record (NAME.csv, NAME.yaml or stem) or .bag to replay alongside"/>
@@ -22,6 +27,7 @@
     <arg name="realtime_factor" value="$(arg realtime_factor)"/>
     <arg name="overlay" value="$(arg overlay)"/>
     <arg name="required" value="$(arg required)"/>
+    <arg name="end_launch" value="true"/>
   </include>
 
   <group if="$(eval flight != '')">
@@ -45,7 +51,7 @@
     <!-- Every publisher waits for the recorder, and the dynamics ends only once the recorder holds
          every message the run published (counted in the final run_status messages). -->
     <rosparam param="/pds/dynamics/wait_for_subscribers">
-      [state, parafoil/odom, vehicle/odom, markers, /tf, /tf_static, record_meta, run_status]</rosparam>
+      [state, parafoil/odom, vehicle/odom, vehicle/imu, markers, /tf, /tf_static, record_meta, run_status]</rosparam>
     <rosparam param="/pds/dynamics/end_after_topics">[/recorder/status]</rosparam>
     <rosparam param="/pds/staging/wait_for_subscribers">[staging/status:2, staging/events]</rosparam>
     <node pkg="pds" type="pds_bag_recorder" name="recorder" output="screen" required="$(arg required)">

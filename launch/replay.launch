@@ -13,6 +13,8 @@
       <param unless="$(eval flight.endswith('.bag'))" name="record" value="$(arg flight)"/>
       <param name="drive_clock" value="true"/>
       <param name="realtime_factor" value="$(arg realtime_factor)"/>
+      <!-- the end of the record ends the launch (no "REQUIRED process has died") -->
+      <param name="end_launch" value="true"/>
       <rosparam if="$(arg record)" param="wait_for_subscribers">[state, derived, vehicle/odom, /tf, record_meta, run_status]</rosparam>
       <rosparam if="$(arg record)" param="end_after_topics">[/recorder/status]</rosparam>
     </node>

@@ -15,6 +15,7 @@
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_common/quoted_text.hpp"
+#include "pds_common/script_path.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_replay/number_text.hpp"
 
@@ -160,7 +161,7 @@ int main(int argc, char** argv) {
     }
     const analysis::ComparisonRun run = compare(a, o, commandLine(argc, argv));
     std::cerr << "writing report...\n";
-    analysis::writeComparisonReport(run, a.out, fs::path(PDS_SCRIPTS_DIR) / "plot_comparison.py", a.python,
+    analysis::writeComparisonReport(run, a.out, pds::helperScript("plot_comparison.py"), a.python,
                                     [](const std::string& s) { std::cerr << s << "\n"; });
     for (const auto& f : run.flights) std::cout << f.summary << "\n\n";
     std::cout << "wrote " << (fs::path(a.out) / "report.html").string() << ", comparison.json, plots/\n";

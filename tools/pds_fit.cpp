@@ -10,6 +10,7 @@
 #include "pds_common/error_text.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/script_path.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_common/interruption.hpp"
 
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
                                                          opt.compare, model, "the fit (overlay.yaml)");
     }
     throwIfInterrupted();  // one while the outputs are written drops them too (StagedOutput::publish)
-    analysis::writeAeroFitOutputs(run, out_dir, std::string(PDS_SCRIPTS_DIR) + "/plot_fit.py", no_plots ? "" : python,
+    analysis::writeAeroFitOutputs(run, out_dir, pds::helperScript("plot_fit.py"), no_plots ? "" : python,
                                   opt.progress);
     int fitted = 0, unvisited = 0;
     for (const auto& c : run.result.coefficients) {

@@ -5,6 +5,7 @@
 #include "pds_analysis/diagnosis_output.hpp"
 #include "pds_aero/aero_table.hpp"
 #include "pds_common/atomic_file.hpp"
+#include "pds_common/script_path.hpp"
 #include "pds_common/staged_output.hpp"
 
 namespace pds::analysis {
@@ -28,7 +29,7 @@ void writeDiagnosisReport(const DiagnosisRounds& rounds, const DiagnosisOptions&
     writeFileAtomically(staging / "diagnosis.json", [&](std::ostream& o) { o << json << "\n"; });
     std::string plots_html;
     if (before_after) {
-      writeComparisonReport(*before_after, staging / "comparison", fs::path(PDS_SCRIPTS_DIR) / "plot_comparison.py", python);
+      writeComparisonReport(*before_after, staging / "comparison", pds::helperScript("plot_comparison.py"), python);
       const std::vector<std::string>& acts = rounds.found.front().acts.channels;
       plots_html = beforeAfterPlotsHtml(*before_after, "comparison",
                                         std::vector<std::string>(acts.begin(), acts.begin() + std::min<std::size_t>(acts.size(), 3)));

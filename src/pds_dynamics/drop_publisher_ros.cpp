@@ -51,13 +51,14 @@ DropPublisher::DropPublisher(ros::NodeHandle& nh, const dynamics::Scenario& scen
   state_pub_ = nh.advertise<pds::PdsState>("state", 0);
   parafoil_odom_pub_ = nh.advertise<nav_msgs::Odometry>("parafoil/odom", 0);
   vehicle_odom_pub_ = nh.advertise<nav_msgs::Odometry>("vehicle/odom", 0);
+  vehicle_imu_pub_ = nh.advertise<sensor_msgs::Imu>("vehicle/imu", 0);
   tf_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf", 0);
   tf_static_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf_static", 1, true);
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 0);
 }
 
 std::vector<ros::Publisher> DropPublisher::publishers() const {
-  return {clock_pub_, state_pub_, parafoil_odom_pub_, vehicle_odom_pub_, tf_pub_, tf_static_pub_, marker_pub_};
+  return {clock_pub_, state_pub_, parafoil_odom_pub_, vehicle_odom_pub_, vehicle_imu_pub_, tf_pub_, tf_static_pub_, marker_pub_};
 }
 
 void DropPublisher::publishStaticFrames(double t_s) {
@@ -75,6 +76,8 @@ void DropPublisher::publish(const dynamics::ModelSnapshot& s) {
                                         s.R_np, s.omega_p_radps));
   counts_.publish(vehicle_odom_pub_, toOdometry(s.t_s, frames_.world, frames_.vehicle, s.vehicle_pos_ned, s.vehicle_vel_ned,
                                        s.R_nv, s.vehicle_rates_body_radps));
+  counts_.publish(vehicle_imu_pub_, toImu(s.t_s, frames_.vehicle, s.R_nv, s.vehicle_rates_body_radps,
+                                          s.vehicle_specific_force_body));
   tf2_msgs::TFMessage tf;
   tf.transforms = movingFrames(s, scenario_, frames_);
   counts_.publish(tf_pub_, tf);

@@ -5,6 +5,7 @@
 //   state                   pds/PdsState         (NED/FRD, every ModelSnapshot field)
 //   parafoil/odom           nav_msgs/Odometry    (ENU pose of the canopy quarter chord, FLU twist)
 //   vehicle/odom            nav_msgs/Odometry    (ENU pose of the vehicle CG, FLU twist)
+//   vehicle/imu             sensor_msgs/Imu      (the vehicle's accelerometers and rates, FLU body)
 //   /tf, /tf_static         tf2_msgs/TFMessage   (world, confluence, lines, parafoil, hang, vehicle)
 //   markers                 visualization_msgs/MarkerArray (canopy, lines, risers, vehicle)
 #pragma once
@@ -42,7 +43,7 @@ class DropPublisher {
   FrameNames frames_;
   double marker_period_s_;
   double next_marker_t_s_ = -1e300;
-  ros::Publisher clock_pub_, state_pub_, parafoil_odom_pub_, vehicle_odom_pub_, tf_pub_, tf_static_pub_, marker_pub_;
+  ros::Publisher clock_pub_, state_pub_, parafoil_odom_pub_, vehicle_odom_pub_, vehicle_imu_pub_, tf_pub_, tf_static_pub_, marker_pub_;
 };
 
 }  // namespace pds::rosio

@@ -56,12 +56,13 @@ DynamicsNode::DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   meta_pub_ = nh_.advertise<pds::DropRecordMeta>("record_meta", 1, true);
   out_ = std::make_unique<DropPublisher>(nh_, scenario_, world_frame, marker_rate_hz, counts_);
   last_t_s_ = scenario_.release_time_s;
+  // Sim time starts at the scenario's start (deployment, in time since vehicle release) before
+  // anything is published; listeners under use_sim_time (a bag recorder, the other nodes) wait
+  // for a valid time.
+  const ClockHold hold(out_->clockPublisher(), scenario_.release_time_s);
   publishStatus("waiting", "");
   meta_ = analysis::metaFromScenario(scenario_);
   counts_.publish(meta_pub_, toMsg(meta_));
-
-  // Listeners under use_sim_time (a bag recorder, the other nodes) wait for a valid time.
-  const ClockHold hold(out_->clockPublisher(), scenario_.release_time_s);
   auto stages =
       std::make_unique<RemoteStageSource>(nh_, staging_timeout_s, answer_timeout_s, scenario_.release_time_s);
   stages_ = stages.get();
@@ -158,7 +159,7 @@ int DynamicsNode::run() {
   ROS_INFO_STREAM("drop '" << scenario_.name << "' ended by " << ended_by << " at t = " << last_t_s_ << " s: "
                            << samples_ << " samples in " << (ros::WallTime::now() - wall0).toSec() << " s wall");
   // A drop that lost a node ends the node too, even one told to stay up (~exit_at_end false).
-  awaitEnd(nh_, pnh_, !peer_lost);
+  awaitEnd(nh_, pnh_, !peer_lost, failure.empty() && sim_->done());
   if (!failure.empty()) throw std::runtime_error(failure);
   return sim_->done() ? 0 : 1;
 }

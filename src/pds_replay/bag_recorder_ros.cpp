@@ -55,6 +55,13 @@ BagRecorder::BagRecorder(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) 
   bag_.setChunkThreshold(static_cast<std::uint32_t>(chunk_bytes));
   status_pub_ = ros::NodeHandle(pnh).advertise<pds::RunStatus>("status", 1, true);
   publishStatus("recording");
+  // Under sim time nothing is recorded before the clock runs: a latched message taken at time 0
+  // would start the bag at 0 s instead of with the drop (the clock's node holds it at the
+  // scenario's start while it waits for its listeners).
+  if (ros::Time::isSimTime()) {
+    ROS_INFO("waiting for /clock");
+    ros::Time::waitForValid();
+  }
   discovery_ = nh_.createWallTimer(ros::WallDuration(positiveParam(pnh, "discovery_period_s", 0.1)),
                                    &BagRecorder::discover, this);
   discover({});

@@ -8,6 +8,8 @@
 //              empty: record until shut down), ~discovery_period_s (0.1), ~chunk_threshold_bytes
 //              (65536), ~watch_period_s (0.25)
 //   publishes  status (pds/RunStatus, latched: "recording", then "complete" once the bag is closed)
+// Under sim time (use_sim_time) it subscribes only once /clock runs, so the bag starts with the
+// drop: its start time is the first sample's, the scenario's start in time since vehicle release.
 // Faults: on shutdown (SIGINT, or SIGTERM, which the node turns into a shutdown) before the end,
 // the bag is closed, so it is indexed and readable, and kept as BAG.partial. So it is when the
 // node publishing a watched RunStatus topic is found gone before its final status (checked every

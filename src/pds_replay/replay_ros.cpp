@@ -38,10 +38,30 @@ bool isFinal(const std::string& state) { return state == "ended" || state == "st
 
 // How often, following /clock, the replay checks that the clock's node is still there.
 constexpr double kWatchPeriod_s = 0.25;
+// A replay that cannot start stays up this long with its latched "failed" run_status, so
+// listeners that are still connecting hear it.
+constexpr double kFailureLinger_s = 1.0;
 }  // namespace
 
 ReplayNode::ReplayNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {
-  replay::DropRecord record = loadDrop(pnh_, source_);
+  status_pub_ = nh_.advertise<pds::RunStatus>("run_status", 1, true);
+  replay::DropRecord record;
+  try {
+    record = loadDrop(pnh_, source_);
+  } catch (const std::exception& e) {
+    // A checker (test/rostest/run_checker.py) hears why, then the node exits with its error
+    // (or, with ~exit_on_failure false, once shut down: a launch whose nodes are not required).
+    pds::RunStatus s;
+    s.state = "failed";
+    s.ended_by = e.what();
+    status_pub_.publish(s);
+    if (!boolParam(pnh_, "exit_on_failure", true)) {
+      ROS_FATAL_STREAM(e.what());
+      ros::waitForShutdown();
+    }
+    ros::WallDuration(kFailureLinger_s).sleep();
+    throw;
+  }
   drive_clock_ = boolParam(pnh_, "drive_clock", false);
   realtime_factor_ = nonNegativeParam(pnh_, "realtime_factor", 0.0);
   end_with_ = stringParam(pnh_, "end_with", "");
@@ -52,19 +72,18 @@ ReplayNode::ReplayNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : 
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("vehicle/odom", 0);
   tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", 0);
   meta_pub_ = nh_.advertise<pds::DropRecordMeta>("record_meta", 1, true);
-  status_pub_ = nh_.advertise<pds::RunStatus>("run_status", 1, true);
   std::vector<ros::Publisher> gate{state_pub_, derived_pub_, odom_pub_, tf_pub_, meta_pub_, status_pub_};
   if (drive_clock_) {
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 0);
     gate.push_back(clock_pub_);
   }
+  std::optional<ClockHold> hold;  // a recorder waits for a valid time: the record's first
+  if (drive_clock_) hold.emplace(clock_pub_, samples_->time(0));
   counts_.publish(meta_pub_, toMsg(samples_->record().meta));
   ROS_INFO_STREAM("replaying '" << samples_->record().meta.name << "' (" << samples_->size() << " samples, t = "
                                 << samples_->time(0) << " .. " << samples_->time(samples_->size() - 1) << " s) from "
                                 << source_ << (drive_clock_ ? ", driving /clock" : ", following /clock"));
   // No run_status before the gate: its first message tells a waiting simulation the replay is ready.
-  std::optional<ClockHold> hold;
-  if (drive_clock_) hold.emplace(clock_pub_, samples_->time(0));  // a recorder waits for a valid time
   waitForSubscribers(nh_, pnh_, gate);
 }
 

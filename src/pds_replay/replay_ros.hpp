@@ -12,7 +12,9 @@
 //              state ends the replay at that run's last time); ~realtime_factor (0: as fast as
 //              possible; with drive_clock); ~world_frame ("world"); ~frame_prefix ("flight/");
 //              start gate and end as pds_dynamics (wait_ros.hpp)
-// Faults: following /clock, a clock node (the simulation) found gone before its run ended (checked
+// Faults: a record or bag that cannot be read: a latched "failed" run_status naming it (for
+// checkers), then ROS_FATAL naming it and exit 2 (with ~exit_on_failure false, default true: only
+// once shut down, so a checker in a launch without required nodes surely hears it). Following /clock, a clock node (the simulation) found gone before its run ended (checked
 // 4 times a second of wall time) ends the replay with a "failed" run_status, ROS_FATAL naming the
 // node and a non-zero exit.
 #pragma once

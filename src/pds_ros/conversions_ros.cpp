@@ -187,6 +187,17 @@ nav_msgs::Odometry toOdometry(double t_s, const std::string& world_frame, const 
   return o;
 }
 
+sensor_msgs::Imu toImu(double t_s, const std::string& body_frame, const Eigen::Matrix3d& R_ned_frd,
+                       const Eigen::Vector3d& rates_frd_radps, const Eigen::Vector3d& specific_force_frd_mps2) {
+  sensor_msgs::Imu m;
+  m.header.stamp = stampOf(t_s);
+  m.header.frame_id = body_frame;
+  m.orientation = toQuaternion(enuFluFromNedFrd(R_ned_frd));
+  m.angular_velocity = toVector3(fluFromFrd(rates_frd_radps));
+  m.linear_acceleration = toVector3(fluFromFrd(specific_force_frd_mps2));
+  return m;
+}
+
 // ---- tf frames ----
 
 namespace {

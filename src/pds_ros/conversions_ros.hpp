@@ -8,6 +8,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Vector3.h>
 #include <nav_msgs/Odometry.h>
+#include <sensor_msgs/Imu.h>
 #include <ros/time.h>
 
 #include <string>
@@ -57,6 +58,12 @@ dynamics::ModelSnapshot snapshotFromMsg(const pds::PdsState& m);
 nav_msgs::Odometry toOdometry(double t_s, const std::string& world_frame, const std::string& child_frame,
                               const Eigen::Vector3d& pos_ned, const Eigen::Vector3d& vel_ned,
                               const Eigen::Matrix3d& R_ned_frd, const Eigen::Vector3d& rates_frd_radps);
+
+// The vehicle's inertial unit as REP-145 has it, in `body_frame` (FLU): orientation of the body in
+// the ENU world, body rates, and the accelerometer's specific force (+9.81 m/s^2 up at rest).
+// Covariances are all 0: unknown (sensor_msgs/Imu).
+sensor_msgs::Imu toImu(double t_s, const std::string& body_frame, const Eigen::Matrix3d& R_ned_frd,
+                       const Eigen::Vector3d& rates_frd_radps, const Eigen::Vector3d& specific_force_frd_mps2);
 
 // ---- tf frames ----
 // The tree: world -> confluence (the confluence point, world-aligned axes) -> lines (the line

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pds/RunStatus.h"
+#include "pds_ros/launch_end_ros.hpp"
 #include "pds_ros/params_ros.hpp"
 #include "pds_ros/peer_watch_ros.hpp"
 
@@ -96,7 +97,8 @@ void waitForTopics(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
   }
 }
 
-void awaitEnd(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, bool may_stay_up) {
+void awaitEnd(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, bool may_stay_up, bool succeeded) {
+  const bool end_launch = boolParam(pnh, "end_launch", false);
   const double timeout_s = positiveParam(pnh, "wait_timeout_s", kDefaultWaitTimeout_s);
   const double linger_s = nonNegativeParam(pnh, "linger_s", kDefaultLinger_s);
   for (const std::string& topic : stringListParam(pnh, "end_after_topics")) {
@@ -127,6 +129,16 @@ void awaitEnd(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, bool may_st
         }
       }
     }
+  }
+  if (may_stay_up && succeeded && end_launch && ros::ok()) {
+    ros::WallDuration(linger_s).sleep();
+    std::string why;
+    if (endLaunch(why)) {
+      ROS_INFO("run complete: ending the launch");
+      ros::waitForShutdown();
+      return;
+    }
+    ROS_WARN_STREAM(pnh.resolveName("end_launch") << ": " << why << "; exiting instead");
   }
   if (may_stay_up && !boolParam(pnh, "exit_at_end", true)) {
     ros::waitForShutdown();

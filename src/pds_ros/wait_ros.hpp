@@ -59,7 +59,10 @@ M waitForLatched(const ros::NodeHandle& nh, const std::string& topic, double tim
 // `~end_after_topics` (e.g. a recorder's) reports "complete" (timeout `~wait_timeout_s`), then stays
 // up until shutdown when `~exit_at_end` is false, else lingers `~linger_s` (default 0.5 s, so the
 // TCP queues to slow listeners drain) and returns. With may_stay_up false (a run that failed for
-// want of another node) it never stays up.
-void awaitEnd(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, bool may_stay_up = true);
+// want of another node) it never stays up. A run that succeeded with `~end_launch` true (default
+// false) ends the roslaunch that started it (launch_end_ros.hpp) and stays up until shut down;
+// without a roslaunch to end, it warns and ends as without ~end_launch.
+void awaitEnd(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, bool may_stay_up = true,
+              bool succeeded = true);
 
 }  // namespace pds::rosio

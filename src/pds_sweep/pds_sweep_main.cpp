@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-report", [&](std::int64_t) { o.report = false; }, "write the table and summary only, no plots");
   app.add_flag("--quiet", o.quiet, "no progress lines");
   app.add_option("--python", o.python, "python with matplotlib for the report");
-  app.add_option("--plot-script", o.plot_script, "report script (default: the source tree's scripts/plot_sweep.py)");
+  app.add_option("--plot-script", o.plot_script, "report script (default: plot_sweep.py beside this executable, or in $PDS_SCRIPTS_DIR when set)");
   app.add_option("--stop-after", o.stop_after, "")->group("")->check(CLI::NonNegativeNumber);  // for tests
   app.add_option("--round", o.round_size, "")->group("")->check(CLI::NonNegativeNumber);
   try {

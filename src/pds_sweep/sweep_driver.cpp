@@ -15,6 +15,7 @@
 #include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
+#include "pds_common/script_path.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_sweep/progress.hpp"
 #include "pds_sweep/resume_log.hpp"
@@ -206,7 +207,7 @@ int Sweep::finish() {
   OutputOptions out;
   out.report = o_.report;
   out.python = o_.python;
-  out.plot_script = o_.plot_script.empty() ? fs::path(PDS_SCRIPTS_DIR) / "plot_sweep.py" : fs::path(o_.plot_script);
+  out.plot_script = o_.plot_script.empty() ? pds::helperScript("plot_sweep.py") : fs::path(o_.plot_script);
   out.command_line = o_.command_line;
 #ifdef PDS_SWEEP_HAVE_HDF5
   out.extra_table_writer = [](const ResultTable& t, const fs::path& dir) { writeHdf5Table(t, dir / "results.h5"); };

@@ -19,7 +19,7 @@ struct SweepOptions {
   bool report = true;
   bool quiet = false;
   std::string python = "/usr/bin/python3";
-  std::string plot_script;  // default: the source tree's scripts/plot_sweep.py
+  std::string plot_script;  // default: plot_sweep.py found by pds::helperScript
   std::string command_line;
 };
 

@@ -95,6 +95,30 @@ TEST(Conversions, OdometryTwistIsTheVelocityInTheBody) {
   EXPECT_EQ(o.pose.pose.position.z, -s.vehicle_pos_ned.z());
 }
 
+// REP-145: the accelerometer reads the specific force (a - g: +g up at rest) and the gyros the body
+// rates, both in the body's FLU axes; the orientation takes them into the ENU world.
+TEST(Conversions, ImuReadsSpecificForceAndRatesInFluAxes) {
+  const auto sc = scenario();
+  const dynamics::ModelSnapshot s = sampleOf(sc, 700);  // decelerating and swinging
+  const sensor_msgs::Imu m = toImu(s.t_s, "vehicle", s.R_nv, s.vehicle_rates_body_radps, s.vehicle_specific_force_body);
+  EXPECT_EQ(m.header.frame_id, "vehicle");
+  EXPECT_EQ(m.header.stamp, stampOf(s.t_s));
+  const auto& q = m.orientation;
+  const Eigen::Matrix3d R = Eigen::Quaterniond(q.w, q.x, q.y, q.z).toRotationMatrix();
+  const Eigen::Vector3d g_ned(0.0, 0.0, sc.gravity_mps2);
+  const Eigen::Vector3d f_world = R * fromVector3(m.linear_acceleration);
+  EXPECT_LT((f_world - enuFromNed(s.vehicle_acc_ned - g_ned)).norm(), 1e-9);
+  const Eigen::Vector3d w_world = R * fromVector3(m.angular_velocity);
+  EXPECT_LT((w_world - enuFromNed(s.R_nv * s.vehicle_rates_body_radps)).norm(), 1e-12);
+  EXPECT_GT(s.vehicle_rates_body_radps.norm(), 1e-3);  // the check above had something to rotate
+
+  // A level vehicle at rest heading north reads +g on its up axis; FRD rates (p, q, r) are FLU (p, -q, -r).
+  const sensor_msgs::Imu rest =
+      toImu(0.0, "vehicle", Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.1, 0.2, 0.3), -g_ned);
+  EXPECT_EQ(fromVector3(rest.linear_acceleration), Eigen::Vector3d(0.0, 0.0, sc.gravity_mps2));
+  EXPECT_EQ(fromVector3(rest.angular_velocity), Eigen::Vector3d(0.1, -0.2, -0.3));
+}
+
 TEST(Conversions, AeroTableRoundTripsAndBadTablesNameTheField) {
   const auto sc = scenario();
   const aero::CanopyGeometry g{28.0, 11.8, 0.1};

@@ -5,11 +5,8 @@
 set -euo pipefail
 devel=$1 scenario=$2 work=$3
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-set +u
-source "$devel/setup.bash"
-set -u
-rm -rf "$work"
-mkdir -p "$work"
+. "$here/script_env.sh"
+script_env "$devel" "$work"
 export ROS_HOME=${ROS_HOME:-$work/ros_home} ROS_HOSTNAME=localhost
 mkdir -p "$ROS_HOME"
 # A master of our own on a free port, so parallel runs do not share one.

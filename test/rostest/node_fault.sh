@@ -5,9 +5,6 @@
 set -euo pipefail
 devel=$1 mode=$2 scenario=$3 flight=$4 work=$5
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-set +u
-source "$devel/setup.bash"
-set -u
-rm -rf "$work"
-mkdir -p "$work"
+. "$here/script_env.sh"
+script_env "$devel" "$work"
 exec /usr/bin/python3 "$here/node_fault.py" "$mode" "$work" "$scenario" "$flight"

@@ -1,0 +1,51 @@
+#!/usr/bin/python3
+"""The ROS command-line tools on every topic: `rostopic echo -n 1 TOPIC` (a real rostopic process
+per topic, started together before the drop) must print one message of each topic in ~topics, and
+every topic the suite publishes (the master's list under ~namespaces) must be one of ~topics, so a
+new topic cannot go unchecked. "Cannot load message class" (a message package without its Python
+module) fails here."""
+import os
+import subprocess
+import time
+import unittest
+
+import rosgraph
+import rospy
+import rostest
+
+
+class TopicEcho(unittest.TestCase):
+    def test_rostopic_echo_prints_a_message_on_every_topic(self):
+        topics = rospy.get_param("~topics")
+        namespaces = rospy.get_param("~namespaces")
+        timeout_s = float(rospy.get_param("~timeout_s"))
+        self.assertGreater(len(topics), 0)
+        echoes = {t: subprocess.Popen(["rostopic", "echo", "-n", "1", "--noarr", t], stdout=subprocess.PIPE,
+                                      stderr=subprocess.STDOUT, text=True, env=os.environ) for t in topics}
+        published = set()
+        deadline = time.monotonic() + timeout_s
+        master = rosgraph.Master(rospy.get_name())
+        outputs = {}
+        for topic, proc in echoes.items():
+            try:
+                out, _ = proc.communicate(timeout=max(1.0, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                out, _ = proc.communicate()
+                out = "(no message within %.0f s) %s" % (timeout_s, out)
+            outputs[topic] = (proc.returncode, out)
+            published.update(name for name, _ in master.getPublishedTopics("/"))
+        for topic, (code, out) in sorted(outputs.items()):
+            with self.subTest(topic=topic):
+                self.assertEqual(code, 0, "rostopic echo %s:\n%s" % (topic, out))
+                self.assertNotIn("Cannot load message class", out)
+                # one message: YAML fields, then the '---' rostopic ends each message with
+                self.assertIn("\n---", "\n" + out, "rostopic echo %s printed no message:\n%s" % (topic, out))
+        ours = sorted(t for t in published if any(t == ns or t.startswith(ns + "/") for ns in namespaces))
+        unchecked = [t for t in ours if t not in topics]
+        self.assertEqual(unchecked, [], "topics the suite publishes that this test does not echo")
+
+
+if __name__ == "__main__":
+    rospy.init_node("topic_echo_checker")
+    rostest.rosrun("pds", "topic_echo", TopicEcho)
