@@ -7,7 +7,7 @@
        once the bag holds every message of it): the dynamics node then ends roslaunch as Ctrl-C
        would, roslaunch exits 0 and reports no death. Every node is required: when one dies or
        fails (a flight that cannot be read), roslaunch ends the whole scenario with a red
-       "REQUIRED process [...] has died!" after the node's FATAL message naming the cause, and the
+       "REQUIRED process [...] has died!" after the node's error naming the cause, and the
        recorder closes what it holds as BAG.partial (readable). roslaunch itself exits 0 either
        way: test/rostest/run_checker.py is the check that fails on a failed run.
        Example: roslaunch pds deployment.launch flight:=$(rospack find pds)/test/data/shared_records/p3d5_like record:=true -->
