@@ -91,6 +91,24 @@ YAML
 "$bin/pds_sim" "$work/short.yaml" --out "$work/sim" --name drop > "$work/sim.log" 2>&1 || { cat "$work/sim.log"; fail "pds_sim failed"; }
 test -s "$work/sim/drop.csv" || fail "pds_sim wrote no drop.csv"
 
+# A sweep with its report (plot_sweep.py found beside pds_sweep).
+cat > "$work/study.yaml" <<YAML
+format: pds-study/1
+name: install_check
+description: two runs
+duration_s: 5
+grid:
+  initial.pitch_deg: {from: 0, to: 2, steps: 2}
+YAML
+"$bin/pds_sweep" --model "$share/config/p3d5_like.yaml" --study "$work/study.yaml" --out "$work/sweep" --quiet \
+  > "$work/sweep.log" 2>&1 || { cat "$work/sweep.log"; fail "pds_sweep failed"; }
+test "$(find "$work/sweep/plots" -name '*.png' -size +1k | wc -l)" -gt 0 || fail "pds_sweep drew no plots"
+"$bin/pds_record_to_bag" "$work/sim/drop" "$work/sim.bag" > /dev/null || fail "pds_record_to_bag failed"
+test -s "$work/sim.bag" || fail "pds_record_to_bag wrote no bag"
+# print_error_fall.py runs (its inputs come from a diagnosis, too long for this test): its usage.
+! "$bin/print_error_fall.py" > "$work/fall.log" 2>&1 && grep -q "^usage: print_error_fall.py" "$work/fall.log" \
+  || fail "print_error_fall.py: $(cat "$work/fall.log")"
+
 # A recorded deployment from the install space: ends by itself and cleanly, with a whole bag.
 export ROS_HOME=$work/ros_home ROS_HOSTNAME=localhost
 mkdir -p "$ROS_HOME"
@@ -104,6 +122,11 @@ test -f "$work/drop.bag" || { tail -30 "$work/roslaunch.log"; fail "no bag"; }
 ! grep -q "has died" "$work/roslaunch.log" || { grep -n "has died" "$work/roslaunch.log"; fail "a clean end reported as a death"; }
 "$bin/pds_bag_to_record" "$work/drop.bag" --namespace /pds --out "$work/from_bag" --name drop > /dev/null
 test -s "$work/from_bag/drop.csv" || fail "the bag did not convert"
+# The replay alone (pds_replay drives /clock), recorded.
+code=0
+timeout 120 roslaunch -p "$port" pds replay.launch flight:="$share/test/data/shared_records/p3d3_like" record:=true \
+  bag:="$work/replay.bag" > "$work/replay.log" 2>&1 || code=$?
+test "$code" -eq 0 -a -f "$work/replay.bag" || { tail -30 "$work/replay.log"; fail "replay.launch: exit $code, bag?"; }
 
 # A package of our own against the exported libraries and headers.
 cmake -S "$work/consumer" -B "$work/consumer_build" -DCMAKE_BUILD_TYPE=Release > "$work/consumer.log" 2>&1 \
