@@ -91,9 +91,13 @@ void waitForTopics(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
   const double timeout_s = positiveParam(pnh, "wait_timeout_s", kDefaultWaitTimeout_s);
   for (const std::string& t : topics) {
     ROS_INFO_STREAM("waiting for a message on " << nh.resolveName(t));
-    if (!waitForMessageWall<topic_tools::ShapeShifter>(nh, t, timeout_s))
+    const auto m = waitForMessageWall<topic_tools::ShapeShifter>(nh, t, timeout_s);
+    if (!m)
       throw std::runtime_error("no message on " + nh.resolveName(t) + " within " + std::to_string(timeout_s) + " s (" +
                                pnh.resolveName("wait_for_topics") + ")");
+    if (m->getDataType() == ros::message_traits::datatype<pds::RunStatus>())
+      if (const auto status = m->instantiate<pds::RunStatus>(); status && status->state == "failed")
+        throw std::runtime_error(nh.resolveName(t) + " reports a failed run instead of a ready one: " + status->ended_by);
   }
 }
 

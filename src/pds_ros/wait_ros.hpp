@@ -24,7 +24,8 @@ void waitForSubscribers(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
                         const std::vector<ros::Publisher>& publishers);
 
 // Waits for one message on each topic of `~wait_for_topics` (any type; meant for latched "ready"
-// topics such as another node's run_status). Same timeout parameter.
+// topics such as another node's run_status). Same timeout parameter. A pds/RunStatus that reports
+// "failed" (a replay whose record cannot be read) is a std::runtime_error with its reason.
 void waitForTopics(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
 
 // The next message of type M on `topic` (a latched one arrives at once), waiting at most

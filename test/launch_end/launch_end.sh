@@ -3,7 +3,7 @@
 #  1. a recorded-flight deployment (record:=true) ends by itself, roslaunch exits 0 and prints no
 #     process death; the bag starts with the drop (bag_start_check.py); so does replay.launch;
 #  2. a flight that cannot be read: roslaunch ends by itself, the replay's error names the
-#     file, and roslaunch reports the replay's death;
+#     file, and roslaunch reports a death;
 #  3. the run checker (run_check.test) passes on the good flight and fails, naming the file, on the
 #     bad one: a failed replay makes a test fail although roslaunch exits 0.
 # Usage: launch_end.sh DEVEL_DIR SCENARIO FLIGHT_RECORD WORK_DIR
@@ -56,8 +56,9 @@ code=0
 launch "$work/bad.log" deployment.launch scenario:="$scenario" flight:="$work/bad/broken" || code=$?
 test "$code" -ne 124 || fail "roslaunch did not end by itself with an unreadable flight"
 grep -q "pds_replay: error: .*/bad/broken.csv: line 6" "$work/bad.log" || { tail -40 "$work/bad.log"; fail "no error naming the bad flight and line"; }
-grep -q "REQUIRED process \[flight/replay-[0-9]*\] has died" "$work/bad.log" \
-  || { tail -40 "$work/bad.log"; fail "roslaunch does not report the replay's death"; }
+# The replay, or the dynamics that was waiting for it and refuses its failed status, dies first.
+grep -q "REQUIRED process \[\(flight/replay\|pds/dynamics\)-[0-9]*\] has died" "$work/bad.log" \
+  || { tail -40 "$work/bad.log"; fail "roslaunch does not report the death"; }
 
 # 3. the run checker: passes on the good flight, fails naming the file on the bad one
 rt() {  # LOG FLIGHT: rostest (a master of its own on a free port); its exit code
