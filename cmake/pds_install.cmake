@@ -48,5 +48,5 @@ if(CATKIN_ENABLE_TESTING)
   # The install space on its own, with the source and build trees hidden (test/install/).
   add_test(NAME install_space_runs_alone
     COMMAND ${PROJECT_SOURCE_DIR}/test/install/run_from_install.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties(install_space_runs_alone PROPERTIES TIMEOUT 300)
+  set_tests_properties(install_space_runs_alone PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()

@@ -10,6 +10,11 @@
 # Usage: run_from_install.sh SOURCE_DIR BUILD_DIR [WORK_DIR]  (default: a new folder in /tmp,
 # removed when the checks pass)
 set -euo pipefail
+# Hiding the trees takes a private mount namespace: root.
+if ! unshare -m --propagation private true 2> /dev/null; then
+  echo "SKIP: cannot make a mount namespace here (unshare -m needs root)"
+  exit 77
+fi
 src=$(cd "$1" && pwd) build=$(cd "$2" && pwd) work=${3:-}
 if [ -z "$work" ]; then
   work=$(mktemp -d /tmp/pds_install_space.XXXXXX)
