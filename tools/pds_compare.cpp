@@ -14,6 +14,7 @@
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_common/quoted_text.hpp"
+#include "pds_common/script_path.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_common/tool_main.hpp"
 #include "pds_replay/number_text.hpp"
@@ -166,7 +167,7 @@ int main(int argc, char** argv) {
     }
     const analysis::ComparisonRun run = compare(a, o, commandLine(argc, argv));
     a.say("writing report...");
-    analysis::writeComparisonReport(run, a.out, fs::path(PDS_SCRIPTS_DIR) / "plot_comparison.py",
+    analysis::writeComparisonReport(run, a.out, pds::helperScript("plot_comparison.py"),
                                     a.no_plots ? "" : a.python, a.say);
     for (const auto& f : run.flights) std::cout << f.summary << "\n\n";
     if (a.no_plots)

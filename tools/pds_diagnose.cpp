@@ -15,6 +15,7 @@
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/cli_checks.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/script_path.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/interruption.hpp"
@@ -90,7 +91,8 @@ int main(int argc, char** argv) {
   }
   if (witness == "default") witness = opt.domain == analysis::DiagnosisDomain::kSegmented ? "trajectory" : "none";
   if (witness != "none") opt.witness = analysis::domainByName(witness);
-  const fs::path shipped_calibration = fs::path(PDS_SCRIPTS_DIR).parent_path() / "config" / "diagnosis_null_calibration.yaml";
+  // config/diagnosis_null_calibration.yaml, which the build links and install() copies beside the tools.
+  const fs::path shipped_calibration = pds::helperScript("diagnosis_null_calibration.yaml");
   if (calibration == "default")
     calibration = opt.domain == analysis::DiagnosisDomain::kSegmented &&
                           opt.segment_window_s == analysis::DiagnosisOptions{}.segment_window_s

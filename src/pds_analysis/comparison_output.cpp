@@ -129,6 +129,7 @@ void writeComparisonFiles(const ComparisonRun& run, const fs::path& dir, const f
   };
   const bool plots = !python.empty();  // no python: comparison.json and the aligned channels only
   if (plots) checkPlotter(plot_script, python);
+  fs::create_directories(dir);
   for (const FlightComparison& f : run.flights) {
     writeAlignedCsv(f, dir / alignedCsvName(f));
     if (f.table) writeTableCsv(f, dir / tableCsvName(f));

@@ -8,6 +8,7 @@
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/child_process.hpp"
 #include "pds_common/run_index.hpp"
+#include "pds_common/script_path.hpp"
 #include "pds_common/staged_output.hpp"
 
 namespace pds::analysis {
@@ -31,7 +32,7 @@ void writeDiagnosisReport(const DiagnosisRounds& rounds, const DiagnosisOptions&
     writeFileAtomically(staging / "diagnosis.json", [&](std::ostream& o) { o << json << "\n"; });
     const bool charts = !python.empty();
     if (charts) {
-      const fs::path script = fs::path(PDS_SCRIPTS_DIR) / "plot_diagnosis.py";
+      const fs::path script = pds::helperScript("plot_diagnosis.py");
       pds::runPlotScript(python, script.string(), staging.string());
       for (std::size_t k = 1; k <= rounds.rounds.size(); ++k)
         if (!fs::exists(staging / candidateChartFile(k)))
@@ -39,7 +40,7 @@ void writeDiagnosisReport(const DiagnosisRounds& rounds, const DiagnosisOptions&
     }
     std::string plots_html;
     if (before_after && charts) {
-      writeComparisonFiles(*before_after, staging / "comparison", fs::path(PDS_SCRIPTS_DIR) / "plot_comparison.py", python);
+      writeComparisonFiles(*before_after, staging / "comparison", pds::helperScript("plot_comparison.py"), python);
       const std::vector<std::string>& acts = rounds.found.front().acts.channels;
       plots_html = beforeAfterPlotsHtml(*before_after, "comparison",
                                         std::vector<std::string>(acts.begin(), acts.begin() + std::min<std::size_t>(acts.size(), 3)));

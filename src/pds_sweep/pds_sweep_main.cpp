@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-report", no_plots, "")->group("");  // the old name of --no-plots, kept for old commands
   pds::cli::addQuietFlag(app, o.quiet);
   app.add_option("--python", o.python, "python with matplotlib for the report");
-  app.add_option("--plot-script", o.plot_script, "report script (default: the source tree's scripts/plot_sweep.py)");
+  app.add_option("--plot-script", o.plot_script, "report script (default: plot_sweep.py beside this executable, or in $PDS_SCRIPTS_DIR when set)");
   app.add_option("--stop-after", o.stop_after, "")->group("")->check(CLI::NonNegativeNumber);  // for tests
   app.add_option("--round", o.round_size, "")->group("")->check(CLI::NonNegativeNumber);
   if (const auto status = pds::cli::parseCommandLine(app, argc, argv, cluster.rank() == 0)) return *status;

@@ -176,9 +176,10 @@ TEST_F(ThreadsZero, PdsCompareNoPlotsWritesTheSameComparisonWithoutPlotsOrReport
   EXPECT_FALSE(fs::exists(without / "report.html"));
   EXPECT_FALSE(fs::exists(without / "plots"));
   EXPECT_EQ(withoutCommandLine(slurp(without / "comparison.json")), withoutCommandLine(slurp(with / "comparison.json")));
-  // Every file besides the report and the plots is the same.
+  // Every file besides the report, the plots and the index (which lists them) is the same.
+  EXPECT_EQ(slurp(without / "index.html").find("report.html"), std::string::npos) << "the index links a page not written";
   for (const auto& [name, bytes] : filesUnder(without)) {
-    if (name != "comparison.json") {
+    if (name != "comparison.json" && name != "index.html") {
       EXPECT_EQ(bytes, slurp(with / name)) << name;
     }
   }
