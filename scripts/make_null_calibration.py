@@ -17,8 +17,7 @@ def main(out_path, paths):
     for k, p in enumerate(paths):
         d = json.load(open(p))
         r = d["rounds"][0]
-        opts = d["rounds"][0].get("options") or d.get("options") or {}
-        dom = r.get("domain") or d.get("domain")
+        opts, dom = d["options"], d["domain"]
         if domain is None:
             domain, window = dom, opts.get("segment_window_s")
         elif dom != domain:

@@ -107,14 +107,7 @@ int main(int argc, char** argv) {
     if (!weights.empty()) analysis::loadWeights(opt.compare, weights);
     if (calibration != "none") {
       opt.calibration = analysis::loadNullCalibration(calibration);
-      if (opt.calibration->domain != analysis::domainName(opt.domain))
-        throw InputError(calibration, "key domain",
-                         "measured in the " + opt.calibration->domain + " domain; this run's is " +
-                             analysis::domainName(opt.domain) + " (give a calibration of that domain or --calibration none)");
-      if (opt.domain == analysis::DiagnosisDomain::kSegmented && opt.calibration->segment_window_s != opt.segment_window_s)
-        throw InputError(calibration, "key segment_window_s",
-                         "measured with " + shortNumber(opt.calibration->segment_window_s) + " s windows; this run's are " +
-                             shortNumber(opt.segment_window_s) + " s (--segment-window-s or --calibration none)");
+      analysis::requireCalibrationFits(opt);
     }
     dynamics::Scenario base = dynamics::loadScenario(model);
     for (const auto& o : overlays) dynamics::applyScenarioOverlay(base, o);

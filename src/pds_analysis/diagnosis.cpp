@@ -13,6 +13,7 @@
 #include "pds_analysis/record_scenario.hpp"
 #include "pds_analysis/segmented_track.hpp"
 #include "pds_common/error_text.hpp"
+#include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
 
 namespace pds::analysis {
@@ -681,17 +682,24 @@ void concludeDiagnosis(DiagnosisResult& res, const DiagnosisOptions& opt) {
   res.explanation = why.str();
 }
 
+void requireCalibrationFits(const DiagnosisOptions& opt) {
+  if (!opt.calibration) return;
+  const NullCalibration& c = *opt.calibration;
+  if (c.domain != domainName(opt.domain))
+    throw InputError(c.source, "key domain",
+                     "measured in the " + c.domain + " domain; this run's is " + domainName(opt.domain) +
+                         " (give a calibration of that domain or --calibration none)");
+  if (opt.domain == DiagnosisDomain::kSegmented && c.segment_window_s != opt.segment_window_s)
+    throw InputError(c.source, "key segment_window_s",
+                     "measured with " + shortNumber(c.segment_window_s) + " s windows; this run's are " +
+                         shortNumber(opt.segment_window_s) + " s (--segment-window-s or --calibration none)");
+}
+
 DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const DiagnosisOptions& opt) {
   if (opt.domain == DiagnosisDomain::kEquationError) return diagnoseEquationError(given, opt);
   const auto t0 = std::chrono::steady_clock::now();
   if (given.empty()) throw std::invalid_argument("diagnose: no flight given");
-  if (opt.calibration && opt.calibration->domain != domainName(opt.domain))
-    throw std::invalid_argument("the null calibration " + opt.calibration->source + " was measured in the " +
-                                opt.calibration->domain + " domain, not " + domainName(opt.domain));
-  if (opt.calibration && opt.domain == DiagnosisDomain::kSegmented && opt.calibration->segment_window_s != opt.segment_window_s)
-    throw std::invalid_argument("the null calibration " + opt.calibration->source + " was measured with " +
-                                std::to_string(opt.calibration->segment_window_s) + " s segment windows, not " +
-                                std::to_string(opt.segment_window_s) + " s");
+  requireCalibrationFits(opt);
   DiagnosisResult res;
   res.domain = domainName(opt.domain);
   std::vector<DiagnosisFlight> in_view;

@@ -155,6 +155,10 @@ struct DiagnosisResult {
   double wall_s = 0.0;  // run metadata: printed by pds_diagnose, not written into its outputs
 };
 
+// With a calibration: throws pds::InputError (naming the calibration file and key) unless it was
+// measured in the options' domain (and, segmented, with their window).
+void requireCalibrationFits(const DiagnosisOptions& options);
+
 DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& options);
 // The equation-error diagnosis (diagnose() with domain kEquationError); equation_error_diagnosis.cpp.
 DiagnosisResult diagnoseEquationError(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& options);

@@ -130,7 +130,7 @@ NullCalibration loadNullCalibration(const std::string& path) {
       f.fail(YamlFields::join("held_out_pct", label), "expected one value per null pair (" +
                                                          std::to_string(c.largest_held_out_pct.size()) + ")");
   }
-  for (auto* v : {&c.largest_held_out_pct}) std::transform(v->begin(), v->end(), v->begin(), clippedHeldOut);
+  std::transform(c.largest_held_out_pct.begin(), c.largest_held_out_pct.end(), c.largest_held_out_pct.begin(), clippedHeldOut);
   for (auto& [label, v] : c.held_out_pct) std::transform(v.begin(), v.end(), v.begin(), clippedHeldOut);
   return c;
 }

@@ -8,7 +8,6 @@
 #include "pds_analysis/levenberg_marquardt.hpp"
 #include "pds_analysis/record_scenario.hpp"
 #include "pds_analysis/simulated_record.hpp"
-#include "pds_common/angles.hpp"
 
 namespace pds::analysis {
 
