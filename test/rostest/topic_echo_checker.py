@@ -35,12 +35,14 @@ class TopicEcho(unittest.TestCase):
                 out = "(no message within %.0f s) %s" % (timeout_s, out)
             outputs[topic] = (proc.returncode, out)
             published.update(name for name, _ in master.getPublishedTopics("/"))
+        # One assertion over all topics, so a failure prints every echo's output (rosunit's results
+        # keep no subTest messages).
+        failed = []
         for topic, (code, out) in sorted(outputs.items()):
-            with self.subTest(topic=topic):
-                self.assertEqual(code, 0, "rostopic echo %s:\n%s" % (topic, out))
-                self.assertNotIn("Cannot load message class", out)
-                # one message: YAML fields, then the '---' rostopic ends each message with
-                self.assertIn("\n---", "\n" + out, "rostopic echo %s printed no message:\n%s" % (topic, out))
+            # one message: YAML fields, then the '---' rostopic ends each message with
+            if code != 0 or "Cannot load message class" in out or "\n---" not in "\n" + out:
+                failed.append("rostopic echo %s (exit %s):\n%s" % (topic, code, out))
+        self.assertEqual(failed, [], "\n".join(failed))
         ours = sorted(t for t in published if any(t == ns or t.startswith(ns + "/") for ns in namespaces))
         unchecked = [t for t in ours if t not in topics]
         self.assertEqual(unchecked, [], "topics the suite publishes that this test does not echo")
