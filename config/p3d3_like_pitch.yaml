@@ -7,7 +7,7 @@
 # and the unstable trim (31 deg); the dive stalls near 39 deg and returns to the high trim. Without
 # an effect, a canopy that has crossed below the unstable trim does not swing back up in this
 # model: its low-alpha pendulum mode is heavily damped (lift and drag change with the 28 m lines'
-# rotation), see README "Model".
+# rotation), see doc/model.md.
 format: pds-scenario/1
 base: v132.yaml
 name: p3d3_like

@@ -1,7 +1,7 @@
 // An effect: a named, parameterised change to the model (aero coefficients, forces, masses, the
 // area schedule, or what the sensors report). Every hook defaults to "no change"; an effect
 // overrides the hooks it needs. Hooks run inside the right-hand side: keep them cheap and pure.
-// Adding one: see README "Adding an effect" (one file effect_<id>.cpp + one line in
+// Adding one: see doc/diagnosis.md "Adding an effect" (one file effect_<id>.cpp + one line in
 // effect_registry.cpp).
 #pragma once
 

@@ -20,7 +20,7 @@ using pds::test::entryNamed;
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kSigmas = 3.0;
 // Floor of the recovery tolerance: the initial state is taken from a noisy record, which biases
-// the fit by about this fraction of a coefficient (see README "Aero fit").
+// the fit by about this fraction of a coefficient (see doc/fitting.md).
 constexpr double kRelativeFloor = 0.03;
 constexpr double kSettleWindow_s = 10.0;
 

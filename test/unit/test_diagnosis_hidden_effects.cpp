@@ -23,7 +23,7 @@ class HiddenEffect : public ::testing::TestWithParam<HiddenCase> {};
 
 // The parameter must come back within 3 reported standard errors, or within 2% where the
 // standard error is smaller than the initial-state error of a noisy record (see the note in
-// README "Diagnosis").
+// doc/diagnosis.md).
 constexpr double kSigmas = 3.0;
 constexpr double kRelativeFloor = 0.02;
 }  // namespace
