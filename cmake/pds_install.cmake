@@ -6,7 +6,8 @@
 # src/pds_common/script_path.hpp): install() copies them to lib/pds/, and in the devel space they
 # are links to scripts/ beside the tools (an edit of a script takes effect without a rebuild).
 # pds_diagnose's shipped null calibration travels with them the same way.
-set(pds_helper_scripts plot_comparison.py plot_fit.py plot_sweep.py plot_diagnosis.py plot_common.py print_error_fall.py)
+set(pds_helper_scripts plot_comparison.py plot_fit.py plot_sweep.py plot_diagnosis.py plot_common.py print_error_fall.py
+  diagnose_flights.sh)
 file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 foreach(script ${pds_helper_scripts})
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/${script}
@@ -52,5 +53,5 @@ if(CATKIN_ENABLE_TESTING)
   # The install space on its own, with the source and build trees hidden (test/install/).
   add_test(NAME install_space_runs_alone
     COMMAND ${PROJECT_SOURCE_DIR}/test/install/run_from_install.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties(install_space_runs_alone PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  set_tests_properties(install_space_runs_alone PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()

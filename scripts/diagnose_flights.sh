@@ -2,13 +2,17 @@
 # Bring your own flight: the model against your drop records, the diagnosis in rounds, what it found
 # added and compared again, in one command (the main job runs it on the bundled flights). Flights are
 # drop records (doc/drop-record.md: NAME.csv + NAME.yaml, or the stem); the tools must be built
-# (scripts/build.sh).
+# (scripts/build.sh). Installed, it lies beside the tools: `rosrun pds diagnose_flights.sh ...`.
 # Usage: scripts/diagnose_flights.sh --model SCENARIO.yaml --out DIR --flight RECORD [--flight RECORD ...]
 # Writes DIR/compare_before/, DIR/diagnosis/ and, when something is found, DIR/compare_after/ (each
 # with its index.html); prints the error before and after per flight and channel.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-source "$here/env.sh"
+if [ -f "$here/env.sh" ]; then
+  source "$here/env.sh"  # the source tree: the tools are in the build's devel space
+else
+  bin=$here  # installed (or the devel space's link): the tools and print_error_fall.py beside it
+fi
 model= out=
 flights=()
 usage() { sed -n '6p' "${BASH_SOURCE[0]}" | sed 's/^# //' >&2; exit 2; }
@@ -35,7 +39,7 @@ if [ ! -f "$out/diagnosis/overlay.yaml" ]; then
 fi
 echo "[pds] adding what was found and comparing again"
 "$bin/pds_compare" --model "$model" --overlay "$out/diagnosis/overlay.yaml" "${flights[@]}" --out "$out/compare_after"
-/usr/bin/python3 "$here/print_error_fall.py" "$out/compare_after/comparison.json" "$out/diagnosis/diagnosis.json"
+/usr/bin/python3 "$bin/print_error_fall.py" "$out/compare_after/comparison.json" "$out/diagnosis/diagnosis.json"
 cat <<MSG
 [pds] reports:
   model against flights, before:          $out/compare_before/index.html

@@ -110,9 +110,23 @@ YAML
 test "$(find "$work/sweep/plots" -name '*.png' -size +1k | wc -l)" -gt 0 || fail "pds_sweep drew no plots"
 "$bin/pds_record_to_bag" "$work/sim/drop" "$work/sim.bag" > /dev/null || fail "pds_record_to_bag failed"
 test -s "$work/sim.bag" || fail "pds_record_to_bag wrote no bag"
-# print_error_fall.py runs (its inputs come from a diagnosis, too long for this test): its usage.
-! "$bin/print_error_fall.py" > "$work/fall.log" 2>&1 && grep -q "^usage: print_error_fall.py" "$work/fall.log" \
-  || fail "print_error_fall.py: $(cat "$work/fall.log")"
+# The main job from the install space: compare, diagnose in rounds, compare again on the installed
+# bundled flights (what scripts/run_main.sh runs in the source tree).
+"$bin/diagnose_flights.sh" --model "$share/config/v132.yaml" --out "$work/main" \
+  --flight "$share/data/synthetic/p3d5_like_flight" --flight "$share/data/synthetic/p3d3_like_flight" \
+  > "$work/main.log" 2>&1 || { tail -30 "$work/main.log"; fail "the main job failed"; }
+for page in compare_before/index.html diagnosis/index.html diagnosis/overlay.yaml compare_after/index.html; do
+  test -s "$work/main/$page" || fail "the main job wrote no $page"
+done
+grep -q "weighted error (cost) over all flights: before" "$work/main.log" \
+  || { tail -20 "$work/main.log"; fail "the main job printed no error fall"; }
+/usr/bin/python3 - "$work/main/compare_after/comparison.json" <<'PY' || fail "the main job: the error did not fall on every flight"
+import json, sys
+for f in json.load(open(sys.argv[1]))["flights"]:
+    before, after = f["models"][0]["cost"], f["models"][1]["cost"]
+    print("main job from the install space: %s cost %.4g -> %.4g" % (f["name"], before, after))
+    assert after < before, f["name"]
+PY
 
 # A recorded deployment from the install space: ends by itself and cleanly, with a whole bag.
 export ROS_HOME=$work/ros_home ROS_HOSTNAME=localhost
