@@ -41,6 +41,7 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
+  <build_depend>gtest</build_depend>  <!-- pds_flight_checker -->
   <test_depend>gtest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>python3-yaml</test_depend>

@@ -17,7 +17,8 @@ install(PROGRAMS ${pds_helper_script_paths} DESTINATION ${CATKIN_PACKAGE_BIN_DES
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/config/diagnosis_null_calibration.yaml
   ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/diagnosis_null_calibration.yaml SYMBOLIC)
 install(FILES config/diagnosis_null_calibration.yaml DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The run checker users add to their own launch files as a rostest test node.
+# The run checker users add to their own launch files as a rostest test node (pds_flight_checker,
+# the other, is installed with the executables below).
 install(PROGRAMS test/rostest/run_checker.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Executables: the tools (tools/*.cpp), pds_sweep and the nodes.
@@ -31,9 +32,11 @@ foreach(entry ${pds_node_mains})
   list(GET parts 0 exe)
   list(APPEND pds_installed_programs ${exe}_node)
 endforeach()
-if(TARGET pds_sweep_tool)
-  list(APPEND pds_installed_programs pds_sweep_tool)
-endif()
+foreach(optional pds_sweep_tool pds_flight_checker)
+  if(TARGET ${optional})
+    list(APPEND pds_installed_programs ${optional})
+  endif()
+endforeach()
 install(TARGETS ${pds_installed_programs} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # The exported libraries (catkin_package LIBRARIES) and their headers, as include/pds_*/...

@@ -28,3 +28,16 @@ foreach(entry ${pds_node_mains})
   set_target_properties(${exe}_node PROPERTIES OUTPUT_NAME ${exe}
     RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
+
+# The flight checker users add to their own launch files (a rostest test node: gtest inside a ROS
+# node, test/rostest/flight_checker.cpp), built with the nodes and installed, unlike the checkers
+# of pds's own rostests (cmake/pds_rostests.cmake).
+find_package(GTest QUIET)
+if(TARGET GTest::gtest)
+  add_executable(pds_flight_checker test/rostest/flight_checker.cpp test/rostest/checker_main.cpp)
+  target_link_libraries(pds_flight_checker PRIVATE pds_ros GTest::gtest)
+  set_target_properties(pds_flight_checker PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+else()
+  message(WARNING "pds_flight_checker is not built: no GoogleTest found (install libgtest-dev)")
+endif()

@@ -26,6 +26,13 @@ add_test(NAME rostest_batch_equals_ros
     ${PROJECT_SOURCE_DIR}/test/rostest/scenarios/short_effects.yaml ${CMAKE_BINARY_DIR}/batch_equals_ros)
 set_tests_properties(rostest_batch_equals_ros PROPERTIES ENVIRONMENT "${pds_rostest_env}" TIMEOUT 180)
 
+# The flight checker can fail, and its cost is pds_compare's: flight_cost.test run with bounds it
+# must fail, and pds_compare on the run the checker heard.
+add_test(NAME rostest_flight_cost_fails
+  COMMAND ${PROJECT_SOURCE_DIR}/test/rostest/flight_cost_fails.sh ${CATKIN_DEVEL_PREFIX}
+    ${PROJECT_SOURCE_DIR}/test/data/shared_records/p3d5_like ${CMAKE_BINARY_DIR}/flight_cost_fails)
+set_tests_properties(rostest_flight_cost_fails PROPERTIES ENVIRONMENT "${pds_rostest_env}" TIMEOUT 180)
+
 # The converter and bag I/O (no master needed).
 catkin_add_gtest(test_ros_conversions test/ros/test_conversions.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_ros_conversions pds_ros ${GTEST_MAIN_LIBRARIES})

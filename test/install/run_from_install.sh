@@ -70,7 +70,7 @@ share=$(rospack find pds)
 test "$share" = "$install/share/pds" || fail "rospack find pds gave '$share', not the install space"
 bin=$install/lib/pds
 for exe in pds_sim pds_compare pds_fit pds_diagnose pds_sweep pds_dynamics pds_staging pds_aero pds_replay \
-           pds_record_to_bag pds_bag_to_record pds_bag_recorder plot_comparison.py plot_fit.py plot_sweep.py print_error_fall.py; do
+           pds_record_to_bag pds_bag_to_record pds_bag_recorder pds_flight_checker run_checker.py plot_comparison.py plot_fit.py plot_sweep.py print_error_fall.py; do
   test -x "$bin/$exe" || fail "$bin/$exe is not installed"
 done
 for f in launch/deployment.launch launch/replay.launch launch/pds_nodes.launch config/v132.yaml config/v132_aero.yaml \
@@ -132,6 +132,27 @@ code=0
 timeout 120 roslaunch -p "$port" pds replay.launch flight:="$share/test/data/shared_records/p3d3_like" record:=true \
   bag:="$work/replay.bag" > "$work/replay.log" 2>&1 || code=$?
 test "$code" -eq 0 -a -f "$work/replay.bag" || { tail -30 "$work/replay.log"; fail "replay.launch: exit $code, bag?"; }
+
+# The flight checker in a rostest of a user's own (the bound is loose: this checks it runs here).
+cat > "$work/flight_cost.test" <<XML
+<launch>
+  <param name="/use_sim_time" value="true"/>
+  <include file="$share/launch/pds_nodes.launch">
+    <arg name="scenario" value="$work/short.yaml"/>
+    <arg name="required" value="false"/>
+  </include>
+  <rosparam param="/pds/dynamics/wait_for_subscribers">[state, record_meta]</rosparam>
+  <param name="/pds/dynamics/exit_at_end" value="false"/>
+  <test test-name="flight_cost" pkg="pds" type="pds_flight_checker" time-limit="120">
+    <param name="flight" value="$share/test/data/shared_records/p3d5_like"/>
+    <param name="max_cost" value="1e9"/>
+    <param name="out" value="$work/flight_cost"/>
+  </test>
+</launch>
+XML
+timeout 150 rostest --package=pds --pkgdir="$share" "$work/flight_cost.test" > "$work/flight_cost.log" 2>&1 \
+  || { tail -30 "$work/flight_cost.log"; fail "the flight checker's rostest failed from the install space"; }
+test -s "$work/flight_cost/cost.txt" || fail "pds_flight_checker wrote no cost.txt"
 
 # A package of our own against the exported libraries and headers.
 cmake -S "$work/consumer" -B "$work/consumer_build" -DCMAKE_BUILD_TYPE=Release > "$work/consumer.log" 2>&1 \

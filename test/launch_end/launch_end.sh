@@ -12,9 +12,7 @@ devel=$1 scenario=$2 flight=$3 work=$4
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 . "$here/../rostest/script_env.sh"
 script_env "$devel" "$work"
-export ROS_HOME=$work/ros_home ROS_HOSTNAME=localhost
-mkdir -p "$ROS_HOME"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+own_ros_home "$work"
 free_port() { /usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])'; }
 launch() {  # LOG LAUNCH_FILE ARGS...: roslaunch on a master of its own; its exit code
   local log=$1 file=$2 port

@@ -1,17 +1,21 @@
-// What every rostest checker needs: the messages of one drop (states and run status of a
-// namespace), and a wait that spins until the run's final RunStatus has arrived together with
-// every state it counts. The wait polls the callback queue; it never sleeps for a fixed time.
+// What every rostest checker needs: the messages of one drop (states, record metadata and run
+// status of a namespace), and a wait that spins until the run's final RunStatus has arrived
+// together with every state (and, for waitForEndWithMeta, every record_meta) it counts. The wait
+// polls the callback queue; it never sleeps for a fixed time.
 #pragma once
 
 #include <gtest/gtest.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "pds/DropRecordMeta.h"
 #include "pds/PdsState.h"
 #include "pds/RunStatus.h"
 
@@ -28,6 +32,10 @@ class DropListener {
     });
     status_sub_ = nh_.subscribe<pds::RunStatus>("run_status", 1, [this](const pds::RunStatus::ConstPtr& s) {
       if (isFinal(s->state)) final_ = *s;
+    });
+    meta_sub_ = nh_.subscribe<pds::DropRecordMeta>("record_meta", 0, [this](const pds::DropRecordMeta::ConstPtr& m) {
+      meta_ = *m;
+      ++metas_;
     });
   }
 
@@ -50,14 +58,35 @@ class DropListener {
                      "final run_status with all its states on " + nh_.resolveName("state"));
   }
 
+  // waitForEnd, and every record_meta the final status counts has arrived (the last one carries
+  // the fire times of the stages). A listener that subscribed after the run's first record_meta
+  // (a launch that does not gate the dynamics on record_meta) gets fewer and is told so.
+  ::testing::AssertionResult waitForEndWithMeta(double timeout_s) {
+    const ros::WallTime start = ros::WallTime::now();
+    if (auto ended = waitForEnd(timeout_s); !ended) return ended;
+    const std::string topic = nh_.resolveName("record_meta");
+    std::uint32_t expected = 0;
+    for (std::size_t i = 0; i < final_->topics.size() && i < final_->counts.size(); ++i)
+      if (final_->topics[i] == topic) expected = final_->counts[i];
+    if (expected == 0) return ::testing::AssertionFailure() << "the final run status counts no " << topic;
+    return spinUntil([this, expected] { return metas_ >= expected; },
+                     std::max(0.0, timeout_s - (ros::WallTime::now() - start).toSec()),
+                     "all " + std::to_string(expected) + " " + topic + " messages of the run (gate the dynamics " +
+                         "on it: /pds/dynamics/wait_for_subscribers [state, record_meta])");
+  }
+
   const std::vector<pds::PdsState>& states() const { return states_; }
+  // The last record_meta heard (waitForEndWithMeta: the run's last).
+  const pds::DropRecordMeta& meta() const { return meta_; }
   const pds::RunStatus& finalStatus() const { return *final_; }
   ros::NodeHandle& nodeHandle() { return nh_; }
 
  private:
   ros::NodeHandle nh_;
-  ros::Subscriber state_sub_, status_sub_;
+  ros::Subscriber state_sub_, status_sub_, meta_sub_;
   std::vector<pds::PdsState> states_;
+  pds::DropRecordMeta meta_;
+  std::uint32_t metas_ = 0;
   std::optional<pds::RunStatus> final_;
 };
 
