@@ -145,7 +145,7 @@ cat > "$work/flight_cost.test" <<XML
   <param name="/pds/dynamics/exit_at_end" value="false"/>
   <test test-name="flight_cost" pkg="pds" type="pds_flight_checker" time-limit="120">
     <param name="flight" value="$share/test/data/shared_records/p3d5_like"/>
-    <param name="max_cost" value="1e9"/>
+    <param name="max_cost" value="1.0e9"/>
     <param name="out" value="$work/flight_cost"/>
   </test>
 </launch>

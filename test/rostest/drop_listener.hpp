@@ -94,7 +94,12 @@ class DropListener {
 template <class T>
 T requiredParam(const std::string& name) {
   T value{};
-  if (!ros::NodeHandle("~").getParam(name, value)) ADD_FAILURE() << "checker parameter ~" << name << " is not set";
+  const ros::NodeHandle pnh("~");
+  if (!pnh.hasParam(name))
+    ADD_FAILURE() << "checker parameter ~" << name << " is not set";
+  else if (!pnh.getParam(name, value))
+    ADD_FAILURE() << "checker parameter ~" << name << " has a value of the wrong type (roslaunch reads 1e9 as text: "
+                  << "write 1.0e9)";
   return value;
 }
 

@@ -35,7 +35,8 @@ std::optional<double> optionalNumber(const std::string& name) {
   if (!pnh.hasParam(name)) return std::nullopt;
   double v = 0.0;
   if (!pnh.getParam(name, v) || !std::isfinite(v)) {
-    ADD_FAILURE() << "checker parameter ~" << name << ": expected a finite number";
+    ADD_FAILURE() << "checker parameter ~" << name << ": expected a finite number (roslaunch reads 1e9 as text: "
+                  << "write 1.0e9)";
     return std::nullopt;
   }
   return v;
@@ -74,7 +75,7 @@ TEST(FlightCost, RunStaysWithinTheBoundsAgainstTheFlight) {
       << "checker parameters ~min_alpha_deg and ~max_alpha_deg: give both (a trim band) or neither";
   ASSERT_GT(window_s, 0.0) << "checker parameter ~settle_window_s: expected a number > 0";
 
-  // The flight first: one that cannot be read fails now, naming the file, not after the run.
+  // The flight and ~out first: one that cannot be used fails now, naming it, not after the run.
   DropListener drop("/pds");
   const analysis::CompareOptions options;
   analysis::FlightTarget target;
@@ -82,6 +83,11 @@ TEST(FlightCost, RunStaysWithinTheBoundsAgainstTheFlight) {
     target = analysis::prepareFlight(replay::readDropRecord(flight), options);
   } catch (const std::exception& e) {
     FAIL() << "checker parameter ~flight: " << e.what();
+  }
+  try {
+    if (!out.empty()) checkOutputFolder(out, "~out");
+  } catch (const std::exception& e) {
+    FAIL() << "checker parameter ~out: " << e.what();
   }
   ASSERT_TRUE(drop.waitForEndWithMeta(timeout_s));
   ASSERT_EQ(drop.finalStatus().state, "ended") << "the run did not end well: " << drop.finalStatus().ended_by;

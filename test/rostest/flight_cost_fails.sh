@@ -2,7 +2,8 @@
 # The flight checker can fail, and its cost is pds_compare's: flight_cost.test run with a cost
 # bound of 0 and a trim band the run cannot reach fails, naming the cost and the bound, the
 # settled alpha and the band; the cost it wrote (~out) equals what
-# `pds_compare --model-record OUT/run --flight FLIGHT` computes on the run it heard, to 1e-9.
+# `pds_compare --model-record OUT/run --flight FLIGHT` computes on the run it heard, to 1e-9; a
+# flight that cannot be read fails it, naming the file.
 # Usage: flight_cost_fails.sh DEVEL_DIR FLIGHT WORK_DIR
 set -euo pipefail
 devel=$1 flight=$2 work=$3
@@ -35,4 +36,9 @@ print("checker cost %.17g, pds_compare cost %.17g" % (checker, compare))
 assert checker > 0, "the run's cost is not above the bound 0"
 assert abs(checker - compare) <= 1e-9 * abs(compare), "the checker's cost differs from pds_compare's"
 PY
-echo "the checker fails above its bound and outside its band; its cost is pds_compare's"
+code=0
+timeout 150 rostest "$here/flight_cost.test" flight:="$work/no_such_flight" > "$work/bad_flight.log" 2>&1 || code=$?
+test "$code" -ne 0 -a "$code" -ne 124 || { tail -40 "$work/bad_flight.log"; fail "rostest exited $code with a flight that does not exist"; }
+grep -q "checker parameter ~flight: .*no_such_flight" "$work/bad_flight.log" \
+  || { tail -40 "$work/bad_flight.log"; fail "the failure does not name the unreadable flight"; }
+echo "the checker fails above its bound, outside its band and on an unreadable flight; its cost is pds_compare's"
