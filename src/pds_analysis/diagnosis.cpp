@@ -550,6 +550,19 @@ const char* domainName(DiagnosisDomain d) {
   return "?";
 }
 
+std::ostream& operator<<(std::ostream& os, DiagnosisDomain d) { return os << domainName(d); }
+
+const char* verdictName(Verdict v) {
+  switch (v) {
+    case Verdict::kEffectFound: return "effect_found";
+    case Verdict::kNoMissingEffect: return "no_missing_effect";
+    case Verdict::kUnexplained: return "unexplained";
+  }
+  return "?";
+}
+
+std::ostream& operator<<(std::ostream& os, Verdict v) { return os << verdictName(v); }
+
 std::optional<DiagnosisDomain> domainByName(const std::string& name) {
   for (DiagnosisDomain d : {DiagnosisDomain::kTrajectory, DiagnosisDomain::kEquationError, DiagnosisDomain::kSegmented})
     if (name == domainName(d)) return d;
@@ -646,19 +659,19 @@ void concludeDiagnosis(DiagnosisResult& res, const DiagnosisOptions& opt) {
   std::ostringstream why;
   why.precision(3);
   if (at_noise && !(view && lead_significant)) {
-    res.verdict = "no_missing_effect";
+    res.verdict = Verdict::kNoMissingEffect;
     why << "the base model's cost " << res.cost_before << " is within " << opt.noise_factor << "x the noise floor "
         << res.noise_cost << " (the cost a perfect model would score against these flights' sensor noise)";
     if (view)
       why << " plus what this view leaves on the model's own simulated drops of these flights (" << res.view_floor_cost
           << "), and no candidate is significant";
   } else if (!res.ranking.empty() && res.ranking.front().significant) {
-    res.verdict = "effect_found";
+    res.verdict = Verdict::kEffectFound;
     const CandidateVerdict& lead = res.ranking.front();
     why << lead.candidate.label << " removes " << lead.cost_reduction_pct << "% of the cost (" << lead.held_out_reduction_pct
         << "% on held-out data)";
   } else {
-    res.verdict = "unexplained";
+    res.verdict = Verdict::kUnexplained;
     why << "the base model's cost " << res.cost_before << " is "
         << res.cost_before / std::max(res.noise_cost + res.view_floor_cost, 1e-300) << "x the noise floor"
         << (view ? " (with the view's own floor)" : "") << " and no candidate removes it significantly; the residual is carried by "
@@ -701,7 +714,7 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const Diagno
   if (given.empty()) throw std::invalid_argument("diagnose: no flight given");
   requireCalibrationFits(opt);
   DiagnosisResult res;
-  res.domain = domainName(opt.domain);
+  res.domain = opt.domain;
   std::vector<DiagnosisFlight> in_view;
   if (opt.domain == DiagnosisDomain::kSegmented) in_view = inSegmentedView(given, opt);
   const std::vector<DiagnosisFlight>& viewed = opt.domain == DiagnosisDomain::kSegmented ? in_view : given;
@@ -729,7 +742,7 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const Diagno
   res.simulations = res.aero_refit.simulations;
   for (const CandidateVerdict& v : res.ranking) res.simulations += v.simulations;
   concludeDiagnosis(res, opt);
-  if (res.verdict == "effect_found") {
+  if (res.verdict == Verdict::kEffectFound) {
     CandidateVerdict& lead = res.ranking.front();
     if (opt.progress) opt.progress("leader " + lead.candidate.label + ": locating it and its confounding with the table");
     lead.acts = whereItActs(flights, lead, opt.compare);

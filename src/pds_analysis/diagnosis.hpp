@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <iosfwd>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -32,6 +33,13 @@ CompareOptions diagnosisCompareOptions();
 enum class DiagnosisDomain { kTrajectory, kEquationError, kSegmented };
 const char* domainName(DiagnosisDomain d);
 std::optional<DiagnosisDomain> domainByName(const std::string& name);
+std::ostream& operator<<(std::ostream& os, DiagnosisDomain d);
+
+// What a diagnosis concludes: the leader is significant (kEffectFound); the base model's cost is at
+// the records' noise (kNoMissingEffect); neither (kUnexplained, with the residual's signature).
+enum class Verdict { kEffectFound, kNoMissingEffect, kUnexplained };
+const char* verdictName(Verdict v);  // effect_found | no_missing_effect | unexplained (the JSON's)
+std::ostream& operator<<(std::ostream& os, Verdict v);
 
 struct DiagnosisOptions {
   DiagnosisDomain domain = DiagnosisDomain::kTrajectory;
@@ -138,8 +146,8 @@ struct AeroRefit {
 };
 
 struct DiagnosisResult {
-  std::string domain = "trajectory";  // domainName() of the options
-  std::string verdict;  // effect_found | no_missing_effect | unexplained
+  DiagnosisDomain domain = DiagnosisDomain::kTrajectory;  // the options'
+  Verdict verdict = Verdict::kUnexplained;
   std::string explanation;
   AeroRefit aero_refit;
   double cost_before = 0.0;

@@ -70,12 +70,12 @@ nlohmann::json pairs(const std::vector<std::pair<std::string, double>>& v) {
 nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& o) {
   nlohmann::json j;
   j["format"] = "pds-diagnosis/1";
-  j["domain"] = r.domain;
-  j["verdict"] = r.verdict;
+  j["domain"] = domainName(r.domain);
+  j["verdict"] = verdictName(r.verdict);
   j["explanation"] = r.explanation;
   j["cost_before"] = r.cost_before;
   j["noise_floor_cost"] = r.noise_cost;
-  if (r.domain == "equation_error") j["view_floor_cost"] = r.view_floor_cost;
+  if (r.domain == DiagnosisDomain::kEquationError) j["view_floor_cost"] = r.view_floor_cost;
   j["noise_factor"] = o.noise_factor;
   nlohmann::json fl = nlohmann::json::array();
   for (std::size_t k = 0; k < flights.size(); ++k) {
@@ -86,7 +86,7 @@ nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<Diagnos
                         {"noise_floor_cost", flights[k].noise_cost}, {"noise_rms_display_units", noise},
                         {"scenario_notes", flights[k].notes}};
     // cost_before above is the trajectory's (the simulated drop); the ranking's are in r.domain.
-    if (r.domain != "trajectory" && k < r.flight_cost_before.size()) e["cost_before_in_domain"] = r.flight_cost_before[k];
+    if (r.domain != DiagnosisDomain::kTrajectory && k < r.flight_cost_before.size()) e["cost_before_in_domain"] = r.flight_cost_before[k];
     fl.push_back(e);
   }
   j["flights"] = fl;
@@ -100,7 +100,7 @@ nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<Diagnos
                        {"simulations", r.aero_refit.simulations},
                        {"note", "the table refitted alone is the base every candidate is judged against; each candidate "
                                 "is then fitted jointly with the table (its table: the leader's fitted_table.yaml)"}};
-  if (r.domain == "equation_error")
+  if (r.domain == DiagnosisDomain::kEquationError)
     j["equation_error"] = {{"residual", "(C_flight - C_predicted) q S' / (M g), over 0.01: force errors in 1 % of the weight"},
                            {"channels", {"CL", "CD"}},
                            {"held_out", "the candidate fitted without a flight, then held while the table is refitted on that flight alone"}};
@@ -188,7 +188,7 @@ nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptio
       top.push_back({{"label", w.ranking[i].candidate.label},
                      {"held_out_reduction_pct", w.ranking[i].held_out_reduction_pct},
                      {"significant_uncalibrated", w.ranking[i].significant}});
-    j["witness"] = {{"domain", w.domain},
+    j["witness"] = {{"domain", domainName(w.domain)},
                     {"cost_before", w.cost_before},
                     {"leaders", top},
                     {"agrees_with_round_1", rounds.witnessAgrees()},
@@ -251,12 +251,12 @@ std::string keptWindSamples(const std::vector<DiagnosisFlight>& flights) {
 }
 
 // What the ranking's costs are in `domain`.
-std::string rankingCostText(const std::string& domain, const DiagnosisOptions& o) {
-  if (domain == "equation_error")
+std::string rankingCostText(DiagnosisDomain domain, const DiagnosisOptions& o) {
+  if (domain == DiagnosisDomain::kEquationError)
     return "the equation-error cost summed over the flights: (C<sub>flight</sub> &minus; C<sub>predicted</sub>) q S' / "
            "(M g) over 0.01, squared and summed over C<sub>L</sub> and C<sub>D</sub> samples (force errors in 1 % of the "
            "weight)";
-  if (domain == "segmented")
+  if (domain == DiagnosisDomain::kSegmented)
     return "the segmented cost summed over the flights: the trajectory cost's formula with each sample scored against "
            "a run of the model restarted from the record's state (runs of " + shortNumber(o.segment_window_s) +
            " s, one every " + shortNumber(0.5 * o.segment_window_s) + " s), so a drop the model would fly into the other "
@@ -293,7 +293,7 @@ void costDefinitions(std::ostream& h, const DiagnosisRounds& rounds, const Diagn
 void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights,
                const std::string& chart) {
   h << "<p class=\"verdict\">Verdict: <b>" << r.verdict << "</b>. " << esc(r.explanation) << "</p>";
-  if (r.domain == "equation_error")
+  if (r.domain == DiagnosisDomain::kEquationError)
     h << "<p>Domain: <b>equation error</b>. The model is evaluated along each measured flight, not simulated: the "
          "study's C<sub>L</sub> and C<sub>D</sub> from F = Ma against what the model predicts the reduction would report "
          "at the flight's own alpha, stage and speed (costs in force errors of 1 % of the weight). The before/after "
@@ -329,7 +329,7 @@ void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<Diag
     h << "<td>" << (v.significant ? "yes" : "no") << "</td></tr>";
   }
   h << "</table>";
-  if (r.verdict == "effect_found") {
+  if (r.verdict == Verdict::kEffectFound) {
     const CandidateVerdict& v = r.ranking.front();
     h << "<h3>Leader: " << esc(v.candidate.label) << "</h3><p>" << esc(v.candidate.description) << "</p><ul>";
     h << "<li>acts from t = " << fixedText(v.acts.t_start_s, 1) << " to " << fixedText(v.acts.t_end_s, 1)

@@ -56,7 +56,7 @@ DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<Dia
     round.result = diagnose(flights, opt);
     round.flights = flights;  // a copy: the next round rebases `flights`
     out.simulations += round.result.simulations + static_cast<long>(flights.size());
-    const bool found = round.result.verdict == "effect_found";
+    const bool found = round.result.verdict == Verdict::kEffectFound;
     if (found) {
       out.found.push_back(round.result.ranking.front());
       if (out.found.back().aero_refitted) out.table = out.found.back().table;

@@ -385,7 +385,7 @@ DiagnosisResult diagnoseEquationError(const std::vector<DiagnosisFlight>& given,
   const auto t0 = std::chrono::steady_clock::now();
   if (given.empty()) throw std::invalid_argument("diagnose: no flight given");
   DiagnosisResult res;
-  res.domain = domainName(DiagnosisDomain::kEquationError);
+  res.domain = DiagnosisDomain::kEquationError;
   std::vector<EquationErrorFlight> flights;
   for (const DiagnosisFlight& f : given) flights.push_back(prepareEquationErrorFlight(f.target.record, f.scenario, opt.compare));
   const aero::AeroTable& prior = given[0].scenario.aero;
@@ -449,7 +449,7 @@ DiagnosisResult diagnoseEquationError(const std::vector<DiagnosisFlight>& given,
   }
   res.ranking = judgeCandidates(candidates, opt, [&](const EffectCandidate& c) { return judge(cx, c, res.cost_before, opt); });
   concludeDiagnosis(res, opt);
-  if (res.verdict == "effect_found") res.ranking.front().acts = whereItActs(cx, res.ranking.front());
+  if (res.verdict == Verdict::kEffectFound) res.ranking.front().acts = whereItActs(cx, res.ranking.front());
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

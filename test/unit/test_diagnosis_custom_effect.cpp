@@ -23,7 +23,7 @@ TEST(Diagnosis, AnEffectRegisteredInTheTestIsFound) {
   analysis::DiagnosisOptions opt;
   const auto flights = test::hiddenEffectFlights({test::effect("test_vehicle_drag_scale", {{"scale", 1.6}})}, base, opt.compare);
   const analysis::DiagnosisResult r = analysis::diagnose(flights, opt);
-  ASSERT_EQ(r.verdict, "effect_found") << r.explanation;
+  ASSERT_EQ(r.verdict, analysis::Verdict::kEffectFound) << r.explanation;
   EXPECT_EQ(r.ranking.front().candidate.effect, "test_vehicle_drag_scale");
   EXPECT_NEAR(test::estimateOf(r.ranking.front(), "scale"), 1.6, 0.05);
 }

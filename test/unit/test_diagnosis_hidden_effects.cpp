@@ -36,7 +36,7 @@ TEST_P(HiddenEffect, RanksFirstIsSignificantAndHalvesTheError) {
   const analysis::DiagnosisResult r = analysis::diagnose(flights, opt);
   ASSERT_FALSE(r.ranking.empty());
   const analysis::CandidateVerdict& lead = r.ranking.front();
-  EXPECT_EQ(r.verdict, "effect_found") << r.explanation;
+  EXPECT_EQ(r.verdict, analysis::Verdict::kEffectFound) << r.explanation;
   EXPECT_EQ(lead.candidate.effect, c.hidden.id) << "leader " << lead.candidate.label;
   EXPECT_TRUE(lead.significant);
   EXPECT_LE(lead.cost_after, 0.5 * lead.cost_before);
@@ -71,7 +71,7 @@ TEST(Diagnosis, NoHiddenEffectGivesNoMissingEffect) {
   analysis::DiagnosisOptions opt;
   const auto flights = test::hiddenEffectFlights({}, base, opt.compare);
   const analysis::DiagnosisResult r = analysis::diagnose(flights, opt);
-  EXPECT_EQ(r.verdict, "no_missing_effect") << r.explanation;
+  EXPECT_EQ(r.verdict, analysis::Verdict::kNoMissingEffect) << r.explanation;
   EXPECT_GT(r.noise_cost, 0.0);
   EXPECT_LE(r.cost_before, opt.noise_factor * r.noise_cost);
 }
@@ -89,7 +89,7 @@ TEST(Diagnosis, TwoHiddenEffectsAreFoundInRoundsAndTheErrorFallsOnEveryFlight) {
   // A third round finds nothing more, and stops there.
   EXPECT_EQ(r.rounds.size(), 3u);
   EXPECT_EQ(r.stop, analysis::RoundsStop::kNothingSignificant);
-  EXPECT_NE(r.last().verdict, "effect_found");
+  EXPECT_NE(r.last().verdict, analysis::Verdict::kEffectFound);
   // Each round starts where the previous leader left each flight: the error falls on every flight.
   for (std::size_t i = 0; i < r.finalFlights().size(); ++i) {
     for (std::size_t k = 1; k < r.rounds.size(); ++k)

@@ -40,7 +40,7 @@ TEST(DiagnosisRefitAero, FindsTheHiddenEffectWithTheTableRefittedJointly) {
   EXPECT_EQ(r.aero_refit.coefficients.size(), kTableChanges.size());
   EXPECT_LT(r.aero_refit.cost_refitted, r.aero_refit.cost_prior_table);
   EXPECT_NEAR(r.cost_before, r.aero_refit.cost_refitted, 1e-6 * r.cost_before);  // the base is the refitted table
-  ASSERT_EQ(r.verdict, "effect_found") << r.explanation;
+  ASSERT_EQ(r.verdict, analysis::Verdict::kEffectFound) << r.explanation;
   const analysis::CandidateVerdict& lead = r.ranking.front();
   EXPECT_EQ(lead.candidate.effect, "inflation_lag");
   EXPECT_TRUE(lead.significant);

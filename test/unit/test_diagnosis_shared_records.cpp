@@ -34,7 +34,7 @@ TEST(DiagnosisSharedRecords, GiveTheirTwoEffectsInTwoRoundsInTheEquationErrorVie
   const analysis::DiagnosisOptions opt = test::equationErrorOptions();
 
   const analysis::DiagnosisResult first = analysis::diagnose(sharedFlights(base, opt.compare), opt);
-  ASSERT_EQ(first.verdict, "effect_found") << first.explanation;
+  ASSERT_EQ(first.verdict, analysis::Verdict::kEffectFound) << first.explanation;
   const analysis::CandidateVerdict& a = first.ranking.front();
   const std::vector<std::string> named = {"stage_lift_loss(stage=1)", "stage_drag_spike(stage=2)"};
   ASSERT_NE(std::find(named.begin(), named.end(), a.candidate.label), named.end()) << a.candidate.label;
@@ -42,7 +42,7 @@ TEST(DiagnosisSharedRecords, GiveTheirTwoEffectsInTwoRoundsInTheEquationErrorVie
 
   base.effects.push_back(analysis::fittedSpec(a));
   const analysis::DiagnosisResult second = analysis::diagnose(sharedFlights(base, opt.compare), opt);
-  ASSERT_EQ(second.verdict, "effect_found") << second.explanation;
+  ASSERT_EQ(second.verdict, analysis::Verdict::kEffectFound) << second.explanation;
   const analysis::CandidateVerdict& b = second.ranking.front();
   EXPECT_NE(b.candidate.label, a.candidate.label);
   ASSERT_NE(std::find(named.begin(), named.end(), b.candidate.label), named.end()) << b.candidate.label;

@@ -68,11 +68,11 @@ TEST(EquationErrorDiagnosis, FindsTwoHiddenDeploymentEffectsInTwoRounds) {
   dynamics::Scenario base = test::configScenario("v132.yaml");
   const analysis::DiagnosisOptions opt = test::equationErrorOptions();
   const analysis::DiagnosisResult first = analysis::diagnose(test::hiddenEffectFlights(hidden, base, opt.compare), opt);
-  ASSERT_EQ(first.verdict, "effect_found") << first.explanation;
+  ASSERT_EQ(first.verdict, analysis::Verdict::kEffectFound) << first.explanation;
   const analysis::CandidateVerdict& a = first.ranking.front();
   base.effects.push_back(analysis::fittedSpec(a));
   const analysis::DiagnosisResult second = analysis::diagnose(test::hiddenEffectFlights(hidden, base, opt.compare), opt);
-  ASSERT_EQ(second.verdict, "effect_found") << second.explanation;
+  ASSERT_EQ(second.verdict, analysis::Verdict::kEffectFound) << second.explanation;
   const analysis::CandidateVerdict& b = second.ranking.front();
   std::vector<std::string> found = {a.candidate.label, b.candidate.label};
   std::sort(found.begin(), found.end());
@@ -91,6 +91,6 @@ TEST(EquationErrorDiagnosis, FindsNoMissingEffectInTheModelsOwnData) {
   const dynamics::Scenario base = test::configScenario("v132.yaml");
   const analysis::DiagnosisOptions opt = test::equationErrorOptions();
   const analysis::DiagnosisResult r = analysis::diagnose(test::hiddenEffectFlights({}, base, opt.compare), opt);
-  EXPECT_EQ(r.verdict, "no_missing_effect") << r.explanation;
+  EXPECT_EQ(r.verdict, analysis::Verdict::kNoMissingEffect) << r.explanation;
   for (const analysis::CandidateVerdict& v : r.ranking) EXPECT_FALSE(v.significant) << v.candidate.label;
 }
