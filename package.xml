@@ -44,4 +44,7 @@
   <test_depend>gtest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>python3-yaml</test_depend>
+  <!-- the rviz config test: Xvfb, ImageMagick's import (and rviz's Python bindings) -->
+  <test_depend>xvfb</test_depend>
+  <test_depend>imagemagick</test_depend>
 </package>

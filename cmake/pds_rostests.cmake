@@ -39,3 +39,18 @@ add_test(NAME rostest_launch_end
     ${PROJECT_SOURCE_DIR}/test/rostest/scenarios/short_p3d5.yaml ${PROJECT_SOURCE_DIR}/test/data/shared_records/p3d5_like
     ${CMAKE_BINARY_DIR}/launch_end)
 set_tests_properties(rostest_launch_end PROPERTIES ENVIRONMENT "${pds_rostest_env}" TIMEOUT 300)
+
+# The shipped rviz config on a live deployment under Xvfb (issue 17): every row of rviz's Displays
+# panel Ok, no rviz warning or error, the canopy and the vehicle in a screenshot, a clean end
+# (test/rviz/test_rviz_config.py; Debian packages xvfb, imagemagick, python3-rviz).
+add_test(NAME rviz_config
+  COMMAND ${PROJECT_SOURCE_DIR}/test/rviz/rviz_config.sh ${CATKIN_DEVEL_PREFIX} ${PROJECT_SOURCE_DIR}
+    ${CMAKE_BINARY_DIR}/rviz_config)
+set_tests_properties(rviz_config PROPERTIES ENVIRONMENT "${pds_rostest_env}" TIMEOUT 300)
+
+# The PlotJuggler layout's curves are number fields of the messages as built (config/plotjuggler_pds.xml;
+# on live topics: test/rostest/plot_fields.test).
+add_test(NAME plotjuggler_layout
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/plotjuggler/test_layout_fields.py
+    --layout ${PROJECT_SOURCE_DIR}/config/plotjuggler_pds.xml
+    --msg-python ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION})

@@ -20,7 +20,6 @@ the devel space sourced)."""
 import os
 import re
 import signal
-import socket
 import subprocess
 import sys
 import threading
@@ -28,6 +27,8 @@ import time
 import xmlrpc.client
 
 import rosbag
+
+from ros_process_support import free_port
 
 RELEASE_S, DURATION_S, RATE_HZ = 104.0, 30.0, 50.0  # test/rostest/scenarios/short_p3d5.yaml
 KILL_AT_S = RELEASE_S + 1.5  # sim time at which the victim is killed
@@ -61,14 +62,6 @@ class Failure(Exception):
 def check(cond, what):
     if not cond:
         raise Failure(what)
-
-
-def free_port():
-    s = socket.socket()
-    s.bind(("localhost", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 def node_pids(master_uri):
