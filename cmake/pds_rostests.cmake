@@ -46,7 +46,7 @@ set_tests_properties(rostest_launch_end PROPERTIES ENVIRONMENT "${pds_rostest_en
 add_test(NAME rviz_config
   COMMAND ${PROJECT_SOURCE_DIR}/test/rviz/rviz_config.sh ${CATKIN_DEVEL_PREFIX} ${PROJECT_SOURCE_DIR}
     ${CMAKE_BINARY_DIR}/rviz_config)
-set_tests_properties(rviz_config PROPERTIES ENVIRONMENT "${pds_rostest_env}" TIMEOUT 300)
+set_tests_properties(rviz_config PROPERTIES ENVIRONMENT "${pds_rostest_env}" TIMEOUT 400)
 
 # The PlotJuggler layout's curves are number fields of the messages as built (config/plotjuggler_pds.xml;
 # on live topics: test/rostest/plot_fields.test).

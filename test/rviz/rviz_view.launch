@@ -10,4 +10,6 @@
     <arg name="realtime_factor" value="3"/>
   </include>
   <rosparam param="/pds/dynamics/wait_for_subscribers">[/tf]</rosparam>
+  <!-- rviz starts after roslaunch has told which config it gives rviz: seconds on a loaded machine -->
+  <param name="/pds/dynamics/wait_timeout_s" value="120"/>
 </launch>

@@ -170,10 +170,10 @@ def run(source, work, env, failures):
         procs.append(echo)
         view = subprocess.Popen(["/usr/bin/python3", os.path.join(source, "test/rviz/rviz_view.py"),
                                  "--config", out["config_path"], "--after_s", str(AFTER_S), "--only", markers[0]["Name"],
-                                 "--out", work, "--timeout_s", "60"],
+                                 "--out", work, "--timeout_s", "120"],
                                 env=env, stdout=logs["rviz"], stderr=subprocess.STDOUT, start_new_session=True)
         procs.append(view)
-        out["view"] = wait(view, 90, "the rviz window", failures)
+        out["view"] = wait(view, 150, "the rviz window", failures)
         out["echo"] = wait(echo, 20, "rostopic echo -n 1 " + out["marker_topic"], failures)
         out["launch"] = wait(launch, 60, "the launch", failures)
     except (RuntimeError, subprocess.TimeoutExpired) as e:
