@@ -86,7 +86,7 @@ target_link_libraries(pds_replay PUBLIC pds_staging pds_common yaml-cpp)
 
 include(cmake/pds_analysis.cmake OPTIONAL)
 
-# ---- Batch tools (ROS-free) ----
+# ---- Batch tools (no ROS master; the three that read .bag flights link pds_ros, below) ----
 file(GLOB tool_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.cpp)
 foreach(src ${tool_srcs})
   get_filename_component(tool ${src} NAME_WE)
@@ -99,6 +99,10 @@ foreach(src ${tool_srcs})
 endforeach()
 
 include(cmake/pds_nodes.cmake OPTIONAL)
+# .bag flights (src/pds_replay/flight_loader_ros.cpp reads them with rosbag); pds_sim stays ROS-free.
+foreach(tool pds_compare pds_fit pds_diagnose)
+  target_link_libraries(${tool} PRIVATE pds_ros)
+endforeach()
 
 # ---- Tests: every test/unit/test_*.cpp is one gtest linking the core. ----
 if(CATKIN_ENABLE_TESTING)

@@ -32,6 +32,14 @@ target_link_libraries(test_ros_conversions pds_ros ${GTEST_MAIN_LIBRARIES})
 target_compile_definitions(test_ros_conversions PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PDS_SHARED_RECORDS_DIR="${PROJECT_SOURCE_DIR}/test/data/shared_records")
 
+# .bag flights in pds_compare, pds_fit and pds_diagnose (no master needed): the tools run as processes
+# on bags pds_record_to_bag writes.
+catkin_add_gtest(test_bag_flights test/ros/test_bag_flights.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_bag_flights pds_ros ${GTEST_MAIN_LIBRARIES})
+target_compile_definitions(test_bag_flights PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PDS_SHARED_RECORDS_DIR="${PROJECT_SOURCE_DIR}/test/data/shared_records")
+add_dependencies(test_bag_flights pds_compare pds_fit pds_diagnose pds_record_to_bag_node)
+
 # How a launch ends: a clean end is not reported as a death, the bag starts with the drop, and a
 # flight that cannot be read fails the run checker (test/launch_end/).
 add_test(NAME rostest_launch_end

@@ -17,18 +17,13 @@
 #include "pds_common/script_path.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_common/tool_main.hpp"
+#include "pds_replay/flight_loader_ros.hpp"
 #include "pds_replay/number_text.hpp"
 
 namespace fs = std::filesystem;
 using namespace pds;
 
 namespace {
-
-void refuseBag(const std::string& path) {
-  if (fs::path(path).extension() == ".bag")
-    throw InputError(path, "", "pds_compare reads drop records, not ROS bags (it links no ROS): convert the bag "
-                               "first with `rosrun pds pds_bag_to_record " + path + " --out DIR`, then pass the record");
-}
 
 std::string commandLine(int argc, char** argv) {
   std::string s;
@@ -37,15 +32,13 @@ std::string commandLine(int argc, char** argv) {
 }
 
 struct Args {
-  std::string model, out, weights_file, python = "/usr/bin/python3";
+  std::string model, out, weights_file, python = "/usr/bin/python3", bag_namespace, model_bag_namespace;
   std::vector<std::string> flights, model_records, overlays, weights;
   bool quiet = false, no_plots = false;
   std::function<void(const std::string&)> say;  // progress lines (none with --quiet)
 };
 
 analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const std::string& cmd) {
-  for (const auto& f : a.flights) refuseBag(f);
-  for (const auto& f : a.model_records) refuseBag(f);
   if (a.model.empty() && a.model_records.empty()) throw InputError("", "--model", "give --model SCENARIO or --model-record");
   if (!a.model_records.empty() && a.model_records.size() != a.flights.size())
     throw InputError("", "--model-record", "give one --model-record per --flight, in the same order");
@@ -72,14 +65,15 @@ analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const
     const std::string of = position(i);
     a.say("reading and reducing flight" + of + " (" + a.flights[i] + ")...");
     analysis::FlightComparison fc;
-    fc.target = analysis::prepareFlight(replay::readDropRecord(a.flights[i]), o);
+    fc.target = analysis::prepareFlight(rosio::loadFlight(a.flights[i], a.bag_namespace), o);
     fc.id = "f" + std::to_string(i + 1) + "_" + analysis::fileSafeName(fc.target.name);
     fc.geometry = aero::CanopyGeometry{fc.target.record.meta.line_length_m, fc.target.record.meta.chord_m,
                                        fc.target.record.meta.rigging_angle_deg * M_PI / 180.0};
     if (!a.model_records.empty()) {
       a.say("reducing model record" + of + " (" + a.model_records[i] + ")...");
-      fc.models.push_back(analysis::modelTrackFromRecord(replay::readDropRecord(a.model_records[i]), fc.target, o,
-                                                          "model record " + fs::path(a.model_records[i]).stem().string()));
+      fc.models.push_back(analysis::modelTrackFromRecord(
+          rosio::loadFlight(a.model_records[i], a.model_bag_namespace, "--model-bag-namespace"), fc.target, o,
+          "model record " + fs::path(a.model_records[i]).stem().string()));
       fc.notes.push_back("model: the drop record " + a.model_records[i] + " (not simulated here)");
     } else {
       scenarios[i] = analysis::scenarioForRecord(*base, fc.target.record, fc.target.reduction, &fc.notes);
@@ -129,16 +123,20 @@ int main(int argc, char** argv) {
                "its own metadata and initial state, reduce model and flight the same way, align on time since release\n"
                "and report per channel, per stage, per parafoil-alpha bin, the worst time windows and the coefficient\n"
                "view. Writes OUT/report.html, OUT/plots/*.png, OUT/comparison.json and the aligned channels (CSV).\n"
-               "ROS bags: convert them first with pds_bag_to_record (a simulated bag gives a model record).\n"
+               "A flight or model record may be a ROS bag (.bag), read as the drop it holds (no ROS master needed).\n"
                "Single-threaded; the same inputs give byte-identical files."};
   cli::setUpTool(app, "pds_compare");
   Args a;
   analysis::CompareOptions o;
   app.add_option("--model", a.model, "scenario YAML whose model is compared (e.g. config/v132.yaml); the record's metadata "
                                      "and initial state override it");
-  app.add_option("--model-record", a.model_records, "a model drop record (e.g. from pds_sim or a converted simulated bag) "
-                                                    "instead of simulating, one per --flight");
-  app.add_option("--flight", a.flights, "flight drop record (NAME.csv/NAME.yaml or the stem); repeatable")->required();
+  app.add_option("--model-record", a.model_records, "a model drop record (e.g. from pds_sim) or simulated .bag instead "
+                                                    "of simulating, one per --flight");
+  app.add_option("--flight", a.flights, std::string("flight drop record (NAME.csv/NAME.yaml or the stem)") +
+                                            rosio::kFlightOrBagHelp + "; repeatable")->required();
+  app.add_option("--bag-namespace", a.bag_namespace, std::string("--flight bags: ") + rosio::kBagNamespaceHelp);
+  app.add_option("--model-bag-namespace", a.model_bag_namespace,
+                 "--model-record bags: as --bag-namespace (e.g. /pds beside --bag-namespace /flight on one bag)");
   app.add_option("--out", a.out, kOutputFolderHelp)->required();
   app.add_option("--overlay", a.overlays, "scenario overlay applied to the model; the report shows before and after");
   app.add_option("--weights", a.weights_file, "YAML with weights: {channel: w} and optionally scales: {channel: SI}");

@@ -20,6 +20,7 @@
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_common/tool_main.hpp"
+#include "pds_replay/flight_loader_ros.hpp"
 
 namespace fs = std::filesystem;
 using namespace pds;
@@ -39,7 +40,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> flights, overlays, only;
   analysis::DiagnosisOptions opt;
   app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml)")->required()->check(CLI::ExistingFile);
-  app.add_option("--flight", flights, "drop record (NAME.csv, NAME.yaml or the stem); repeat for more flights")->required();
+  std::string bag_namespace;
+  app.add_option("--flight", flights, std::string("drop record (NAME.csv, NAME.yaml or the stem)") + rosio::kFlightOrBagHelp +
+                                          "; repeat for more flights")->required();
+  app.add_option("--bag-namespace", bag_namespace, rosio::kBagNamespaceHelp);
   app.add_option("--out", out_dir, kOutputFolderHelp)->required();
   app.add_option("--overlay", overlays, "scenario overlay applied to the model first (e.g. an earlier round's overlay.yaml)");
   app.add_option("--effects", only, "only these effect ids (default: every registered effect)")
@@ -117,7 +121,7 @@ int main(int argc, char** argv) {
       throwIfInterrupted();
       say("reading and reducing flight " + std::to_string(i + 1) + "/" + std::to_string(flights.size()) + " (" +
           flights[i] + ")");
-      prepared.push_back(analysis::prepareDiagnosisFlight(base, replay::readDropRecord(flights[i]), opt.compare));
+      prepared.push_back(analysis::prepareDiagnosisFlight(base, rosio::loadFlight(flights[i], bag_namespace), opt.compare));
     }
     checkOutputFolder(out_dir);  // before the candidates' simulations, after every input's own check
     const analysis::DiagnosisRounds rounds = analysis::diagnoseInRounds(base, std::move(prepared), opt, max_rounds);

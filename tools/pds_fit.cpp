@@ -13,6 +13,7 @@
 #include "pds_common/staged_output.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_common/tool_main.hpp"
+#include "pds_replay/flight_loader_ros.hpp"
 
 using namespace pds;
 
@@ -32,7 +33,10 @@ int main(int argc, char** argv) {
   bool no_plots = false, quiet = false;
   analysis::AeroFitOptions opt;
   app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml); its table is the prior")->required()->check(CLI::ExistingFile);
-  app.add_option("--flight", flights, "drop record (NAME.csv, NAME.yaml or the stem); repeat for a joint fit")->required();
+  std::string bag_namespace;
+  app.add_option("--flight", flights, std::string("drop record (NAME.csv, NAME.yaml or the stem)") + rosio::kFlightOrBagHelp +
+                                          "; repeat for a joint fit")->required();
+  app.add_option("--bag-namespace", bag_namespace, rosio::kBagNamespaceHelp);
   app.add_option("--out", out_dir, kOutputFolderHelp)->required();
   app.add_option("--bounds", bounds_file, "bounds YAML (pds-fit-bounds/1); default: every entry, prior -+ max(30%, 0.05)")
       ->check(CLI::ExistingFile);
@@ -76,7 +80,7 @@ int main(int argc, char** argv) {
       throwIfInterrupted();
       say("reading and reducing flight " + std::to_string(i + 1) + "/" + std::to_string(flights.size()) + " (" +
           flights[i] + ")");
-      prepared.push_back(analysis::prepareFitFlight(base, replay::readDropRecord(flights[i]), opt.compare));
+      prepared.push_back(analysis::prepareFitFlight(base, rosio::loadFlight(flights[i], bag_namespace), opt.compare));
       run.flight_names.push_back(prepared.back().target.name);
     }
     checkOutputFolder(out_dir);  // before the fit's simulations, after every input's own check

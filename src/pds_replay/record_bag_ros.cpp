@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 
@@ -24,10 +25,34 @@ bool holdsTopic(rosbag::Bag& bag, const std::string& topic) {
   return view.size() > 0;
 }
 
-BagDrop readCheckedBag(const std::filesystem::path& path, const std::string& ns) {
+// Every NS whose NS/state carries pds/PdsState messages.
+std::set<std::string> dropNamespaces(rosbag::Bag& bag) {
+  const std::string suffix = "/state";
+  std::set<std::string> found;
+  rosbag::View view(bag);
+  for (const rosbag::ConnectionInfo* c : view.getConnections())
+    if (c->datatype == "pds/PdsState" && c->topic.size() > suffix.size() &&
+        c->topic.compare(c->topic.size() - suffix.size(), suffix.size(), suffix) == 0)
+      found.insert(c->topic.substr(0, c->topic.size() - suffix.size()));
+  return found;
+}
+
+std::string onlyDropNamespace(rosbag::Bag& bag, const std::filesystem::path& path, const std::string& choose_with) {
+  const std::set<std::string> found = dropNamespaces(bag);
+  if (found.size() == 1) return *found.begin();
+  if (found.empty()) throw InputError(path.string(), "", "holds no drop (no topic NS/state of pds/PdsState messages)");
+  std::string list;
+  for (const std::string& ns : found) list += (list.empty() ? "" : ", ") + ns;
+  throw InputError(path.string(), "",
+                   "the bag holds a drop under each of " + list + " (NS/state): choose one with " + choose_with);
+}
+
+BagDrop readCheckedBag(const std::filesystem::path& path, const std::string& ns, UnnamedNamespace unnamed,
+                       const std::string& choose_with) {
   rosbag::Bag bag;
   bag.open(path.string(), rosbag::bagmode::Read);
   std::string chosen = ns;
+  if (chosen.empty() && unnamed == UnnamedNamespace::kOnlyOne) chosen = onlyDropNamespace(bag, path, choose_with);
   if (chosen.empty()) {
     for (const char* candidate : {"/flight", "/pds"})
       if (holdsTopic(bag, std::string(candidate) + "/state")) {
@@ -61,12 +86,13 @@ BagDrop readCheckedBag(const std::filesystem::path& path, const std::string& ns)
 }
 }  // namespace
 
-BagDrop readBagDrop(const std::filesystem::path& path, const std::string& ns) {
+BagDrop readBagDrop(const std::filesystem::path& path, const std::string& ns, UnnamedNamespace unnamed,
+                    const std::string& choose_with) {
   if (const std::string why = whyNotAnInputFile(path); !why.empty()) throw InputError(path.string(), "", "bag file " + why);
   // rosbag trusts the lengths in the file (a damaged one makes it allocate gigabytes): check first.
   replay::checkBagStructure(path);
   try {
-    return readCheckedBag(path, ns);
+    return readCheckedBag(path, ns, unnamed, choose_with);
   } catch (const InputError&) {
     throw;
   } catch (const std::runtime_error& e) {
@@ -76,8 +102,9 @@ BagDrop readBagDrop(const std::filesystem::path& path, const std::string& ns) {
   }
 }
 
-replay::DropRecord recordFromBag(const std::filesystem::path& bag, const std::string& ns) {
-  const BagDrop drop = readBagDrop(bag, ns);
+replay::DropRecord recordFromBag(const std::filesystem::path& bag, const std::string& ns, UnnamedNamespace unnamed,
+                                 const std::string& choose_with) {
+  const BagDrop drop = readBagDrop(bag, ns, unnamed, choose_with);
   replay::DropRecord r = recordFromStates(drop.states, drop.meta);
   r.csv_path = r.yaml_path = bag;
   return r;

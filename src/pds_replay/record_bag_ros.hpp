@@ -20,11 +20,22 @@ struct BagDrop {
   replay::DropRecordMeta meta;
 };
 
-// Reads the drop of namespace `ns` ("/flight", "/pds"), or with ns empty the first of /flight and
-// /pds the bag holds. Throws pds::InputError naming the bag and topic when it holds no drop.
-BagDrop readBagDrop(const std::filesystem::path& bag, const std::string& ns = "");
+// Which drop a bag read without a namespace gives.
+enum class UnnamedNamespace {
+  kFirstOfFlightAndPds,  // the first of /flight and /pds the bag holds (pds_bag_to_record, pds_replay)
+  kOnlyOne,  // the one NS whose NS/state holds pds/PdsState; a bag with several is refused, naming them
+};
+
+// Reads the drop of namespace `ns` ("/flight", "/pds"), or with ns empty the one `unnamed` picks
+// (a refusal of several ends with "choose one with `choose_with`"). Throws pds::InputError naming
+// the bag and topic when it holds no drop.
+BagDrop readBagDrop(const std::filesystem::path& bag, const std::string& ns = "",
+                    UnnamedNamespace unnamed = UnnamedNamespace::kFirstOfFlightAndPds,
+                    const std::string& choose_with = "--namespace");
 // The record the bag's states imply (see conversions_ros.hpp recordFromStates).
-replay::DropRecord recordFromBag(const std::filesystem::path& bag, const std::string& ns = "");
+replay::DropRecord recordFromBag(const std::filesystem::path& bag, const std::string& ns = "",
+                                 UnnamedNamespace unnamed = UnnamedNamespace::kFirstOfFlightAndPds,
+                                 const std::string& choose_with = "--namespace");
 
 // Throws pds::InputError when `bag` exists and is not a bag (a user's file, a folder): only a
 // bag is replaced.

@@ -72,7 +72,7 @@ TEST(CompareTool, AFailingRunLeavesNoDirectory) {
   EXPECT_NE(run(model + " --flight " + flight.string() + " --python /bin/false --out " + out.string()), 0);
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(anyStagingLeft(tmp.path()));
-  // Bad input: a missing record, a bag, an unknown channel weight.
+  // Bad input: a missing record, a missing bag, an unknown channel weight.
   EXPECT_NE(run(model + " --flight " + (tmp.path() / "nope").string() + " --out " + out.string()), 0);
   EXPECT_NE(run(model + " --flight flight.bag --out " + out.string()), 0);
   EXPECT_NE(run(model + " --flight " + flight.string() + " --weight pitchh=1 --out " + out.string()), 0);
