@@ -1,11 +1,14 @@
 #!/usr/bin/python3
 """A bag of a deployment starts with the drop: the bag's start (rosbag info's "start") is within one
 output period of the first /pds/state sample and of the scenario's start (release_time_s, in time
-since vehicle release), and no message is stamped before it.
+since vehicle release), and no message is stamped before it. `rosbag info` (the command-line tool)
+reads the bag and reports the same start and /pds/state as pds/PdsState.
 Usage: bag_start_check.py BAG RELEASE_TIME_S OUTPUT_RATE_HZ"""
+import subprocess
 import sys
 
 import rosbag
+import yaml
 
 
 def main():
@@ -16,6 +19,16 @@ def main():
         first_state_s = next(t.to_sec() for _, _, t in bag.read_messages(topics=["/pds/state"]))
         earliest = min((t.to_sec(), topic) for topic, _, t in bag.read_messages())
     problems = []
+    info = subprocess.run(["rosbag", "info", "--yaml", path], capture_output=True, text=True)
+    if info.returncode != 0:
+        problems.append("rosbag info %s failed: %s" % (path, info.stderr.strip()))
+    else:
+        described = yaml.safe_load(info.stdout)
+        if abs(float(described["start"]) - start_s) > 1e-6:
+            problems.append("rosbag info gives the start %s s, the bag API %.6f s" % (described["start"], start_s))
+        types = {t["topic"]: t["type"] for t in described.get("topics", [])}
+        if types.get("/pds/state") != "pds/PdsState":
+            problems.append("rosbag info lists /pds/state as %r" % types.get("/pds/state"))
     if abs(first_state_s - start_s) > period_s:
         problems.append("the first /pds/state is at %.6f s, the bag starts at %.6f s" % (first_state_s, start_s))
     if abs(start_s - release_s) > period_s:
