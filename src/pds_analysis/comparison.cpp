@@ -4,7 +4,9 @@
 #include <limits>
 
 #include "pds_analysis/simulated_record.hpp"
+#include "pds_common/angles.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/linear_interpolation.hpp"
 #include "pds_common/yaml_fields.hpp"
 
 namespace pds::analysis {
@@ -15,33 +17,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // rounding of release + k / rate against times read from a CSV).
 constexpr double kEndTolerance_s = 1e-6;
 
-double wrapPi(double a) { return a - 2.0 * M_PI * std::round(a / (2.0 * M_PI)); }
+double wrapPi(double a) { return wrapAngle(a, 2.0 * M_PI); }
 
 bool isCoefficient(Channel c) { return c == Channel::kCL || c == Channel::kCD || c == Channel::kCDSystem; }
-
-// Linear interpolation of (t, y) at the sorted times tq into out; NaN outside [t.front(), t.back()].
-void interpolateAt(const std::vector<double>& t, const std::vector<double>& y, const std::vector<double>& tq,
-                   bool angle, std::vector<double>& out) {
-  out.assign(tq.size(), kNaN);
-  if (t.empty()) return;
-  std::size_t j = 0;
-  for (std::size_t i = 0; i < tq.size(); ++i) {
-    const double q = tq[i];
-    if (q < t.front() - kEndTolerance_s || q > t.back() + kEndTolerance_s) continue;
-    if (t.size() == 1 || q >= t.back()) {
-      out[i] = y.back();
-      continue;
-    }
-    if (q <= t.front()) {
-      out[i] = y.front();
-      continue;
-    }
-    while (j + 2 < t.size() && t[j + 1] < q) ++j;
-    const double f = (q - t[j]) / (t[j + 1] - t[j]);
-    const double d = angle ? wrapPi(y[j + 1] - y[j]) : y[j + 1] - y[j];
-    out[i] = y[j] + f * d;
-  }
-}
 
 void readMap(CompareOptions& o, const YamlFields& f, const YAML::Node& n, const std::string& path, bool scales) {
   if (!n.IsMap()) f.fail(path, "expected a map of channel name: number");
@@ -146,7 +124,8 @@ void fillTrack(const replay::DropRecord& model_record, const FlightTarget& targe
   t_rel.resize(model_record.size());
   for (std::size_t i = 0; i < t_rel.size(); ++i) t_rel[i] = model_record.time_s[i] - model_record.meta.release_time_s;
   for (const ChannelInfo& info : channelInfos())
-    interpolateAt(t_rel, own[index(info.id)], target.t_rel_s, info.angle, m.values[index(info.id)]);
+    interpolateAscending(t_rel, own[index(info.id)], target.t_rel_s, kEndTolerance_s, info.angle ? 2.0 * M_PI : 0.0,
+                         m.values[index(info.id)]);
 }
 }  // namespace
 

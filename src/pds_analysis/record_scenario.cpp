@@ -4,51 +4,31 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <optional>
 
 #include "pds_common/angles.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/linear_interpolation.hpp"
 #include "pds_common/physical_bounds.hpp"
 
 namespace pds::analysis {
 
 namespace {
 
-double wrapDeg(double a) { return a - 360.0 * std::round(a / 360.0); }
+double wrapDeg(double a) { return wrapAngle(a, 360.0); }
 
-// Linear interpolation of `col` at t_s between the nearest finite samples on either side; an
-// exact-time finite sample is used as is. `angle_deg` unwraps the pair across +-180 deg.
-std::optional<double> valueAt(const replay::Column& time_s, const replay::Column& col, double t_s, bool angle_deg) {
-  if (col.empty()) return std::nullopt;
-  const auto upper = std::upper_bound(time_s.begin(), time_s.end(), t_s);
-  std::size_t hi = static_cast<std::size_t>(upper - time_s.begin());  // first sample after t_s
-  std::optional<std::size_t> before, after;
-  for (std::size_t i = hi; i-- > 0;)
-    if (std::isfinite(col[i])) {
-      before = i;
-      break;
-    }
-  if (before && time_s[*before] == t_s) return col[*before];
-  for (std::size_t i = hi; i < col.size(); ++i)
-    if (std::isfinite(col[i])) {
-      after = i;
-      break;
-    }
-  if (!before || !after) return std::nullopt;
-  const double t0 = time_s[*before], t1 = time_s[*after];
-  const double y0 = col[*before];
-  const double y1 = angle_deg ? y0 + wrapDeg(col[*after] - y0) : col[*after];
-  const double f = (t_s - t0) / (t1 - t0);
-  return y0 + f * (y1 - y0);
+// `col` at t_s between the nearest finite samples on either side (an exact-time finite sample as
+// is); NaN when a side has none or the column is absent.
+double valueAt(const replay::Column& time_s, const replay::Column& col, double t_s, bool angle_deg) {
+  return col.empty() ? NAN : interpolateFinite(time_s, col, t_s, angle_deg ? 360.0 : 0.0);
 }
 
 double required(const replay::DropRecord& rec, const replay::Column& col, const char* name, double t_s,
                 bool angle_deg = false) {
-  const auto v = valueAt(rec.time_s, col, t_s, angle_deg);
-  if (!v)
+  const double v = valueAt(rec.time_s, col, t_s, angle_deg);
+  if (std::isnan(v))
     throw InputError(rec.csv_path.string(), std::string("column ") + name,
                      "no finite sample on both sides of release_time_s = " + std::to_string(t_s) + " s");
-  return *v;
+  return v;
 }
 
 double median(std::vector<double> v) {
@@ -117,7 +97,7 @@ dynamics::InitialConditions initialConditionsAt(const replay::DropRecord& rec, d
   ic.yaw_rad = wrapDeg(required(rec, rec.yaw_deg, "yaw_deg", t_s, true)) * kDegToRad;
   const auto p = valueAt(rec.time_s, rec.p_dps, t_s, false), q = valueAt(rec.time_s, rec.q_dps, t_s, false),
              r = valueAt(rec.time_s, rec.r_dps, t_s, false);
-  if (p && q && r) ic.body_rates_radps = Eigen::Vector3d(*p, *q, *r) * kDegToRad;
+  if (!std::isnan(p) && !std::isnan(q) && !std::isnan(r)) ic.body_rates_radps = Eigen::Vector3d(p, q, r) * kDegToRad;
   return ic;
 }
 
@@ -157,7 +137,7 @@ dynamics::Scenario scenarioForRecord(const dynamics::Scenario& base, const repla
   if (!(s.duration_s > 0.0))
     throw InputError(rec.yaml_path.string(), "key release_time_s",
                      "release_time_s (" + shortNumber(m.release_time_s) + " s) is the record's last sample: nothing after "
-                     "release to simulate");
+                     "deployment start to simulate");
   if (const std::string why = sampleCountProblem(s.duration_s, s.output_rate_hz); !why.empty())
     throw InputError(rec.csv_path.string(), "",
                      "the record runs " + shortNumber(s.duration_s) + " s after release_time_s, too long to simulate at " +

@@ -10,4 +10,7 @@ inline constexpr double kDegToRad = M_PI / 180.0;
 
 inline double degrees(double rad) { return rad * kRadToDeg; }
 
+// `a` moved by whole periods into [-period/2, period/2] (period 2 pi for radians, 360 for degrees).
+inline double wrapAngle(double a, double period) { return a - period * std::round(a / period); }
+
 }  // namespace pds

@@ -1,20 +1,16 @@
 #include "pds_dynamics/effect.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+
+#include "pds_common/linear_interpolation.hpp"
 
 namespace pds::dynamics {
 
 double FlightInputs::relativeYawAt(double t) const {
   if (t_s.empty()) return 0.0;
-  if (t <= t_s.front()) return relative_yaw_rad.front();
-  if (t >= t_s.back()) return relative_yaw_rad.back();
-  const auto it = std::upper_bound(t_s.begin(), t_s.end(), t);
-  const std::size_t i = static_cast<std::size_t>(it - t_s.begin()) - 1;
-  const double f = (t - t_s[i]) / (t_s[i + 1] - t_s[i]);
-  return relative_yaw_rad[i] + f * (relative_yaw_rad[i + 1] - relative_yaw_rad[i]);
+  return interpolateLinear(t_s, relative_yaw_rad, t, OutsideTable::kHoldEnds);
 }
 
 void Effect::setParameter(const std::string& name, double v) {

@@ -19,7 +19,4 @@ class Environment {
   WindProfile wind_;
 };
 
-// Linear interpolation in a strictly increasing table, holding the end values.
-double interpolateHeld(const std::vector<double>& x, const std::vector<double>& y, double xq);
-
 }  // namespace pds::dynamics

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "pds_common/linear_interpolation.hpp"
 #include "pds_common/us1976_atmosphere.hpp"
 #include "pds_replay/parafoil_attitude.hpp"
 #include "pds_staging/stage_schedule.hpp"
@@ -23,13 +24,7 @@ double radians(double deg) { return deg * kRadPerDeg; }
 
 // Linear interpolation in the metadata's density table; NaN outside it (no extrapolation).
 double tableDensity(const AtmosphereTable& table, double alt_m) {
-  const auto& alt = table.alt_m;
-  if (!(alt_m >= alt.front() && alt_m <= alt.back())) return kNaN;
-  const auto upper = std::upper_bound(alt.begin(), alt.end(), alt_m);
-  if (upper == alt.end()) return table.rho_kgpm3.back();
-  const auto i = static_cast<std::size_t>(upper - alt.begin());
-  const double f = (alt_m - alt[i - 1]) / (alt[i] - alt[i - 1]);
-  return table.rho_kgpm3[i - 1] + f * (table.rho_kgpm3[i] - table.rho_kgpm3[i - 1]);
+  return interpolateLinear(table.alt_m, table.rho_kgpm3, alt_m, OutsideTable::kNaN);
 }
 
 double us1976Density(double alt_m) {
