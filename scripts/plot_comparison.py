@@ -39,10 +39,11 @@ def read_csv(path):
     return cols
 
 
-DEPLOYMENT_WINDOW_S = 30.0  # the right-hand panels: the first seconds after release, where the stages happen
+DEPLOYMENT_WINDOW_S = 30.0  # the right-hand panels: the first seconds after deployment start, where the stages happen
 
 
 def shade_stages(ax, starts, t_end):
+    """The stages shaded and numbered; `starts` and the axis are in record time (since vehicle release)."""
     for k, t0 in enumerate(starts):
         t1 = starts[k + 1] if k + 1 < len(starts) else t_end
         if k % 2 == 0:
@@ -52,10 +53,12 @@ def shade_stages(ax, starts, t_end):
 
 
 def channel_plot(spec, flight, data, channels, out):
-    """The whole drop on the left, the deployment window (the first DEPLOYMENT_WINDOW_S) on the right."""
+    """The whole drop on the left, the deployment window (the first DEPLOYMENT_WINDOW_S after deployment
+    start) on the right; the time axis is the records' time_s (since vehicle release)."""
     name = spec["channel"]
     info = channels[name]
-    t = data["t_rel_s"]
+    t = data["time_s"]
+    deployment = flight["deployment_start_s"]
     fig, axes = plt.subplots(2, 2, sharex="col", sharey="row", figsize=(12, 5.2),
                              gridspec_kw={"height_ratios": [3, 1.3], "width_ratios": [1.5, 1]})
     used = data[name + "_used"]
@@ -64,6 +67,8 @@ def channel_plot(spec, flight, data, channels, out):
         top, bottom = axes[0][col], axes[1][col]
         for ax in (top, bottom):
             shade_stages(ax, flight["stage_starts_s"], t[-1])
+            ax.axvline(deployment, color="0.3", lw=0.8, ls="--", zorder=1,
+                       label="deployment start" if ax is top else None)
         top.plot(t, fl, color="0.6", lw=0.8, label="flight (not compared)" if 0 in used else "flight")
         if 0 in used and 1 in used:
             top.plot(t, [v if u == 1 else math.nan for v, u in zip(fl, used)], color="k", lw=0.9,
@@ -78,10 +83,11 @@ def channel_plot(spec, flight, data, channels, out):
             bottom.text(0.5, 0.75, "no sample compared (see the channel table)", transform=bottom.transAxes,
                         ha="center", va="center", fontsize=8, color="0.3")
         bottom.set_xlabel(spec["x_label"])
-    t0 = t[0] if len(t) else 0.0
+    window_end = deployment + DEPLOYMENT_WINDOW_S
     axes[0][0].set_title("whole drop", fontsize=9)
-    axes[0][1].set_title("deployment window: the first %g s after release" % DEPLOYMENT_WINDOW_S, fontsize=9)
-    axes[0][1].set_xlim(min(t0, 0.0), min(DEPLOYMENT_WINDOW_S, t[-1]) if len(t) else DEPLOYMENT_WINDOW_S)
+    axes[0][1].set_title("deployment window: the first %g s after deployment start (t = %g s)"
+                         % (DEPLOYMENT_WINDOW_S, deployment), fontsize=9)
+    axes[0][1].set_xlim(deployment, min(window_end, t[-1]) if len(t) and t[-1] > deployment else window_end)
     axes[0][0].set_ylabel(wrapped(spec["y_label"]))
     axes[1][0].set_ylabel("model \u2212 flight" + ("" if info["unit"] == "-" else " [%s]" % info["unit"]))
     axes[0][0].legend(fontsize=8, loc="best")

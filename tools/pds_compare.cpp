@@ -126,9 +126,10 @@ analysis::ComparisonRun compare(const Args& a, analysis::CompareOptions o, const
 
 int main(int argc, char** argv) {
   CLI::App app{"Compare the PDS model with recorded drops (the study's \"Analysis of Results\"): simulate each flight from\n"
-               "its own metadata and initial state, reduce model and flight the same way, align on time since release\n"
-               "and report per channel, per stage, per parafoil-alpha bin, the worst time windows and the coefficient\n"
-               "view. Writes OUT/report.html, OUT/plots/*.png, OUT/comparison.json and the aligned channels (CSV).\n"
+               "its own metadata and initial state, reduce model and flight the same way, align on time since deployment\n"
+               "start and report per channel, per stage, per parafoil-alpha bin, the worst time windows and the coefficient\n"
+               "view; the report's times are the records' time_s (time since vehicle release). Writes OUT/report.html,\n"
+               "OUT/plots/*.png, OUT/comparison.json and the aligned channels (CSV).\n"
                "ROS bags: convert them first with pds_bag_to_record (a simulated bag gives a model record).\n"
                "Single-threaded; the same inputs give byte-identical files."};
   cli::setUpTool(app, "pds_compare");

@@ -377,7 +377,7 @@ FitFlight prepareFitFlight(const dynamics::Scenario& base, replay::DropRecord re
   }
   if (usable == 0)
     throw InputError(f.target.record.yaml_path.string(), "key release_time_s",
-                     "the record has no usable sample after release (t = " + fmt(f.target.release_time_s) +
+                     "the record has no usable sample after deployment start (t = " + fmt(f.target.release_time_s) +
                          " s): model and flight do not overlap in time, nothing to fit");
   dynamics::Scenario scenario = scenarioForRecord(base, f.target.record, f.target.reduction);
   return fitFlightFor(std::move(f.target), std::move(scenario));

@@ -49,11 +49,11 @@ void restrictFitBounds(FitBounds& b, const aero::AeroTable& prior, const std::ve
 struct FitFlight {
   FlightTarget target;
   dynamics::Scenario scenario;
-  // The model's own parafoil alpha and S' along this flight with the base (prior) table, after release.
+  // The model's own parafoil alpha and S' along this flight with the base (prior) table, after deployment start.
   std::vector<double> model_alpha_rad, model_area_m2;
 };
 
-// Throws pds::InputError when the record has no usable sample after release (nothing to compare).
+// Throws pds::InputError when the record has no usable sample after deployment start (nothing to compare).
 FitFlight prepareFitFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o);
 // A flight already reduced, with the scenario made for it: runs the model once for the alpha and
 // S' it flies (std::runtime_error when it diverges).

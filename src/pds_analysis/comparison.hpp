@@ -63,8 +63,8 @@ struct FlightTarget {
   std::string name;
   replay::DropRecord record;
   replay::FlightReduction reduction;
-  double release_time_s = 0.0;
-  std::vector<double> t_rel_s;   // time since release of each sample
+  double release_time_s = 0.0;   // deployment start, in record time (s since vehicle release)
+  std::vector<double> t_rel_s;   // time since deployment start of each sample (the alignment's axis)
   ChannelSeries values;          // the flight's channels (SI), as reduced
   ChannelSeries compared;        // the same, NaN where the sample is excluded
   std::array<ExclusionCounts, kChannelCount> excluded;
@@ -76,7 +76,7 @@ struct FlightTarget {
 
 FlightTarget prepareFlight(replay::DropRecord record, const CompareOptions& o);
 
-// A model drop on the flight's sample times (linear interpolation in time since release).
+// A model drop on the flight's sample times (linear interpolation in time since deployment start).
 struct ModelTrack {
   std::string label;
   ChannelSeries values;  // SI, NaN where the model has no sample

@@ -172,12 +172,14 @@ std::string comparisonHtml(const ComparisonRun& run) {
     << esc(run.model_source);
   for (const auto& o : run.overlays) h << " + overlay " << esc(o);
   h << "<br>Command: <code>" << esc(run.command_line) << "</code><br>Residual = model &minus; flight; fit % = 100 (1 "
-       "&minus; ||y &minus; &ycirc;|| / ||y &minus; mean y||) (MATLAB <code>compare</code>); times are seconds since "
-       "release. All numbers are in comparison.json; <a href=\"" << esc(run.index_link)
+       "&minus; ||y &minus; &ycirc;|| / ||y &minus; mean y||) (MATLAB <code>compare</code>); times are the records' "
+       "<code>time_s</code>, seconds since vehicle release (as in bags and sim time). All numbers are in comparison.json; <a href=\"" << esc(run.index_link)
     << "\">every page of this run</a>.</p>\n";
   costDefinitions(h, run);
   for (const FlightComparison& f : run.flights) {
-    h << "<h2>" << esc(f.target.name) << "</h2>\n<p class=summary>" << esc(f.summary) << "</p>\n";
+    h << "<h2>" << esc(f.target.name) << "</h2>\n<p class=note>Deployment start (stage 1 begins): t = "
+      << num(f.target.release_time_s, 2) << " s since vehicle release.</p>\n<p class=summary>" << esc(f.summary)
+      << "</p>\n";
     if (!f.notes.empty() || !f.target.reduction.notes.empty()) {
       h << "<ul class=note>";
       for (const auto& n : f.notes) h << "<li>" << esc(n) << "</li>";

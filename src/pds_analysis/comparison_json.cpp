@@ -1,5 +1,6 @@
 // comparison.json: every number of a comparison run (declared in comparison_output.hpp). Channel
-// metrics are in the channel's display unit (given as "unit"); times are seconds since release.
+// metrics are in the channel's display unit (given as "unit"); times are the records' time_s
+// (seconds since vehicle release); a flight's deployment start (its release_time_s) is given.
 #include <cmath>
 
 #include "pds_analysis/cost_text.hpp"
@@ -142,6 +143,8 @@ nlohmann::json comparisonJson(const ComparisonRun& run) {
                {"name", f.target.name},
                {"record", f.target.record.csv_path.string()},
                {"release_time_s", f.target.release_time_s},
+               {"deployment_start_s", f.target.release_time_s},
+               {"time_axis", kTimeAxisLabel},
                {"samples", f.target.t_rel_s.size()},
                {"scenario_notes", f.notes},
                {"reduction_notes", f.target.reduction.notes},
@@ -150,7 +153,7 @@ nlohmann::json comparisonJson(const ComparisonRun& run) {
                {"table_csv", f.table ? json(tableCsvName(f)) : json(nullptr)},
                {"summary", f.summary}};
     json starts = json::array();
-    for (const auto& s : f.target.record.meta.stages) starts.push_back(s.start_s - f.target.release_time_s);
+    for (const auto& s : f.target.record.meta.stages) starts.push_back(s.start_s);
     fj["stage_starts_s"] = starts;
     json plots = json::array();
     for (const PlotSpec& p : plotSpecs(f))

@@ -42,7 +42,7 @@ std::string alignedCsvName(const FlightComparison& f) { return f.id + "_aligned.
 std::string tableCsvName(const FlightComparison& f) { return f.id + "_table.csv"; }
 
 std::vector<PlotSpec> plotSpecs(const FlightComparison& f) {
-  const std::string time = "time since release [s]";
+  const std::string time = kTimeAxisLabel;
   const std::string alpha = axisLabel(channelInfo(Channel::kAlphaParafoil));
   std::vector<PlotSpec> p;
   for (const ChannelInfo& i : channelInfos())
@@ -62,7 +62,8 @@ void writeAlignedCsv(const FlightComparison& f, const fs::path& path) {
   writeFileAtomically(path, [&](std::ostream& o) {
     o << "# aligned channels of " << t.name << " (display units: deg for angles); model index m = 0 base";
     if (f.models.size() > 1) o << ", 1 with overlay";
-    o << "; residual = model - flight; <ch>_used = 1 where the sample enters the comparison\n";
+    o << "; residual = model - flight; <ch>_used = 1 where the sample enters the comparison; time_s = time since "
+         "vehicle release, t_rel_s = time since deployment start (" << t.release_time_s << " s)\n";
     o << "time_s,t_rel_s,stage,area_m2,wind_unreliable";
     for (const ChannelInfo& i : channelInfos()) {
       o << ',' << i.name << "_flight," << i.name << "_used";

@@ -37,6 +37,9 @@ struct ComparisonRun {
   std::string index_link = "index.html";  // the run's index page, relative to report.html
 };
 
+// The time axis of every report and plot: the records' time_s, as in bags and sim time.
+inline constexpr const char* kTimeAxisLabel = "time since vehicle release [s]";
+
 // File names inside the output directory (relative), shared by the JSON, the HTML and the plotter.
 std::string alignedCsvName(const FlightComparison& f);
 std::string tableCsvName(const FlightComparison& f);

@@ -31,12 +31,13 @@ ChannelComparison channelComparison(const FlightTarget& t, const ModelTrack& m, 
     const double y = t.compared[c][i];
     const double r = residual(info.id, m.values[c][i], y);
     if (!std::isfinite(r)) continue;
-    all.add(y, r, t.t_rel_s[i]);
-    stage[bucketOf(t, i)].add(y, r, t.t_rel_s[i]);
+    const double time_s = t.record.time_s[i];
+    all.add(y, r, time_s);
+    stage[bucketOf(t, i)].add(y, r, time_s);
     if (std::isfinite(a[i]) && !bin_lo.empty()) {
       const auto k = static_cast<std::size_t>(
           std::clamp(std::floor((a[i] - bin_lo.front()) / bin_width), 0.0, static_cast<double>(bin_lo.size() - 1)));
-      alpha[k].add(y, r, t.t_rel_s[i]);
+      alpha[k].add(y, r, time_s);
     }
   }
   cc.all = all.result();
@@ -93,8 +94,8 @@ std::vector<ResidualWindow> worstWindows(const FlightTarget& t, const std::vecto
     if (overlaps) continue;
     taken.push_back(k);
     ResidualWindow w;
-    w.start_s = t.t_rel_s[k.lo];
-    w.end_s = t.t_rel_s[k.hi - 1];
+    w.start_s = t.record.time_s[k.lo];
+    w.end_s = t.record.time_s[k.hi - 1];
     w.mean_weighted_sq = k.mean;
     double best = -1.0, total = 0.0;
     for (const ChannelInfo& info : channelInfos()) {
@@ -179,8 +180,13 @@ std::vector<StageCoefficientView> coefficientView(const FlightTarget& t, const M
     StageCoefficientView v;
     v.bucket = static_cast<int>(s + 1);
     v.start_s = r.bucket_start_s[s + 1];
-    v.end_s = s + 2 < r.bucket_start_s.size() ? r.bucket_start_s[s + 2] : t.t_rel_s.back();
+    v.end_s = s + 2 < r.bucket_start_s.size() ? r.bucket_start_s[s + 2] : t.record.time_s.back();
     v.early_end_s = std::min(v.end_s, v.start_s + o.early_stage_s);
+    // Early samples are chosen on time since deployment start, as the comparison's maths always were.
+    const double start_rel_s = t.record.meta.stages[s].start_s - t.release_time_s;
+    const double end_rel_s =
+        s + 1 < t.stage_count ? t.record.meta.stages[s + 1].start_s - t.release_time_s : t.t_rel_s.back();
+    const double early_end_rel_s = std::min(end_rel_s, start_rel_s + o.early_stage_s);
     DifferenceAccumulator L, D, Le, De;
     for (std::size_t i = 0; i < t.t_rel_s.size(); ++i) {
       if (t.stage[i] != static_cast<int>(s)) continue;
@@ -188,7 +194,7 @@ std::vector<StageCoefficientView> coefficientView(const FlightTarget& t, const M
       const double af = t.values[a][i], am = m.values[a][i];
       L.add(t.compared[cl][i], m.values[cl][i], r.table_CL[i], w, af, am);
       D.add(t.compared[cd][i], m.values[cd][i], r.table_CD[i], w, af, am);
-      if (t.t_rel_s[i] < v.early_end_s) {
+      if (t.t_rel_s[i] < early_end_rel_s) {
         Le.add(t.compared[cl][i], m.values[cl][i], r.table_CL[i], w, af, am);
         De.add(t.compared[cd][i], m.values[cd][i], r.table_CD[i], w, af, am);
       }
@@ -214,8 +220,8 @@ ComparisonReport compareInDetail(const FlightTarget& t, const ModelTrack& m, con
   const std::size_t n = t.t_rel_s.size();
 
   r.bucket_start_s.assign(bucketCount(t), 0.0);
-  r.bucket_start_s[0] = n ? t.t_rel_s.front() : 0.0;
-  for (std::size_t s = 0; s < t.stage_count; ++s) r.bucket_start_s[s + 1] = t.record.meta.stages[s].start_s - t.release_time_s;
+  r.bucket_start_s[0] = n ? t.record.time_s.front() : 0.0;
+  for (std::size_t s = 0; s < t.stage_count; ++s) r.bucket_start_s[s + 1] = t.record.meta.stages[s].start_s;
 
   const double bin_width = o.alpha_bin_deg * M_PI / 180.0;
   const std::vector<double>& alpha = t.values[index(Channel::kAlphaParafoil)];

@@ -31,7 +31,7 @@ struct ChannelComparison {
 };
 
 struct ResidualWindow {
-  double start_s = 0.0, end_s = 0.0;  // since release
+  double start_s = 0.0, end_s = 0.0;  // record time (s since vehicle release)
   double mean_weighted_sq = 0.0;      // mean over the window of sum_c w_c (r_c / scale_c)^2
   Channel dominant;                   // the channel contributing most
   double dominant_share = 0.0;        // its share of the window's score
@@ -39,7 +39,7 @@ struct ResidualWindow {
 };
 
 // Flight minus model of one coefficient over a set of samples. "model" is the coefficient reduced
-// from the simulated drop at the same time since release (same reduction, so its errors cancel);
+// from the simulated drop at the same time since deployment start (same reduction, so its errors cancel);
 // "table" is the model's aero table at the flight's reduced parafoil alpha. Weighted means weigh each
 // sample by the flight's q S' (the force the coefficient makes), so that the first instants of a
 // stage, where S' is small and force / (q S') is mostly noise, count little.
@@ -54,7 +54,7 @@ struct CoefficientDifference {
 
 struct StageCoefficientView {
   int bucket = 0;
-  double start_s = 0.0, end_s = 0.0;        // since release
+  double start_s = 0.0, end_s = 0.0;        // record time (s since vehicle release)
   double early_end_s = 0.0;                 // start + early_stage_s, clipped to the stage
   CoefficientDifference CL, CD;             // the whole stage
   CoefficientDifference CL_early, CD_early; // its first early_stage_s
@@ -64,7 +64,7 @@ struct ComparisonReport {
   std::string flight_name, model_label;
   WeightedResiduals residuals;
   std::vector<ChannelComparison> channels;  // indexed by Channel
-  std::vector<double> bucket_start_s;       // since release, per stage bucket
+  std::vector<double> bucket_start_s;       // record time (s since vehicle release), per stage bucket
   std::vector<double> bucket_cost;          // sum_c w_c mean_{t in bucket} (r / scale)^2
   std::vector<double> alpha_bin_lo_rad;     // lower edges; each bin is alpha_bin_deg wide
   std::vector<ResidualWindow> worst_windows;

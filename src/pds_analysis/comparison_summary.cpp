@@ -83,7 +83,7 @@ std::string plainSummary(const ComparisonReport& r, const ComparisonReport* afte
     s += " The model is worst in " + std::string(i.label) + " (" + num(100.0 * worst->cost / r.residuals.cost, 0) +
          " % of the cost; RMSE " + display(worst->channel, worst->all.rmse, 2) + ", fit " +
          num(worst->all.fit_percent, 1) + " %, largest error " + display(worst->channel, worst->all.max_abs_error, 2) +
-         " at t = " + num(worst->all.max_error_t_s, 2) + " s after release).";
+         " at t = " + num(worst->all.max_error_t_s, 2) + " s since vehicle release).";
   }
   std::size_t wb = 0;
   for (std::size_t b = 1; b < r.bucket_cost.size(); ++b)

@@ -436,8 +436,8 @@ WhereItActs whereItActs(const std::vector<DiagnosisFlight>& flights, const Candi
     if (!(peak > 0.0)) continue;
     for (std::size_t i = 0; i < n; ++i) {
       if (change[i] < kActsFraction * peak) continue;
-      lo_t = std::min(lo_t, f.target.t_rel_s[i]);
-      hi_t = std::max(hi_t, f.target.t_rel_s[i]);
+      lo_t = std::min(lo_t, f.target.record.time_s[i]);
+      hi_t = std::max(hi_t, f.target.record.time_s[i]);
       const double a = f.target.values[index(Channel::kAlphaParafoil)][i];
       if (std::isfinite(a)) {
         lo_a = std::min(lo_a, a);

@@ -99,7 +99,7 @@ struct ParameterEstimate {
 };
 
 struct WhereItActs {
-  double t_start_s = 0.0, t_end_s = 0.0;  // time since release
+  double t_start_s = 0.0, t_end_s = 0.0;  // record time (s since vehicle release)
   std::vector<int> stages;                // 1-based
   double alpha_lo_deg = 0.0, alpha_hi_deg = 0.0;
   std::vector<std::string> channels;      // most changed first

@@ -333,7 +333,7 @@ void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<Diag
     const CandidateVerdict& v = r.ranking.front();
     h << "<h3>Leader: " << esc(v.candidate.label) << "</h3><p>" << esc(v.candidate.description) << "</p><ul>";
     h << "<li>acts from t = " << fixedText(v.acts.t_start_s, 1) << " to " << fixedText(v.acts.t_end_s, 1)
-      << " s after release, in stage(s)";
+      << " s since vehicle release, in stage(s)";
     for (int s : v.acts.stages) h << " " << s;
     h << ", at parafoil alpha " << fixedText(v.acts.alpha_lo_deg, 1) << " to " << fixedText(v.acts.alpha_hi_deg, 1)
       << " deg</li>";

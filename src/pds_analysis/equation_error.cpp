@@ -115,7 +115,7 @@ EquationErrorFlight prepareEquationErrorFlight(const replay::DropRecord& record,
                                                       o.smoothing_window_s, o.smoothing_order)
                            .derivative;
   if (f.used.empty())
-    throw std::runtime_error("flight " + f.name + ": no sample after release with S' >= " +
+    throw std::runtime_error("flight " + f.name + ": no sample after deployment start with S' >= " +
                              std::to_string(o.coefficient_min_area_m2) + " m^2 and finite C_L, C_D: nothing to compare");
   f.noise_cost = costAgainst(f, replay::reduceFlight(smoothedRecord(record, 0.5), ro));
   return f;

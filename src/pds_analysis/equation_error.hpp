@@ -26,7 +26,7 @@ struct EquationErrorFlight {
   replay::DropRecord record;
   dynamics::Scenario scenario;  // the record's scenario (clock and schedule in record time, as the simulator's)
   CompareOptions compare;
-  double release_time_s = 0.0;
+  double release_time_s = 0.0;  // deployment start, in record time
   double weight_n = 0.0;  // M g of the reduction
   // The flight's reduction and the samples that enter (S' >= compare.coefficient_min_area_m2 and
   // C_L, C_D, alpha finite), in time order.

@@ -348,8 +348,8 @@ WhereItActs whereItActs(const Context& cx, const CandidateVerdict& v) {
     for (std::size_t k = 0; k < change.size(); ++k) {
       if (change[k] < kActsFraction * peak) continue;
       const std::size_t i = f.used[k];
-      lo_t = std::min(lo_t, f.t_rel_s[i]);
-      hi_t = std::max(hi_t, f.t_rel_s[i]);
+      lo_t = std::min(lo_t, f.record.time_s[i]);
+      hi_t = std::max(hi_t, f.record.time_s[i]);
       lo_a = std::min(lo_a, a.alpha_rad[k]);
       hi_a = std::max(hi_a, a.alpha_rad[k]);
       const int stage = staging::stageIndexAt(f.scenario.schedule, f.record.time_s[i]) + 1;

@@ -14,7 +14,7 @@ struct FitMetrics {
   double fit_percent = kNaN;    // 100 (1 - ||y - yhat|| / ||y - mean(y)||), MATLAB `compare`'s NRMSE fit
   double theil_u = kNaN;        // sqrt(mean r^2) / (sqrt(mean yhat^2) + sqrt(mean y^2)): 0 perfect, 1 worst
   double max_abs_error = kNaN;  // largest |r|
-  double max_error_t_s = kNaN;  // its time (since release)
+  double max_error_t_s = kNaN;  // its time (the record's time_s: s since vehicle release)
 };
 
 // Adds pairs one at a time (flight y, residual r = yhat - y already wrapped for angles, time).

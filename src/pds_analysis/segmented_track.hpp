@@ -1,7 +1,7 @@
 // Segmented output error (multiple shooting; Bock 1981; Jategaonkar, Flight Vehicle System
 // Identification, 2nd ed., ch. 5): the model is restarted from the record's measured state every
 // half window and run one window; each flight sample is scored against the window that has run at
-// least half a window before it (samples of the first half window against the run from release).
+// least half a window before it (samples of the first half window against the run from deployment start).
 // A model that would settle in the other trim over a whole free flight is then judged on how it
 // moves over a few seconds from where the flight really is, so one basin flip cannot swamp the
 // evidence of the whole drop.
@@ -22,16 +22,16 @@ struct SegmentWindows {
 // Throws std::invalid_argument unless window_s is finite and at least 2 output periods of `scenario`.
 void validateSegmentWindows(const SegmentWindows& w, const dynamics::Scenario& scenario);
 
-// The restart times (s since release; 0 first) for a flight of `duration_s`.
+// The restart times (s since deployment start; 0 first) for a flight of `duration_s`.
 std::vector<double> segmentStarts(const SegmentWindows& w, double duration_s);
-// The window (index into segmentStarts) that scores a sample at `t_rel_s` s since release.
+// The window (index into segmentStarts) that scores a sample at `t_rel_s` s since deployment start.
 std::size_t segmentOf(const SegmentWindows& w, double t_rel_s, std::size_t window_count);
 
-// The scenario restarted at `t_rel_s` s after release from the record's state there: the vehicle's
+// The scenario restarted at `t_rel_s` s after deployment start from the record's state there: the vehicle's
 // measured position, velocity, attitude and rates, the relative yaw the reduction estimates (vehicle
 // yaw - track heading, 0 where unknown) and the given relative pitch. Stages whose start is past
 // keep their recorded starts (time triggers fire at their planned time). At t_rel_s <= 0: the
-// scenario's own release.
+// scenario's own start.
 dynamics::Scenario restartedScenario(const dynamics::Scenario& scenario, const FlightTarget& target, double t_rel_s,
                                      double run_s, double rel_pitch_rad = 0.0);
 

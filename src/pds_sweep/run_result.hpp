@@ -25,7 +25,7 @@ struct RunResult {
   bool high_trim = false;
   // Peaks over the output samples up to the end (or up to the divergence).
   double peak_line_load_n = kNaN;   // |force of the lines on the vehicle| (confluence force)
-  double peak_line_load_t_s = kNaN;  // since release
+  double peak_line_load_t_s = kNaN;  // since deployment start (release_time_s)
   int peak_line_load_stage = 0;     // 1-based stage at the peak, 0 before stage 1
   // Peak line load while stage 1 inflates and holds (until stage 2 fires): with stages combined,
   // the load of the larger first opening the study asks to examine.
@@ -34,7 +34,7 @@ struct RunResult {
   double peak_vehicle_accel_mps2 = kNaN;  // |inertial acceleration of the vehicle CG|
   double peak_load_factor_g = kNaN;       // |specific force at the CG| / g (what an accelerometer feels)
   std::string ended_by;  // duration, ground, diverged, invalid
-  double end_t_s = kNaN;  // since release: last sample, or the divergence time
+  double end_t_s = kNaN;  // since deployment start: last sample, or the divergence time
   int diverged_stage = 0;  // 1-based stage the divergence happened in
 };
 

@@ -5,10 +5,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "compare_test_support.hpp"
+#include "pds_replay/drop_record.hpp"
 
 namespace {
 
@@ -54,8 +56,36 @@ TEST(CompareTool, WritesTheCompleteReport) {
       EXPECT_TRUE(m["channels"][ch]["all"].contains(key)) << ch << "." << key;
   }
   EXPECT_EQ(m["stages"].size(), 6u);  // pre-deployment and five stages
+  // One time base: every time is the record's time_s (since vehicle release; this record starts at
+  // its deployment start, 104 s), not time since deployment start (which would start at 0).
+  const pds::replay::DropRecord rec = pds::replay::readDropRecord(flight);
+  const double first_s = rec.time_s.front(), last_s = rec.time_s.back();
+  ASSERT_GT(first_s, 100.0);
+  EXPECT_EQ(f["deployment_start_s"].get<double>(), rec.meta.release_time_s);
+  EXPECT_EQ(f["time_axis"].get<std::string>(), "time since vehicle release [s]");
+  ASSERT_EQ(f["stage_starts_s"].size(), rec.meta.stages.size());
+  for (std::size_t k = 0; k < rec.meta.stages.size(); ++k) {
+    EXPECT_EQ(f["stage_starts_s"][k].get<double>(), rec.meta.stages[k].start_s) << k;
+    EXPECT_EQ(m["stages"][k + 1]["start_s"].get<double>(), rec.meta.stages[k].start_s) << k;
+  }
+  EXPECT_EQ(m["stages"][0]["start_s"].get<double>(), first_s);
+  ASSERT_FALSE(m["worst_windows"].empty());
+  for (const auto& w : m["worst_windows"]) {
+    EXPECT_GE(w["start_s"].get<double>(), first_s);
+    EXPECT_LE(w["end_s"].get<double>(), last_s);
+  }
+  const double worst_t_s = m["channels"]["Vz"]["all"]["max_error_t_s"].get<double>();
+  EXPECT_TRUE(worst_t_s >= first_s && worst_t_s <= last_s) << worst_t_s;
+  std::ifstream page_in(out / "report.html");
+  const std::string page((std::istreambuf_iterator<char>(page_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("seconds since vehicle release"), std::string::npos);
+  EXPECT_NE(page.find("Deployment start (stage 1 begins): t = 104.00 s"), std::string::npos);
+  EXPECT_EQ(page.find("since release"), std::string::npos);
   EXPECT_GE(f["plots"].size(), 12u);
   for (const auto& p : f["plots"]) {
+    if (p["kind"] == "channel") {
+      EXPECT_EQ(p["x_label"].get<std::string>(), "time since vehicle release [s]");
+    }
     const fs::path png = out / p["file"].get<std::string>();
     EXPECT_TRUE(fs::is_regular_file(png)) << png;
     EXPECT_GT(fs::file_size(png), 1000u) << png;
