@@ -4,7 +4,9 @@ names, writes every PNG listed under flights[i].plots. Called by pds_compare wit
 
 Channel plots: model against flight with the stages shaded, residual (model - flight) below.
 Coefficient plots: C_L, C_D and Cm_conf against parafoil alpha, flight-derived against the model's
-(reduced from the simulated drop, and the aero table)."""
+(reduced from the simulated drop, and the aero table).
+Alpha sources: the flight's parafoil alpha from the true parafoil pitch and from the vehicle pitch (the
+study's formula as written) together, the relative yaw that parts them below, gaps in the wind shaded."""
 import array
 import csv
 import math
@@ -143,6 +145,57 @@ def cm_conf_plot(spec, flight, data, table, out):
     save(fig, out, 90)
 
 
+def shade_flagged(ax, t, flags, colour, label):
+    """Shades the runs of samples where flags == 1."""
+    start = None
+    for k, f in enumerate(list(flags) + [0]):
+        if f == 1 and start is None:
+            start = k
+        elif f != 1 and start is not None:
+            ax.axvspan(t[start], t[min(k, len(t) - 1)], color=colour, alpha=0.35, lw=0, zorder=0,
+                       label=label if label else None)
+            label = None
+            start = None
+
+
+def alpha_sources_plot(spec, flight, data, channels, pitch_source, out):
+    """The flight's parafoil alpha from the vehicle pitch (the study's formula as written) and from the
+    true parafoil pitch (-gamma + true pitch - rigging - hanging, the same offsets), plus the one in use
+    when it is neither; whole drop and deployment window; relative yaw below."""
+    t = data["time_s"]
+    deployment = flight["deployment_start_s"]
+    literal = data["alpha_parafoil_vehicle_pitch_flight"]
+    # Both alphas subtract the same rigging and hanging angles from -gamma + a pitch.
+    corrected = [a - p + q for a, p, q in zip(literal, data["vehicle_pitch_flight"], data["true_parafoil_pitch_flight"])]
+    fig, axes = plt.subplots(2, 2, sharex="col", sharey="row", figsize=(12, 5.2),
+                             gridspec_kw={"height_ratios": [3, 1.3], "width_ratios": [1.5, 1]})
+    in_use = " (in use)"
+    for col in (0, 1):
+        top, bottom = axes[0][col], axes[1][col]
+        for ax in (top, bottom):
+            shade_stages(ax, flight["stage_starts_s"], t[-1])
+            ax.axvline(deployment, color="0.3", lw=0.8, ls="--", zorder=1)
+        shade_flagged(top, t, data["wind_filled"], "tab:cyan", "wind interpolated or held" if col == 0 else None)
+        top.plot(t, literal, color="tab:orange", lw=0.9, label="from the vehicle pitch (the study's formula)" +
+                 (in_use if pitch_source == "vehicle_pitch" else ""))
+        top.plot(t, corrected, color="k", lw=0.9, label="from the true parafoil pitch" +
+                 (in_use if pitch_source == "true_parafoil_pitch" else ""))
+        if pitch_source not in ("vehicle_pitch", "true_parafoil_pitch"):
+            top.plot(t, data["alpha_parafoil_flight"], color="tab:blue", lw=0.9, label="%s%s" % (pitch_source, in_use))
+        bottom.plot(t, data["relative_yaw_flight"], color="tab:purple", lw=0.8)
+        bottom.axhline(0.0, color="k", lw=0.6)
+        bottom.set_xlabel(spec["x_label"])
+    axes[0][0].set_title("whole drop", fontsize=9)
+    axes[0][1].set_title("deployment window: the first %g s after deployment start" % DEPLOYMENT_WINDOW_S, fontsize=9)
+    axes[0][1].set_xlim(deployment, min(deployment + DEPLOYMENT_WINDOW_S, t[-1]) if len(t) and t[-1] > deployment
+                        else deployment + DEPLOYMENT_WINDOW_S)
+    axes[0][0].set_ylabel(wrapped(spec["y_label"]))
+    axes[1][0].set_ylabel(wrapped(channels["relative_yaw"]["axis_label"]))
+    axes[0][0].legend(fontsize=8, loc="best")
+    fig.suptitle(spec["title"], fontsize=10)
+    save(fig, out, 80)
+
+
 def main():
     root, run = output_dir("plot_comparison.py", "pds_compare", "comparison.json")
     channels = {c["name"]: c for c in run["channels"]}
@@ -155,6 +208,8 @@ def main():
                 channel_plot(spec, flight, data, channels, out)
             elif spec["kind"] == "coefficient":
                 coefficient_plot(spec, flight, data, table, out)
+            elif spec["kind"] == "alpha_sources":
+                alpha_sources_plot(spec, flight, data, channels, run["options"]["parafoil_pitch"], out)
             else:
                 cm_conf_plot(spec, flight, data, table, out)
     return 0

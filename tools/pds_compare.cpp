@@ -9,6 +9,7 @@
 #include "pds_analysis/before_after.hpp"
 #include "pds_analysis/comparison_output.hpp"
 #include "pds_analysis/record_scenario.hpp"
+#include "pds_analysis/reduction_options_cli.hpp"
 #include "pds_analysis/run_summary.hpp"
 #include "pds_common/cli_checks.hpp"
 #include "pds_common/input_error.hpp"
@@ -140,6 +141,7 @@ int main(int argc, char** argv) {
                  "--model-record bags: as --bag-namespace (e.g. /pds beside --bag-namespace /flight on one bag)");
   app.add_option("--out", a.out, kOutputFolderHelp)->required();
   app.add_option("--overlay", a.overlays, "scenario overlay applied to the model; the report shows before and after");
+  analysis::addReductionOptions(app, o);
   app.add_option("--weights", a.weights_file, "YAML with weights: {channel: w} and optionally scales: {channel: SI}");
   app.add_option("--weight", a.weights, "one weight, channel=value (after --weights); repeatable");
   app.add_option("--alpha-bin-deg", o.alpha_bin_deg, "width of the parafoil-alpha bins")->check(cli::finiteIn(0.01, 90, "deg"));

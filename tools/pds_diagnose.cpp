@@ -11,6 +11,7 @@
 #include "pds_analysis/before_after.hpp"
 #include "pds_analysis/diagnosis_output.hpp"
 #include "pds_analysis/diagnosis_report.hpp"
+#include "pds_analysis/reduction_options_cli.hpp"
 #include "pds_dynamics/effect_registry.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/cli_checks.hpp"
@@ -82,6 +83,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-iterations", opt.lm.max_iterations,
                  "iteration limit of each candidate's fit (its held-out fits: at most 8)")
       ->check(cli::countIn(1, cli::kMaxIterations));
+  analysis::addReductionOptions(app, opt.compare);
   app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
   app.add_option("--python", python, "python with matplotlib for the leader's before/after plots");
   cli::addNoPlotsFlag(app, no_plots, "the before/after comparison");

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "pds_analysis/aero_fit_output.hpp"
+#include "pds_analysis/reduction_options_cli.hpp"
 #include "pds_analysis/run_summary.hpp"
 #include "pds_common/cli_checks.hpp"
 #include "pds_common/heap_retention.hpp"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-iterations", opt.lm.max_iterations, "lm: iteration limit (at least 1)")
       ->check(cli::countIn(1, cli::kMaxIterations));
   cli::addThreadsOption(app, opt.lm.threads, "lm: Jacobian threads");
+  analysis::addReductionOptions(app, opt.compare);
   app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
   app.add_option("--python", python, "python with matplotlib for the plots");
   cli::addNoPlotsFlag(app, no_plots, "the before/after comparison");

@@ -75,6 +75,8 @@ replay::FlightReductionOptions reductionOptions(const replay::DropRecordMeta& me
   r.total_mass_kg = replay::vehicleAndParafoilMass_kg(meta);
   r.smoothing_window_s = o.smoothing_window_s;
   r.smoothing_order = o.smoothing_order;
+  r.parafoil_pitch = o.parafoil_pitch;
+  r.wind_gaps = o.wind_gaps;
   return r;
 }
 

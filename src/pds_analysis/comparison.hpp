@@ -29,6 +29,8 @@ struct CompareOptions {
   // The reduction, the same for flight and model.
   double smoothing_window_s = replay::kDefaultSmoothingWindow_s;
   int smoothing_order = replay::kDefaultSmoothingOrder;
+  replay::ParafoilPitchSource parafoil_pitch = replay::FlightReductionOptions{}.parafoil_pitch;
+  replay::WindGapPolicy wind_gaps = replay::FlightReductionOptions{}.wind_gaps;
   // C_L and C_D are force / (q S'): at the start of stage 1, S' is a few m^2 and the ratio is noise.
   double coefficient_min_area_m2 = 20.0;
   // Vh (wind corrected) skips samples where the FADS wind is flagged unreliable. The diagnosis

@@ -26,6 +26,8 @@ const std::array<ChannelInfo, kChannelCount>& channelInfos() {
       {Channel::kVehiclePitch, "vehicle_pitch", "vehicle pitch", "deg", kDeg, kAngleScale_rad, 0.0, true},
       {Channel::kVehicleRoll, "vehicle_roll", "vehicle roll", "deg", kDeg, kAngleScale_rad, 0.0, true},
       {Channel::kAltitude, "alt", "altitude", "m", 1.0, kAltitudeScale_m, 0.0, false},
+      {Channel::kAlphaParafoilVehiclePitch, "alpha_parafoil_vehicle_pitch", "parafoil alpha from the vehicle pitch",
+       "deg", kDeg, kAngleScale_rad, 0.0, true},
   }};
   return infos;
 }
@@ -61,6 +63,7 @@ void channelsFromReduction(const replay::DropRecord& rec, const replay::FlightRe
   set(Channel::kRelativeYaw, red.relative_yaw_rad);
   set(Channel::kCDSystem, red.CD_system);
   set(Channel::kDynamicPressure, red.q_pa);
+  set(Channel::kAlphaParafoilVehiclePitch, red.alpha_parafoil_vehicle_pitch_rad);
   auto radians = [&](Channel c, const std::vector<double>& deg) {
     std::vector<double>& r = s[index(c)];
     r.resize(deg.size());

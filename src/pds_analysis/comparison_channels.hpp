@@ -31,6 +31,7 @@ enum class Channel : int {
   kVehiclePitch,
   kVehicleRoll,
   kAltitude,
+  kAlphaParafoilVehiclePitch,  // the study's alpha formula with the raw vehicle pitch, beside kAlphaParafoil
   kCount
 };
 inline constexpr std::size_t kChannelCount = static_cast<std::size_t>(Channel::kCount);

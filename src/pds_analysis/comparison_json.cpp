@@ -109,6 +109,14 @@ json reportJson(const ComparisonReport& r, const CompareOptions& o) {
   return j;
 }
 
+json windGapsJson(const replay::FlightReduction& r) {
+  json gaps = json::array();
+  for (const replay::WindGap& g : r.wind_gaps)
+    gaps.push_back({{"start_s", g.start_s}, {"end_s", g.end_s}, {"samples", g.last - g.first + 1},
+                    {"filled", g.held ? "held" : "interpolated"}});
+  return gaps;
+}
+
 json optionsJson(const CompareOptions& o) {
   json w = json::object(), s = json::object();
   for (const ChannelInfo& i : channelInfos()) {
@@ -119,6 +127,8 @@ json optionsJson(const CompareOptions& o) {
           {"scales_si", s},
           {"smoothing_window_s", o.smoothing_window_s},
           {"smoothing_order", o.smoothing_order},
+          {"parafoil_pitch", replay::name(o.parafoil_pitch)},
+          {"wind_gaps", replay::name(o.wind_gaps)},
           {"coefficient_min_area_m2", o.coefficient_min_area_m2},
           {"exclude_unreliable_wind", o.exclude_unreliable_wind},
           {"alpha_bin_deg", o.alpha_bin_deg},
@@ -149,6 +159,7 @@ nlohmann::json comparisonJson(const ComparisonRun& run) {
                {"scenario_notes", f.notes},
                {"reduction_notes", f.target.reduction.notes},
                {"missing_columns", f.target.reduction.missing_columns},
+               {"wind_gaps", windGapsJson(f.target.reduction)},
                {"aligned_csv", alignedCsvName(f)},
                {"table_csv", f.table ? json(tableCsvName(f)) : json(nullptr)},
                {"summary", f.summary}};

@@ -54,6 +54,9 @@ std::vector<PlotSpec> plotSpecs(const FlightComparison& f) {
                alpha, axisLabel(channelInfo(Channel::kCD))});
   p.push_back({"plots/" + f.id + "_cm_conf_alpha.png", "cm_conf", "cm_conf",
                f.target.name + ": Cm_conf against parafoil alpha", alpha, aero::kCmConfLabel});
+  p.push_back({"plots/" + f.id + "_alpha_sources.png", "alpha_sources", "alpha_parafoil",
+               f.target.name + ": parafoil alpha from the true parafoil pitch and from the vehicle pitch", time,
+               axisLabel(channelInfo(Channel::kAlphaParafoil))});
   return p;
 }
 
@@ -64,7 +67,7 @@ void writeAlignedCsv(const FlightComparison& f, const fs::path& path) {
     if (f.models.size() > 1) o << ", 1 with overlay";
     o << "; residual = model - flight; <ch>_used = 1 where the sample enters the comparison; time_s = time since "
          "vehicle release, t_rel_s = time since deployment start (" << t.release_time_s << " s)\n";
-    o << "time_s,t_rel_s,stage,area_m2,wind_unreliable";
+    o << "time_s,t_rel_s,stage,area_m2,wind_unreliable,wind_filled";
     for (const ChannelInfo& i : channelInfos()) {
       o << ',' << i.name << "_flight," << i.name << "_used";
       for (std::size_t m = 0; m < f.models.size(); ++m) o << ',' << i.name << "_model" << m << ',' << i.name << "_residual" << m;
@@ -77,7 +80,7 @@ void writeAlignedCsv(const FlightComparison& f, const fs::path& path) {
       put(o, t.t_rel_s[k]);
       o << ',' << stageBucket(t.stage[k]) << ',';
       put(o, t.reduction.area_m2[k]);
-      o << ',' << (t.reduction.wind_unreliable[k] ? 1 : 0);
+      o << ',' << (t.reduction.wind_unreliable[k] ? 1 : 0) << ',' << (t.reduction.wind_filled[k] ? 1 : 0);
       for (const ChannelInfo& i : channelInfos()) {
         const std::size_t c = index(i.id);
         o << ',';

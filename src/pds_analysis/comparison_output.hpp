@@ -45,7 +45,7 @@ std::string alignedCsvName(const FlightComparison& f);
 std::string tableCsvName(const FlightComparison& f);
 struct PlotSpec {
   std::string file;     // plots/NAME.png
-  std::string kind;     // "channel", "coefficient", "cm_conf"
+  std::string kind;     // "channel", "coefficient", "cm_conf", "alpha_sources"
   std::string channel;  // channel name, or "CL" / "CD" for coefficient plots
   std::string title;
   std::string x_label, y_label;  // for people, with the unit

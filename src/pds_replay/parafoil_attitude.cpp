@@ -40,6 +40,16 @@ double trueParafoilPitch_rad(double roll_rad, double pitch_rad, double yaw_rad, 
   return std::atan2(z.along, z.down);
 }
 
+double lineAxisPitch_rad(double roll_rad, double pitch_rad, double yaw_rad, double heading_rad, double hanging_rad) {
+  const auto z = bodyZInVelocityFrame(roll_rad, pitch_rad, yaw_rad, heading_rad);
+  // Body x in NED: first column of Rz(yaw) Ry(pitch) Rx(roll); in the velocity frame like body z.
+  const double cp = std::cos(pitch_rad), c = std::cos(heading_rad), s = std::sin(heading_rad);
+  const double xn = std::cos(yaw_rad) * cp, xe = std::sin(yaw_rad) * cp, xd = -std::sin(pitch_rad);
+  const double x_along = c * xn + s * xe;
+  const double sh = std::sin(hanging_rad), ch = std::cos(hanging_rad);
+  return std::atan2(ch * z.along - sh * x_along, ch * z.down - sh * xd);
+}
+
 double bodyZTilt_rad(double roll_rad, double pitch_rad, double yaw_rad, double velocity_heading_rad) {
   const auto z = bodyZInVelocityFrame(roll_rad, pitch_rad, yaw_rad, velocity_heading_rad);
   const double horizontal = std::hypot(z.along, z.across);

@@ -26,6 +26,14 @@ double relativeYaw_rad(double yaw_rad, double velocity_heading_rad);
 // at relative yaw 90 deg a vehicle roll shows as parafoil pitch and a vehicle pitch does not.
 double trueParafoilPitch_rad(double roll_rad, double pitch_rad, double yaw_rad, double velocity_heading_rad);
 
+// Pitch of the suspension-line axis: the vehicle hangs at `hanging_rad` (nose up about its body y) from
+// the lines, so the line axis in body axes is (-sin h, 0, cos h); its tilt from the local down axis
+// within the velocity's vertical plane, signed as trueParafoilPitch_rad. At relative yaw 0 and roll
+// 0 it is vehicle pitch - hanging (the study's subtraction); under relative yaw the hanging tilt
+// turns with the vehicle instead of staying in the velocity plane.
+double lineAxisPitch_rad(double roll_rad, double pitch_rad, double yaw_rad, double velocity_heading_rad,
+                         double hanging_rad);
+
 // The study's formula taken literally, theta_new = 90 deg - atan(z / sqrt(x^2 + y^2)): the whole
 // angle between body Z and the local down axis, signed by dot(body Z, horizontal velocity). It
 // cannot tell pitch from roll (a vehicle pitch at relative yaw 90 deg still shows in full), which is

@@ -191,14 +191,78 @@ TEST(FlightReduction, WindColumnsWithoutASampleAreNoted) {
   EXPECT_NE(f.notes[0].find("no sample is wind-corrected"), std::string::npos);
 }
 
-TEST(FlightReduction, WindGapsFallBackToGroundVelocitySampleBySample) {
+TEST(FlightReduction, GroundVelocityGapPolicyFallsBackSampleBySample) {
   DropRecord r = recordOf(kSteadyGlide, 100);
   r.wind_e_mps[40] = kNaN;
-  const FlightReduction f = reduceFlight(r, options());
+  FlightReductionOptions o = options();
+  o.wind_gaps = WindGapPolicy::kGroundVelocity;
+  const FlightReduction f = reduceFlight(r, o);
   EXPECT_TRUE(std::isnan(f.Vh_mps[40]));
   EXPECT_FALSE(f.wind_used[40]);
   EXPECT_TRUE(f.wind_used[41]);
   EXPECT_NEAR(f.gamma_rad[40], std::atan2(-r.vel_d_mps[40], f.Vh_nowind_mps[40]), 1e-12);
+  EXPECT_TRUE(f.wind_gaps.empty());
+}
+
+// A wind that changes linearly in time, with a ragged gap (every other sample), a 7-sample gap and
+// missing ends: interpolation across the interior gaps is exact, so the reduction equals the one
+// of the complete record there; the ends hold the nearest complete wind; every gap is listed.
+TEST(FlightReduction, WindGapsAreInterpolatedAndListed) {
+  DropRecord full = recordOf(kSteadyGlide, 200);
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    const double t = full.time_s[i];
+    const double extra_n = 0.4 * t, extra_e = -0.3 * t;  // the wind's change; the air path stays the same
+    full.wind_n_mps[i] += extra_n;
+    full.wind_e_mps[i] += extra_e;
+    full.vel_n_mps[i] += extra_n;
+    full.vel_e_mps[i] += extra_e;
+  }
+  DropRecord gappy = full;
+  for (std::size_t i = 0; i < 5; ++i) gappy.wind_n_mps[i] = kNaN;                        // leading: held
+  for (std::size_t i = 41; i < 60; i += 2) gappy.wind_e_mps[i] = kNaN;                   // ragged
+  for (std::size_t i = 100; i < 107; ++i) gappy.wind_n_mps[i] = gappy.wind_e_mps[i] = kNaN;  // 7 samples
+  for (std::size_t i = 195; i < 200; ++i) gappy.wind_e_mps[i] = kNaN;                    // trailing: held
+  const FlightReduction ref = reduceFlight(full, options());
+  const FlightReduction f = reduceFlight(gappy, options());
+  ASSERT_EQ(f.wind_gaps.size(), 1u + 10u + 1u + 1u);
+  EXPECT_TRUE(f.wind_gaps.front().held);
+  EXPECT_EQ(f.wind_gaps.front().first, 0u);
+  EXPECT_EQ(f.wind_gaps.front().last, 4u);
+  EXPECT_TRUE(f.wind_gaps.back().held);
+  EXPECT_EQ(f.wind_gaps.back().last, 199u);
+  const WindGap& seven = f.wind_gaps[f.wind_gaps.size() - 2];
+  EXPECT_FALSE(seven.held);
+  EXPECT_EQ(seven.last - seven.first + 1, 7u);
+  EXPECT_DOUBLE_EQ(seven.start_s, gappy.time_s[100]);
+  EXPECT_DOUBLE_EQ(seven.end_s, gappy.time_s[106]);
+  for (std::size_t i = 5; i < 195; ++i) {
+    EXPECT_TRUE(f.wind_used[i]) << i;
+    EXPECT_NEAR(f.Vh_mps[i], ref.Vh_mps[i], 1e-9) << i;
+    EXPECT_NEAR(f.gamma_rad[i], ref.gamma_rad[i], 1e-9) << i;
+  }
+  // C_L takes the smoothed gamma and V_r, so only samples whose smoothing window stays clear of the
+  // held ends equal the complete record's.
+  const auto half_window = static_cast<std::size_t>(std::ceil(0.5 * kDefaultSmoothingWindow_s / kDt_s)) + 1;
+  for (std::size_t i = 5 + half_window; i + half_window < 195; ++i)
+    EXPECT_NEAR(f.CL[i], ref.CL[i], 1e-6 * std::abs(ref.CL[i])) << i;
+  EXPECT_TRUE(f.wind_filled[43] && f.wind_filled[103] && f.wind_filled[0] && f.wind_filled[199]);
+  EXPECT_FALSE(f.wind_filled[42] || f.wind_filled[107]);
+  // The held ends are the nearest complete sample's wind: the air velocity there is off by the
+  // wind's change since that sample, and the reduction says so.
+  EXPECT_NEAR(f.Vh_mps[0], std::hypot(gappy.vel_n_mps[0] - gappy.wind_n_mps[5], gappy.vel_e_mps[0] - gappy.wind_e_mps[5]),
+              1e-12);
+  ASSERT_EQ(f.notes.size(), 3u);
+  EXPECT_NE(f.notes[0].find("11 gap(s)"), std::string::npos) << f.notes[0];
+  EXPECT_NE(f.notes[0].find("17 sample(s)"), std::string::npos) << f.notes[0];
+  EXPECT_NE(f.notes[1].find("before t = 0.10 s (5 sample(s))"), std::string::npos) << f.notes[1];
+  EXPECT_NE(f.notes[2].find("after t = 3.88 s (5 sample(s))"), std::string::npos) << f.notes[2];
+
+  // Without the fill, the ragged gap switches frames sample by sample: gamma jumps.
+  FlightReductionOptions ground = options();
+  ground.wind_gaps = WindGapPolicy::kGroundVelocity;
+  const FlightReduction g = reduceFlight(gappy, ground);
+  EXPECT_GT(std::abs(g.gamma_rad[43] - g.gamma_rad[44]), 1e-3);
+  EXPECT_NEAR(f.gamma_rad[43], f.gamma_rad[44], 1e-9);
 }
 
 TEST(FlightReduction, DensityFromColumnElseTableElseUs1976) {
@@ -326,19 +390,86 @@ TEST(ParafoilAttitude, RelativeYawIsWrapped) {
   EXPECT_NEAR(std::abs(wrapToPi(3 * kPi)), kPi, 1e-12);
 }
 
-TEST(ParafoilAttitude, ReductionOutputsTruePitchAndRelativeYaw) {
+// The line axis: vehicle pitch less hanging at relative yaw 0; at relative yaw 90 deg the roll
+// alone (the hanging tilt lies across the velocity).
+TEST(ParafoilAttitude, LineAxisPitchTurnsTheHangingTiltWithTheRelativeYaw) {
+  const double h = kHanging_deg * kRadPerDeg, theta = 12.0 * kRadPerDeg, phi = 15.0 * kRadPerDeg;
+  EXPECT_NEAR(lineAxisPitch_rad(0.0, theta, 0.7, 0.7, h), theta - h, kAngleTolerance_rad);
+  EXPECT_NEAR(lineAxisPitch_rad(phi, 0.0, 0.5 * kPi + 0.3, 0.3, h), phi, kAngleTolerance_rad);
+}
+
+// A glide due north, no wind, with the vehicle yawed 90 deg to the velocity at fixed pitch and roll.
+DropRecord yawedRecord(double pitch_deg, double roll_deg) {
   Trajectory north = kSteadyGlide;
   north.heading_rad = 0.0;
   north.wind_n_mps = north.wind_e_mps = 0.0;
   DropRecord r = recordOf(north, 50);
   r.yaw_deg.assign(r.size(), 90.0);
-  r.pitch_deg.assign(r.size(), 0.0);
-  r.roll_deg.assign(r.size(), 15.0);
+  r.pitch_deg.assign(r.size(), pitch_deg);
+  r.roll_deg.assign(r.size(), roll_deg);
+  return r;
+}
+
+TEST(ParafoilAttitude, ReductionOutputsTruePitchAndRelativeYaw) {
+  const DropRecord r = yawedRecord(0.0, 15.0);
   const FlightReduction f = reduceFlight(r, options());
   for (std::size_t i = 0; i < f.size(); ++i) {
     EXPECT_NEAR(f.relative_yaw_rad[i], 90 * kRadPerDeg, 1e-12);
     EXPECT_NEAR(std::abs(f.true_parafoil_pitch_rad[i]), 15 * kRadPerDeg, 1e-12);
   }
+}
+
+// At relative yaw 90 deg a vehicle roll is parafoil pitch (study, Figure 3): the parafoil alpha from
+// the true parafoil pitch sees it; the study's formula as written (the default) takes the vehicle
+// pitch and misses the roll. At relative yaw 0 the two are the same.
+TEST(ParafoilAttitude, ParafoilAlphaUsesTheTrueParafoilPitch) {
+  DropRecord r = yawedRecord(3.0, 15.0);
+  const double rigging_hanging_rad = (kRigging_deg + kHanging_deg) * kRadPerDeg;
+  FlightReductionOptions corrected = options();
+  corrected.parafoil_pitch = ParafoilPitchSource::kTrueParafoilPitch;
+  const FlightReduction f = reduceFlight(r, corrected);
+  const FlightReduction v = reduceFlight(r, options());
+  FlightReductionOptions lines = options();
+  lines.parafoil_pitch = ParafoilPitchSource::kLineAxisPitch;
+  const FlightReduction l = reduceFlight(r, lines);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double gamma = f.gamma_rad[i];
+    EXPECT_NEAR(f.alpha_parafoil_rad[i], -gamma + f.true_parafoil_pitch_rad[i] - rigging_hanging_rad, 1e-12);
+    EXPECT_NEAR(f.alpha_parafoil_vehicle_pitch_rad[i], -gamma + 3.0 * kRadPerDeg - rigging_hanging_rad, 1e-12);
+    EXPECT_NEAR(v.alpha_parafoil_rad[i], f.alpha_parafoil_vehicle_pitch_rad[i], 1e-15);
+    // The two differ by about the roll (15 deg) less the pitch (3 deg), not by rounding.
+    EXPECT_GT(std::abs(f.alpha_parafoil_rad[i] - v.alpha_parafoil_rad[i]), 10.0 * kRadPerDeg);
+    // The line axis: the hanging tilt lies across the velocity at relative yaw 90 deg, so the
+    // hanging angle is not subtracted; the roll shows as with the true pitch.
+    EXPECT_NEAR(l.alpha_parafoil_rad[i],
+                -gamma + lineAxisPitch_rad(15.0 * kRadPerDeg, 3.0 * kRadPerDeg, 0.5 * kPi, 0.0, kHanging_deg * kRadPerDeg) -
+                    kRigging_deg * kRadPerDeg,
+                1e-12);
+  }
+  r.yaw_deg.assign(r.size(), 0.0);
+  r.roll_deg.assign(r.size(), 0.0);
+  for (const FlightReductionOptions& o : {corrected, lines}) {
+    const FlightReduction aligned = reduceFlight(r, o);
+    for (std::size_t i = 0; i < aligned.size(); ++i)
+      EXPECT_NEAR(aligned.alpha_parafoil_rad[i], aligned.alpha_parafoil_vehicle_pitch_rad[i], 1e-12);
+  }
+}
+
+TEST(ParafoilAttitude, NoHeadingNoParafoilAlphaAndANote) {
+  Trajectory vertical = kSteadyGlide;
+  vertical.gamma0_rad = -0.5 * kPi;
+  vertical.wind_n_mps = vertical.wind_e_mps = 0.0;
+  DropRecord r = recordOf(vertical, 20);
+  for (std::size_t i = 0; i < r.size(); ++i) r.vel_n_mps[i] = r.vel_e_mps[i] = 0.0;
+  FlightReductionOptions corrected = options();
+  corrected.parafoil_pitch = ParafoilPitchSource::kTrueParafoilPitch;
+  const FlightReduction f = reduceFlight(r, corrected);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    EXPECT_TRUE(std::isnan(f.alpha_parafoil_rad[i]));
+    EXPECT_TRUE(std::isfinite(f.alpha_parafoil_vehicle_pitch_rad[i]));
+  }
+  ASSERT_FALSE(f.notes.empty());
+  EXPECT_NE(f.notes.back().find("20 sample(s) without a heading"), std::string::npos) << f.notes.back();
 }
 
 // ---- The shared sample records settle at their documented trims ----

@@ -1,0 +1,14 @@
+// The reduction's choices on the command line, the same flags in pds_compare, pds_fit and
+// pds_diagnose: which pitch enters the parafoil alpha, what fills a gap in the wind columns.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include "pds_analysis/comparison.hpp"
+
+namespace pds::analysis {
+
+// --parafoil-pitch {true_parafoil_pitch,vehicle_pitch} and --wind-gaps {interpolate,ground_velocity}.
+void addReductionOptions(CLI::App& app, CompareOptions& o);
+
+}  // namespace pds::analysis
