@@ -32,15 +32,24 @@ inline std::string readBytes(const std::filesystem::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+// How many kept cases the entry read and refused, as their names said it must.
+struct ReplayTally {
+  std::size_t accepted = 0, refused = 0;
+};
+
 template <typename Entry>
-void replayRegressionCases(const std::string& target, Entry entry, std::size_t min_cases) {
+ReplayTally replayRegressionCases(const std::string& target, Entry entry, std::size_t min_cases) {
+  ReplayTally tally;
   const auto cases = regressionCases(target);
-  ASSERT_GE(cases.size(), min_cases) << "test/fuzz_regressions/" << target << " lost cases";
+  EXPECT_GE(cases.size(), min_cases) << "test/fuzz_regressions/" << target << " lost cases";
   for (const auto& path : cases) {
     const std::string name = path.filename().string();
     SCOPED_TRACE(name);
     const bool want_refused = name.rfind("refused_", 0) == 0;
-    ASSERT_TRUE(want_refused || name.rfind("accepted_", 0) == 0) << "name must start with accepted_ or refused_";
+    if (!want_refused && name.rfind("accepted_", 0) != 0) {
+      ADD_FAILURE() << "name must start with accepted_ or refused_";
+      continue;
+    }
     const std::string bytes = readBytes(path);
     Result r;
     try {
@@ -53,13 +62,16 @@ void replayRegressionCases(const std::string& target, Entry entry, std::size_t m
               << (r.outcome == Outcome::kRefused ? "refused: " + r.message : std::string("accepted")) << "\n";
     if (want_refused) {
       EXPECT_EQ(r.outcome, Outcome::kRefused);
+      if (r.outcome == Outcome::kRefused) ++tally.refused;
       // The message names a file the entry wrote (not "<input>"), as every InputError must.
       EXPECT_EQ(std::filesystem::path(r.file).parent_path(), scratchDirectory()) << r.message;
       EXPECT_EQ(r.message.rfind(r.file, 0), 0u) << r.message;
     } else {
       EXPECT_EQ(r.outcome, Outcome::kAccepted) << r.message;
+      if (r.outcome == Outcome::kAccepted) ++tally.accepted;
     }
   }
+  return tally;
 }
 
 }  // namespace pds::fuzz

@@ -8,7 +8,8 @@
 
 namespace pds::analysis {
 
-// --parafoil-pitch {true_parafoil_pitch,vehicle_pitch} and --wind-gaps {interpolate,ground_velocity}.
+// --parafoil-pitch {vehicle_pitch,true_parafoil_pitch,line_axis_pitch} and
+// --wind-gaps {interpolate,ground_velocity}, each refused (exit 2) outside its names.
 void addReductionOptions(CLI::App& app, CompareOptions& o);
 
 }  // namespace pds::analysis

@@ -205,14 +205,16 @@ void fillAttitude(const DropRecord& r, const FlightReductionOptions& o, const Ai
   // Study: true parafoil pitch from the vehicle body Z axis in the local level frame.
   f.true_parafoil_pitch_rad[i] = trueParafoilPitch_rad(roll_rad, pitch_rad, yaw_rad, heading_rad);
   f.body_z_tilt_rad[i] = bodyZTilt_rad(roll_rad, pitch_rad, yaw_rad, heading_rad);
+  if (o.parafoil_pitch == ParafoilPitchSource::kVehiclePitch) return;
   // Study: the true parafoil pitch in place of the vehicle pitch in the alpha formula, the correction
-  // the study computes for a vehicle yawed relative to its parafoil ("Analyzing Flight Data").
-  if (o.parafoil_pitch == ParafoilPitchSource::kTrueParafoilPitch)
-    f.alpha_parafoil_rad[i] = -f.gamma_rad[i] + f.true_parafoil_pitch_rad[i] - rigging_hanging_rad;
-  if (o.parafoil_pitch == ParafoilPitchSource::kLineAxisPitch)
-    f.alpha_parafoil_rad[i] = -f.gamma_rad[i] +
-                              lineAxisPitch_rad(roll_rad, pitch_rad, yaw_rad, heading_rad, radians(r.meta.hanging_angle_deg)) -
-                              radians(r.meta.rigging_angle_deg);
+  // the study computes for a vehicle yawed relative to its parafoil ("Analyzing Flight Data"); the
+  // line axis has the hanging angle taken off already.
+  f.alpha_parafoil_rad[i] =
+      o.parafoil_pitch == ParafoilPitchSource::kTrueParafoilPitch
+          ? -f.gamma_rad[i] + f.true_parafoil_pitch_rad[i] - rigging_hanging_rad
+          : -f.gamma_rad[i] +
+                lineAxisPitch_rad(roll_rad, pitch_rad, yaw_rad, heading_rad, radians(r.meta.hanging_angle_deg)) -
+                radians(r.meta.rigging_angle_deg);
 }
 
 void fillCoefficients(const DropRecord& r, const FlightReductionOptions& o, FlightReduction& f) {

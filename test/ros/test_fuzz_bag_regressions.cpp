@@ -5,7 +5,12 @@
 namespace pds::fuzz {
 namespace {
 
-TEST(FuzzRegressions, BagCasesAreReadOrCleanlyRefused) { replayRegressionCases("bag", runBag, 3); }
+TEST(FuzzRegressions, BagCasesAreReadOrCleanlyRefused) {
+  const ReplayTally tally = replayRegressionCases("bag", runBag, 3);
+  // Both of the reader's ends are kept: bags it reads (plain and lz4) and bags it refuses.
+  EXPECT_GE(tally.accepted, 2u);
+  EXPECT_GE(tally.refused, 1u);
+}
 
 }  // namespace
 }  // namespace pds::fuzz

@@ -88,6 +88,12 @@ FlightReductionOptions options() {
   return o;
 }
 
+FlightReductionOptions optionsWith(ParafoilPitchSource pitch) {
+  FlightReductionOptions o = options();
+  o.parafoil_pitch = pitch;
+  return o;
+}
+
 const Trajectory kSteadyGlide{-20.0 * kRadPerDeg, 0.0, 30.0, 0.0, 45.0 * kRadPerDeg, 3.0, -2.0, 5.0};
 
 TEST(FlightReduction, SteadyGlideGivesTheStudysSteadyStateCoefficients) {
@@ -425,12 +431,10 @@ TEST(ParafoilAttitude, ReductionOutputsTruePitchAndRelativeYaw) {
 TEST(ParafoilAttitude, ParafoilAlphaUsesTheTrueParafoilPitch) {
   DropRecord r = yawedRecord(3.0, 15.0);
   const double rigging_hanging_rad = (kRigging_deg + kHanging_deg) * kRadPerDeg;
-  FlightReductionOptions corrected = options();
-  corrected.parafoil_pitch = ParafoilPitchSource::kTrueParafoilPitch;
+  const FlightReductionOptions corrected = optionsWith(ParafoilPitchSource::kTrueParafoilPitch);
+  const FlightReductionOptions lines = optionsWith(ParafoilPitchSource::kLineAxisPitch);
   const FlightReduction f = reduceFlight(r, corrected);
   const FlightReduction v = reduceFlight(r, options());
-  FlightReductionOptions lines = options();
-  lines.parafoil_pitch = ParafoilPitchSource::kLineAxisPitch;
   const FlightReduction l = reduceFlight(r, lines);
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double gamma = f.gamma_rad[i];
@@ -461,9 +465,7 @@ TEST(ParafoilAttitude, NoHeadingNoParafoilAlphaAndANote) {
   vertical.wind_n_mps = vertical.wind_e_mps = 0.0;
   DropRecord r = recordOf(vertical, 20);
   for (std::size_t i = 0; i < r.size(); ++i) r.vel_n_mps[i] = r.vel_e_mps[i] = 0.0;
-  FlightReductionOptions corrected = options();
-  corrected.parafoil_pitch = ParafoilPitchSource::kTrueParafoilPitch;
-  const FlightReduction f = reduceFlight(r, corrected);
+  const FlightReduction f = reduceFlight(r, optionsWith(ParafoilPitchSource::kTrueParafoilPitch));
   for (std::size_t i = 0; i < f.size(); ++i) {
     EXPECT_TRUE(std::isnan(f.alpha_parafoil_rad[i]));
     EXPECT_TRUE(std::isfinite(f.alpha_parafoil_vehicle_pitch_rad[i]));
