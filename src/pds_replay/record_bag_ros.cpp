@@ -14,6 +14,7 @@
 #include "pds_common/input_file.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_replay/bag_file_check.hpp"
+#include "pds_replay/checked_message_ros.hpp"
 #include "pds_replay/replay_samples_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
 
@@ -68,14 +69,14 @@ BagDrop readCheckedBag(const std::filesystem::path& path, const std::string& ns,
   rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{drop.state_topic, meta_topic}));
   for (const rosbag::MessageInstance& mi : view) {
     if (mi.getTopic() == drop.state_topic) {
-      const auto s = mi.instantiate<pds::PdsState>();
+      const auto s = instantiateChecked<pds::PdsState>(mi, path);
       if (!s) throw InputError(path.string(), "topic " + drop.state_topic, "expected pds/PdsState messages");
       if (!drop.states.empty() && !(s->t_s > drop.states.back().t_s))
         throw InputError(path.string(), "topic " + drop.state_topic,
                          "t_s must increase, got " + std::to_string(s->t_s) + " after " +
                              std::to_string(drop.states.back().t_s));
       drop.states.push_back(*s);
-    } else if (const auto m = mi.instantiate<pds::DropRecordMeta>()) {
+    } else if (const auto m = instantiateChecked<pds::DropRecordMeta>(mi, path)) {
       drop.meta = metaFromMsg(*m);
       have_meta = true;
     }

@@ -5,10 +5,12 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
 #include "pds_common/input_error.hpp"
 #include "pds_dynamics/simulator.hpp"
+#include "pds_replay/message_layout.hpp"
 #include "pds_replay/record_bag_ros.hpp"
 #include "pds_replay/replay_samples_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"
@@ -211,6 +213,53 @@ TEST(Conversions, RecordStartingAtVehicleReleaseSurvivesABag) {
   EXPECT_FALSE(fs::exists(dir / "early.bag"));
   EXPECT_FALSE(fs::exists(dir / "early.bag.partial"));
   fs::remove_all(dir);
+}
+
+// The bag reader's message check (replay::MessageLayout, from the compiled definitions) agrees
+// with roscpp's serializer: roscpp's bytes of real messages are whole, and its length of an empty
+// message is the layout's minimum; every cut of them and a damaged stage count are refused.
+template <class M>
+std::string serialized(const M& m) {
+  std::string bytes(ros::serialization::serializationLength(m), '\0');
+  ros::serialization::OStream out(reinterpret_cast<std::uint8_t*>(bytes.data()), static_cast<std::uint32_t>(bytes.size()));
+  ros::serialization::serialize(out, m);
+  return bytes;
+}
+
+template <class M>
+replay::MessageLayout layoutOf() {
+  return replay::MessageLayout(ros::message_traits::datatype<M>(), ros::message_traits::definition<M>());
+}
+
+TEST(Conversions, MessageCheckAgreesWithRoscpp) {
+  const replay::DropRecord r = sharedRecord();
+  ASSERT_GE(r.meta.stages.size(), 2u);
+  const std::string meta = serialized(toMsg(r.meta));
+  const auto meta_layout = layoutOf<pds::DropRecordMeta>();
+  EXPECT_EQ(meta_layout.whyNotAMessage(meta), "");
+  EXPECT_EQ(meta_layout.minimumBytes(), ros::serialization::serializationLength(pds::DropRecordMeta()));
+  for (std::size_t n = 0; n < meta.size(); ++n) ASSERT_NE(meta_layout.whyNotAMessage(meta.substr(0, n)), "") << n;
+
+  const auto sc = scenario();
+  const std::string state = serialized(toMsg(sampleOf(sc, 400)));
+  const auto state_layout = layoutOf<pds::PdsState>();
+  EXPECT_EQ(state_layout.whyNotAMessage(state), "");
+  EXPECT_EQ(state_layout.minimumBytes(), ros::serialization::serializationLength(pds::PdsState()));
+  EXPECT_NE(state_layout.whyNotAMessage(state + '\0'), "");
+
+  // The stage count of a meta message with no name or description sits after their two lengths.
+  pds::DropRecordMeta m = toMsg(r.meta);
+  m.name.clear();
+  m.description.clear();
+  std::string damaged = serialized(m);
+  const std::size_t stages_at = 8 + 8 * (3 + 3 + 9);  // 2 lengths; 3 float64, inertia[3], 9 float64
+  std::uint32_t count = 0;
+  std::memcpy(&count, damaged.data() + stages_at, 4);
+  ASSERT_EQ(count, m.stages.size());
+  count = 0xFFFF0005u;
+  std::memcpy(damaged.data() + stages_at, &count, 4);
+  const std::string why = meta_layout.whyNotAMessage(damaged);
+  EXPECT_NE(why.find("stages"), std::string::npos) << why;
 }
 
 }  // namespace
