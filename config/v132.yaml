@@ -23,6 +23,9 @@ parafoil:
   line_length_m: 28.0
   rigging_angle_deg: 9.6
   enclosed_volume_per_area_m: 1.062   # 0.09 * chord (Lissaman & Brown)
+  # true: the air the canopy takes in is set in motion (-dm/dt (v - wind), -dI/dt omega). With this
+  # table it sends the drop to the high trim (doc/enclosed_air.md), so it stays off here.
+  enclosed_air_momentum: false
 canopy_derivatives:
   CY_beta: -0.5
   Cl_beta: -0.1

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "pds_analysis/noise_floor.hpp"
+#include "pds_dynamics/canopy_mass.hpp"
 #include "pds_replay/smoothing_derivative.hpp"
 #include "pds_staging/stage_schedule.hpp"
 
@@ -147,11 +148,13 @@ EquationErrorPrediction predictEquationError(const EquationErrorFlight& f, const
     for (const auto& e : effects) e->addedMass(ctx, rate_m2ps, m_added, m_added_rate);
     double cda = f.scenario.vehicle.drag_area_m2;
     for (const auto& e : effects) e->modifyVehicleDragArea(ctx, cda);
-    // Air moving with the canopy: the enclosed air (pds_model.cpp) and any added mass.
-    const double m_x = red.rho_kgpm3[i] * pp.enclosed_volume_per_area_m * area_m2 + m_added;
+    // Air moving with the canopy: the enclosed air (pds_model.cpp) and any added mass, and the
+    // air they take in per second, set in motion from the wind's velocity.
+    const dynamics::CanopyMass cm = dynamics::canopyMass(pp, red.rho_kgpm3[i], area_m2, rate_m2ps);
+    const double m_x = cm.air_kg + m_added;
     const double q = red.q_pa[i], v = red.V_r_smooth_mps[i];
     lift_n[i] = q * c.CL * area_m2 - m_x * v * red.dgamma_dt_radps[i];
-    drag_n[i] = q * (c.CD * area_m2 + cda - cda_meta) + m_x * red.dVr_dt_mps2[i] + m_added_rate * v;
+    drag_n[i] = q * (c.CD * area_m2 + cda - cda_meta) + m_x * red.dVr_dt_mps2[i] + (m_added_rate + cm.air_rate_kgps) * v;
   }
   const std::vector<double> lift_red = asReduced(red.time_s, lift_n, f.compare);
   const std::vector<double> drag_red = asReduced(red.time_s, drag_n, f.compare);

@@ -105,6 +105,14 @@ std::string YamlFields::text(const YAML::Node& parent, const std::string& key, c
   return n.Scalar();
 }
 
+bool YamlFields::flag(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const {
+  const YAML::Node n = require(parent, key, parent_path);
+  bool value = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, value))
+    fail(join(parent_path, key), "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : std::string("a list or mapping")) + "'");
+  return value;
+}
+
 std::vector<double> YamlFields::numbers(const YAML::Node& parent, const std::string& key,
                                         const std::string& parent_path) const {
   const YAML::Node n = require(parent, key, parent_path);

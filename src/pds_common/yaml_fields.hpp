@@ -34,6 +34,8 @@ class YamlFields {
   std::optional<double> optionalInRange(const YAML::Node& parent, const std::string& key,
                                         const std::string& parent_path, const PhysicalRange& range) const;
   std::string text(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;
+  // true or false (YAML's spellings of them); anything else is refused.
+  bool flag(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;
   std::vector<double> numbers(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;
   const YAML::Node require(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;
   const YAML::Node requireMap(const YAML::Node& parent, const std::string& key, const std::string& parent_path) const;

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 
+#include "pds_dynamics/canopy_mass.hpp"
+
 namespace pds::rosio {
 
 namespace {
@@ -13,8 +15,6 @@ namespace {
 constexpr double kVehicleLength_m = 7.0, kVehicleWidth_m = 3.5, kVehicleHeight_m = 1.5;
 constexpr double kCanopyThickness_m = 0.6;
 constexpr double kLineWidth_m = 0.08;
-// The staged canopy keeps at least this fraction of its span (as pds_model.cpp draws its inertia).
-constexpr double kMinSpanFraction = 0.1;
 
 visualization_msgs::Marker marker(const std::string& frame, const ros::Time& stamp, int id, int type, float r,
                                   float g, float b) {
@@ -91,7 +91,7 @@ void DropPublisher::publishMarkers(const dynamics::ModelSnapshot& s) {
   using visualization_msgs::Marker;
   const ros::Time stamp = stampOf(s.t_s);
   const auto& p = scenario_.parafoil;
-  const double span_m = p.span_m * std::max(s.area_m2 / p.final_area_m2, kMinSpanFraction);
+  const double span_m = canopyMass(p, s.rho_kgpm3, s.area_m2, 0.0).span_m;
   visualization_msgs::MarkerArray a;
 
   Marker canopy = marker(frames_.parafoil, stamp, 0, Marker::CUBE, 0.95f, 0.45f, 0.1f);

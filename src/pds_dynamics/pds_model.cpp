@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "pds_aero/confluence_moment.hpp"
+#include "pds_dynamics/canopy_mass.hpp"
 
 namespace pds::dynamics {
 
@@ -16,7 +17,6 @@ constexpr double kQuatNormGain = 1.0;
 // Below this airspeed the rate-damping terms use this value, so a canopy at rest stays finite.
 constexpr double kMinAirspeedForDamping_mps = 1.0;
 // A staged canopy keeps at least this fraction of its span for roll inertia.
-constexpr double kMinSpanFraction = 0.1;
 
 Matrix3d skew(const Vector3d& v) {
   Matrix3d S;
@@ -101,16 +101,13 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const double rho = environment_.densityAt(alt_m);
   const Vector3d wind = environment_.windAt(alt_m);
 
-  // Parafoil mass: structure plus enclosed air (volume grows with the inflated area). The enclosed
-  // air's weight is carried by its buoyancy, so only its inertia enters.
+  // Parafoil mass: structure plus enclosed air (volume grows with the inflated area).
   const ParafoilParams& pp = sc.parafoil;
-  const double m_air = rho * pp.enclosed_volume_per_area_m * area_m2;
-  const double m_p = pp.structural_mass_kg + m_air;
-  const double span_m = pp.span_m * std::max(area_m2 / pp.final_area_m2, kMinSpanFraction);
+  const CanopyMass cm = canopyMass(pp, rho, area_m2, an.rate_m2ps);
+  const double m_p = cm.mass_kg;
+  const double span_m = cm.span_m;
   const double chord_m = pp.chord_m;
-  // Flat-plate inertia of the canopy about its own centre (span b along x-roll, chord along pitch).
-  const Vector3d I_p_diag(m_p * span_m * span_m / 12.0, m_p * chord_m * chord_m / 12.0,
-                          m_p * (span_m * span_m + chord_m * chord_m) / 12.0);
+  const Vector3d& I_p_diag = cm.inertia_kgm2;
 
   // Canopy aerodynamics at the quarter chord.
   const Vector3d v_p = v_c + R_np * w_p.cross(s_p_);
@@ -191,7 +188,9 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const double m_v = sc.vehicle.mass_kg;
   const double m_pt = m_p + m_added;  // added air moves with the canopy in translation
   const Matrix3d& I_v = vehicle_inertia_h_;
-  const Vector3d F_p = pp.structural_mass_kg * g * e_z + R_np * F_aero_p - m_added_rate * (v_p - wind) - m_pt * a_p0;
+  // Air set in motion, entering at the wind's velocity (variable-mass Newton: m dv/dt = F - dm/dt (v - v_in)).
+  const double m_in_rate = m_added_rate + cm.air_rate_kgps;
+  const Vector3d F_p = pp.structural_mass_kg * g * e_z + R_np * F_aero_p - m_in_rate * (v_p - wind) - m_pt * a_p0;
   const Vector3d F_v = m_v * g * e_z + F_drag_v;
   const Vector3d F_v_eff = F_v - m_v * a_v0;
   const Vector3d T_v_eff = -I_v * alpha_h0 - w_h.cross(I_v * w_h);
@@ -207,7 +206,10 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
 
   Vec8 f;
   f.head<3>() = F_p + F_v_eff;
-  f.segment<3>(3) = X.transpose() * F_p + M_aero_p - w_p.cross(I_p_diag.cwiseProduct(w_p));
+  // Euler's equations with a growing inertia: the air taken in and the spreading span carry no
+  // angular momentum in, so I dw/dt = M - w x (I w) - (dI/dt) w.
+  f.segment<3>(3) = X.transpose() * F_p + M_aero_p - w_p.cross(I_p_diag.cwiseProduct(w_p)) -
+                    cm.inertia_rate_kgm2ps.cwiseProduct(w_p);
   f.tail<2>().setZero();
   f.tail<5>() += G.transpose() * (D.transpose() * F_v_eff + T_v_eff);
   const JointParams& j = sc.joint;

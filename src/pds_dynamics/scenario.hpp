@@ -31,6 +31,10 @@ struct ParafoilParams {
   // 0.09 c^2 b (Lissaman & Brown, AIAA-93-1236), so volume/area = 0.09 c. Staging opens cells
   // along the span, so the volume grows with the inflated area.
   double enclosed_volume_per_area_m = 0.09 * 11.8;
+  // The air entering the inflating canopy is set in motion: the variable-mass force -dm/dt (v - wind)
+  // and the growing inertia's -dI/dt omega (canopy_mass.hpp). Off by default: with it the shipped
+  // table flies the default drop to the high trim (doc/enclosed_air.md).
+  bool enclosed_air_momentum = false;
 };
 
 // Lateral and damping derivatives a 6-DOF canopy needs to be stable (per rad, rates

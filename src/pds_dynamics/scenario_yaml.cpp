@@ -98,7 +98,7 @@ void parseVehicle(const YamlFields& f, const YAML::Node& n, VehicleParams& v) {
 
 void parseParafoil(const YamlFields& f, const YAML::Node& n, ParafoilParams& p) {
   f.onlyKeys(n, {"mass_kg", "final_area_m2", "span_m", "chord_m", "line_length_m", "rigging_angle_deg",
-                 "enclosed_volume_per_area_m"}, "parafoil");
+                 "enclosed_volume_per_area_m", "enclosed_air_momentum"}, "parafoil");
   readBounded(f, n, "mass_kg", "parafoil", bounds::kParafoilMass_kg, p.structural_mass_kg, true);
   readBounded(f, n, "final_area_m2", "parafoil", bounds::kArea_m2, p.final_area_m2, true);
   readBounded(f, n, "span_m", "parafoil", bounds::kLength_m, p.span_m);
@@ -106,6 +106,7 @@ void parseParafoil(const YamlFields& f, const YAML::Node& n, ParafoilParams& p) 
   readBounded(f, n, "line_length_m", "parafoil", bounds::kLength_m, p.line_length_m);
   readBoundedDeg(f, n, "rigging_angle_deg", "parafoil", bounds::kMountingAngle_deg, p.rigging_angle_rad);
   if (n["enclosed_volume_per_area_m"]) p.enclosed_volume_per_area_m = f.nonNegative(n, "enclosed_volume_per_area_m", "parafoil");
+  if (n["enclosed_air_momentum"]) p.enclosed_air_momentum = f.flag(n, "enclosed_air_momentum", "parafoil");
 }
 
 void parseDerivatives(const YamlFields& f, const YAML::Node& n, CanopyDerivatives& d) {

@@ -68,12 +68,14 @@ ResultTable buildTable(const Study& study, const std::vector<RunResult>& results
        }},
       {"peak_line_load",
        {number("peak_line_load_n", "N"), number("peak_line_load_t_s", "s"), integer("peak_line_load_stage"),
-        number("peak_line_load_stage1_n", "N")},
+        number("peak_line_load_stage1_n", "N"), number("min_line_tension_n", "N"), number("line_slack_s", "s")},
        [](std::vector<Column>& c, std::size_t& k, const RunResult& r) {
          c[k++].numbers.push_back(r.peak_line_load_n);
          c[k++].numbers.push_back(r.peak_line_load_t_s);
          c[k++].numbers.push_back(r.peak_line_load_stage);
          c[k++].numbers.push_back(r.peak_line_load_stage1_n);
+         c[k++].numbers.push_back(r.min_line_tension_n);
+         c[k++].numbers.push_back(r.line_slack_s);
        }},
       {"peak_q_area", {number("peak_q_area_n", "N")},
        [](std::vector<Column>& c, std::size_t& k, const RunResult& r) { c[k++].numbers.push_back(r.peak_q_area_n); }},

@@ -42,6 +42,8 @@ nlohmann::json toJson(const RunResult& r) {
           {"peak_line_load_t_s", number(r.peak_line_load_t_s)},
           {"peak_line_load_stage", r.peak_line_load_stage},
           {"peak_line_load_stage1_n", number(r.peak_line_load_stage1_n)},
+          {"min_line_tension_n", number(r.min_line_tension_n)},
+          {"line_slack_s", number(r.line_slack_s)},
           {"peak_q_area_n", number(r.peak_q_area_n)},
           {"peak_vehicle_accel_mps2", number(r.peak_vehicle_accel_mps2)},
           {"peak_load_factor_g", number(r.peak_load_factor_g)},
@@ -64,6 +66,8 @@ RunResult resultFromJson(const nlohmann::json& j) {
     r.peak_line_load_t_s = number(j, "peak_line_load_t_s");
     r.peak_line_load_stage = j.at("peak_line_load_stage").get<int>();
     r.peak_line_load_stage1_n = number(j, "peak_line_load_stage1_n");
+    r.min_line_tension_n = number(j, "min_line_tension_n");
+    r.line_slack_s = number(j, "line_slack_s");
     r.peak_q_area_n = number(j, "peak_q_area_n");
     r.peak_vehicle_accel_mps2 = number(j, "peak_vehicle_accel_mps2");
     r.peak_load_factor_g = number(j, "peak_load_factor_g");

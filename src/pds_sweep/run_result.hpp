@@ -24,12 +24,15 @@ struct RunResult {
   double settled_alpha_deg = kNaN, alpha_spread_deg = kNaN;
   bool high_trim = false;
   // Peaks over the output samples up to the end (or up to the divergence).
-  double peak_line_load_n = kNaN;   // |force of the lines on the vehicle| (confluence force)
+  double peak_line_load_n = kNaN;   // peak line tension (line_tension.hpp); compression is not load
   double peak_line_load_t_s = kNaN;  // since deployment start (release_time_s)
   int peak_line_load_stage = 0;     // 1-based stage at the peak, 0 before stage 1
   // Peak line load while stage 1 inflates and holds (until stage 2 fires): with stages combined,
   // the load of the larger first opening the study asks to examine.
   double peak_line_load_stage1_n = kNaN;
+  // Where the rigid lines push instead of pull: real lines would be slack (snatch loads follow).
+  double min_line_tension_n = kNaN;  // negative: the largest compression
+  double line_slack_s = 0.0;         // time in compression, over the output samples
   double peak_q_area_n = kNaN;      // q * S'
   double peak_vehicle_accel_mps2 = kNaN;  // |inertial acceleration of the vehicle CG|
   double peak_load_factor_g = kNaN;       // |specific force at the CG| / g (what an accelerometer feels)

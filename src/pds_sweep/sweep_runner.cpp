@@ -4,12 +4,14 @@
 #include <atomic>
 #include <exception>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <thread>
 
 #include "pds_common/angles.hpp"
 #include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_dynamics/line_tension.hpp"
 #include "pds_dynamics/simulator.hpp"
 
 namespace pds::sweep {
@@ -20,8 +22,14 @@ namespace {
 struct PeakTracker {
   double release_s = 0.0, g_mps2 = 9.80665;
   RunResult* r = nullptr;
+  double last_t_s = std::numeric_limits<double>::quiet_NaN();
   void operator()(const dynamics::ModelSnapshot& s) {
-    const double load = s.line_force_ned.norm();
+    // Load is tension: the rigid lines' compression (tension < 0) would be slack real lines.
+    const double tension = dynamics::lineTension_n(s);
+    const double load = std::max(tension, 0.0);
+    if (!(tension >= r->min_line_tension_n)) r->min_line_tension_n = tension;
+    if (tension < 0.0 && std::isfinite(last_t_s)) r->line_slack_s += s.t_s - last_t_s;
+    last_t_s = s.t_s;
     if (!(load <= r->peak_line_load_n)) {  // also takes the first sample (NaN start)
       r->peak_line_load_n = load;
       r->peak_line_load_t_s = s.t_s - release_s;

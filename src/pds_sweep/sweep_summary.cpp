@@ -63,6 +63,7 @@ const std::vector<std::pair<const char*, double RunResult::*>>& loadQuantities()
   static const std::vector<std::pair<const char*, double RunResult::*>> q{
       {"peak_line_load_n", &RunResult::peak_line_load_n},
       {"peak_line_load_stage1_n", &RunResult::peak_line_load_stage1_n},
+      {"line_slack_s", &RunResult::line_slack_s},
       {"peak_q_area_n", &RunResult::peak_q_area_n},
       {"peak_vehicle_accel_mps2", &RunResult::peak_vehicle_accel_mps2},
       {"peak_load_factor_g", &RunResult::peak_load_factor_g}};

@@ -200,6 +200,11 @@ cases:
     input: scenario/text_for_number.yaml
     wrong: "a word for the initial altitude"
     message: ["key initial.alt_m", "expected a number", "'high'"]
+  - case: scenario_switch_not_true_or_false
+    kind: scenario
+    input: scenario/switch_not_true_or_false.yaml
+    wrong: "a word for the enclosed-air momentum switch"
+    message: ["key parafoil.enclosed_air_momentum", "expected true or false", "'sometimes'"]
   - case: scenario_velocity_not_three
     kind: scenario
     input: scenario/velocity_not_three.yaml

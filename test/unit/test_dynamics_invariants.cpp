@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "pds_dynamics/line_tension.hpp"
 #include "pds_dynamics/simulator.hpp"
 
 using namespace pds::dynamics;
@@ -38,6 +39,48 @@ double totalEnergy(const Scenario& sc, const ModelSnapshot& s) {
                         0.5 * sc.joint.pitch_stiffness_nm_per_rad * s.rel_pitch_rad * s.rel_pitch_rad;
   return ke_p + ke_v + pe + spring;
 }
+// Nothing from outside acts (no gravity, every aero coefficient and derivative zero, no vehicle
+// drag, no wind, no damping; a uniform atmosphere) while the canopy opens in two stages: the
+// system together with the air it takes in keeps its linear momentum and its angular momentum.
+Scenario inflatingWithNoLoads(bool enclosed_air_momentum) {
+  Scenario s = loadConfig("v132.yaml");
+  s.duration_s = 6.0;
+  s.gravity_mps2 = 0.0;
+  s.vehicle.drag_area_m2 = 0.0;
+  for (const pds::aero::TableEntry& e : s.aero.entries()) s.aero.setValue(e, 0.0);
+  s.derivatives = CanopyDerivatives{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  s.joint.pitch_damping_nms_per_rad = 0.0;
+  s.joint.yaw_damping_nms_per_rad = 0.0;
+  s.wind = WindProfile{};
+  s.atmosphere.model = AtmosphereSpec::Model::kTable;
+  s.atmosphere.alt_m = {0.0, 20000.0};
+  s.atmosphere.rho_kgpm3 = {0.7, 0.7};
+  s.schedule.stages = {{0.5, 150.0, 1.5}, {2.5, s.parafoil.final_area_m2, 2.0}};
+  s.initial.vel_ned_mps = Eigen::Vector3d(40.0, 5.0, 10.0);
+  s.initial.body_rates_radps = Eigen::Vector3d(0.2, -0.3, 0.4);
+  s.initial.rel_pitch_rad = 20 * kDeg;
+  s.initial.rel_yaw_rad = 30 * kDeg;
+  s.parafoil.enclosed_air_momentum = enclosed_air_momentum;
+  s.integrator.rel_tol = 1e-10;
+  s.integrator.abs_tol = 1e-10;
+  return s;
+}
+
+struct Momentum {
+  Eigen::Vector3d linear_kgmps, angular_kgm2ps;  // angular: about the NED origin
+};
+
+// The canopy as a body at its quarter chord (the model's parafoil reference), the vehicle at its CG.
+Momentum momentumOf(const Scenario& sc, const ModelSnapshot& s) {
+  const double m_v = sc.vehicle.mass_kg;
+  Momentum m;
+  m.linear_kgmps = s.parafoil_mass_kg * s.canopy_vel_ned + m_v * s.vehicle_vel_ned;
+  m.angular_kgm2ps = s.parafoil_mass_kg * s.canopy_pos_ned.cross(s.canopy_vel_ned) +
+                     s.R_np * s.parafoil_inertia_kgm2.cwiseProduct(s.omega_p_radps) +
+                     m_v * s.vehicle_pos_ned.cross(s.vehicle_vel_ned) +
+                     s.R_nv * sc.vehicle.inertia_kgm2.cwiseProduct(s.vehicle_rates_body_radps);
+  return m;
+}
 }  // namespace
 
 TEST(Dynamics, FreeFallMatchesTheAnalyticAnswer) {
@@ -70,6 +113,67 @@ TEST(Dynamics, EnergyIsConservedWithoutAeroOrDamping) {
   }
   // 1e-10 of |E| is about 0.04 J, against some 10 kJ exchanged by the swing.
   EXPECT_GT(swing, 5 * kDeg);  // something moved, so the check has teeth
+}
+
+TEST(Dynamics, MomentumIsKeptWhileTheCanopyTakesInAir) {
+  const Scenario sc = inflatingWithNoLoads(true);
+  const SimulationResult r = Simulator(sc).run();
+  const ModelSnapshot& s0 = r.samples.front();
+  const Momentum m0 = momentumOf(sc, s0);
+  // Scales: |P| and the angular momentum of |P| at the lever of the system's size.
+  const double p_scale = m0.linear_kgmps.norm();
+  const double h_scale = p_scale * (sc.parafoil.line_length_m + sc.vehicle.confluence_to_cg_m) + m0.angular_kgm2ps.norm();
+  double mass_gain = 0.0;
+  for (const ModelSnapshot& s : r.samples) {
+    const Momentum m = momentumOf(sc, s);
+    EXPECT_NEAR((m.linear_kgmps - m0.linear_kgmps).norm(), 0.0, 1e-7 * p_scale) << "t = " << s.t_s;
+    EXPECT_NEAR((m.angular_kgm2ps - m0.angular_kgm2ps).norm(), 0.0, 1e-7 * h_scale) << "t = " << s.t_s;
+    mass_gain = std::max(mass_gain, s.parafoil_mass_kg - s0.parafoil_mass_kg);
+  }
+  // The canopy took in hundreds of kilograms of air, so the check has teeth.
+  EXPECT_GT(mass_gain, 0.7 * 0.9 * sc.parafoil.enclosed_volume_per_area_m * sc.parafoil.final_area_m2);
+}
+
+TEST(Dynamics, WithoutTheAirsMomentumTheSystemGainsMomentum) {
+  // The model before the enclosed air's momentum flux: the air appears moving with the canopy, so
+  // the momentum grows by about (air taken in) x (canopy speed), far past the solver's error.
+  const Scenario sc = inflatingWithNoLoads(false);
+  const SimulationResult r = Simulator(sc).run();
+  const Momentum m0 = momentumOf(sc, r.samples.front()), m1 = momentumOf(sc, r.samples.back());
+  const double air_kg = r.samples.back().parafoil_mass_kg - r.samples.front().parafoil_mass_kg;
+  const double gain = (m1.linear_kgmps - m0.linear_kgmps).norm();
+  EXPECT_GT(gain, 0.5 * air_kg * r.samples.front().canopy_vel_ned.norm());
+  EXPECT_GT(gain, 1e-3 * m0.linear_kgmps.norm());
+}
+
+TEST(Dynamics, RigidLinesPushWhenOnlyTheVehicleIsBraked) {
+  // Before the canopy opens only the vehicle's drag brakes the fall, so the lines must decelerate
+  // the canopy's structure: in a straight vertical fall they push it with m_p D / (m_p + m_v) and
+  // the vehicle with the opposite: a compression real lines cannot carry (tension < 0, slack).
+  Scenario sc = aeroOff();
+  sc.vehicle.drag_area_m2 = 2.0;
+  sc.initial.vel_ned_mps = Eigen::Vector3d(0.0, 0.0, 45.0);
+  sc.initial.pitch_rad = sc.vehicle.hanging_angle_rad;  // the line axis vertical
+  const SimulationResult r = Simulator(sc).run();
+  const double m_p = sc.parafoil.structural_mass_kg, m_v = sc.vehicle.mass_kg;
+  for (const ModelSnapshot& s : r.samples) {
+    const double V = s.vehicle_vel_ned.norm();
+    const double drag_n = 0.5 * s.rho_kgpm3 * sc.vehicle.drag_area_m2 * V * V;
+    EXPECT_NEAR(lineTension_n(s), -m_p * drag_n / (m_p + m_v), 1e-6 * drag_n) << "t = " << s.t_s;
+    EXPECT_NEAR(s.line_force_ned.norm(), m_p * drag_n / (m_p + m_v), 1e-6 * drag_n);  // what |F| called load
+  }
+  ASSERT_GT(r.samples.back().vehicle_vel_ned.norm(), 40.0);  // the drag was real throughout
+}
+
+TEST(Dynamics, LinesAreInTensionUnderAnOpenCanopy) {
+  // The default drop, settled under the full canopy: the lines carry the vehicle's weight less its
+  // drag, along the line axis.
+  Scenario sc = loadConfig("v132.yaml");
+  const SimulationResult r = Simulator(sc).run();
+  const ModelSnapshot& s = r.samples.back();
+  const double weight_n = sc.vehicle.mass_kg * sc.gravity_mps2;
+  EXPECT_GT(lineTension_n(s), 0.8 * weight_n);
+  EXPECT_LT(lineTension_n(s), 1.2 * weight_n);
 }
 
 TEST(Dynamics, TighterTolerancesMoveTheAnswerLessEachTime) {
