@@ -66,6 +66,11 @@ ResultTable buildTable(const Study& study, const std::vector<RunResult>& results
        [](std::vector<Column>& c, std::size_t& k, const RunResult& r) {
          c[k++].texts.push_back(r.status == RunStatus::kOk ? (r.high_trim ? "high" : "low") : "");
        }},
+      {"min_alpha", {number("min_alpha_deg", "deg"), number("min_alpha_t_s", "s")},
+       [](std::vector<Column>& c, std::size_t& k, const RunResult& r) {
+         c[k++].numbers.push_back(r.min_alpha_deg);
+         c[k++].numbers.push_back(r.min_alpha_t_s);
+       }},
       {"peak_line_load",
        {number("peak_line_load_n", "N"), number("peak_line_load_t_s", "s"), integer("peak_line_load_stage"),
         number("peak_line_load_stage1_n", "N"), number("min_line_tension_n", "N"), number("line_slack_s", "s")},

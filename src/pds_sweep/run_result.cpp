@@ -36,6 +36,8 @@ nlohmann::json toJson(const RunResult& r) {
           {"status", statusName(r.status)},
           {"reason", r.reason},
           {"settled_alpha_deg", number(r.settled_alpha_deg)},
+          {"min_alpha_deg", number(r.min_alpha_deg)},
+          {"min_alpha_t_s", number(r.min_alpha_t_s)},
           {"alpha_spread_deg", number(r.alpha_spread_deg)},
           {"high_trim", r.high_trim},
           {"peak_line_load_n", number(r.peak_line_load_n)},
@@ -60,6 +62,8 @@ RunResult resultFromJson(const nlohmann::json& j) {
       throw std::runtime_error("unknown status '" + j.at("status").get<std::string>() + "'");
     r.reason = j.at("reason").get<std::string>();
     r.settled_alpha_deg = number(j, "settled_alpha_deg");
+    r.min_alpha_deg = number(j, "min_alpha_deg");
+    r.min_alpha_t_s = number(j, "min_alpha_t_s");
     r.alpha_spread_deg = number(j, "alpha_spread_deg");
     r.high_trim = j.at("high_trim").get<bool>();
     r.peak_line_load_n = number(j, "peak_line_load_n");

@@ -23,6 +23,9 @@ struct RunResult {
   // Settled trim over the last 10 s (ok runs only).
   double settled_alpha_deg = kNaN, alpha_spread_deg = kNaN;
   bool high_trim = false;
+  // The lowest parafoil alpha after deployment start: below the low trim in a run that settles
+  // high, the canopy swung down past it and back up (the study's P3D3).
+  double min_alpha_deg = kNaN, min_alpha_t_s = kNaN;  // time since deployment start
   // Peaks over the output samples up to the end (or up to the divergence).
   double peak_line_load_n = kNaN;   // peak line tension (line_tension.hpp); compression is not load
   double peak_line_load_t_s = kNaN;  // since deployment start (release_time_s)

@@ -123,7 +123,7 @@ std::vector<std::string> names(const YAML::Node& map) {
 }  // namespace
 
 const std::vector<std::string>& recordableQuantities() {
-  static const std::vector<std::string> q{"settled_alpha", "trim",     "peak_line_load", "peak_q_area",
+  static const std::vector<std::string> q{"settled_alpha", "trim",     "min_alpha", "peak_line_load", "peak_q_area",
                                           "peak_vehicle_accel", "diverged", "ended_by"};
   return q;
 }

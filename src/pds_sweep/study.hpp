@@ -17,7 +17,7 @@
 //       aero.CL@10deg: {distribution: uniform, low: 0.7, high: 0.85}
 //       effects.stage_lift_loss.factor: {distribution: lognormal, mu: -0.5, sigma: 0.1}
 //   compare_combined: [1]          # also run every point with stage 1 combined with stage 2
-//   record: [settled_alpha, trim, peak_line_load, peak_q_area, peak_vehicle_accel, diverged]
+//   record: [settled_alpha, trim, min_alpha, peak_line_load, peak_q_area, peak_vehicle_accel, diverged]
 #pragma once
 
 #include <cstdint>

@@ -42,6 +42,11 @@ struct PeakTracker {
     if (!(acc <= r->peak_vehicle_accel_mps2)) r->peak_vehicle_accel_mps2 = acc;
     const double n_g = s.vehicle_specific_force_body.norm() / g_mps2;
     if (!(n_g <= r->peak_load_factor_g)) r->peak_load_factor_g = n_g;
+    const double alpha_deg = s.alpha_rad * kRadToDeg;
+    if (s.t_s >= release_s && !(alpha_deg >= r->min_alpha_deg)) {
+      r->min_alpha_deg = alpha_deg;
+      r->min_alpha_t_s = s.t_s - release_s;
+    }
     r->end_t_s = s.t_s - release_s;
   }
 };

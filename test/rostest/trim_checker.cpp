@@ -1,6 +1,8 @@
 // The generic trim checker: launch any scenario, read the settled parafoil alpha from /pds/state
 // and check it lies in the band the .test file gives (~min_alpha_deg, ~max_alpha_deg), settled
 // (spread over ~settle_window_s at most ~max_spread_deg) and reached at the end of the full run.
+// With ~swing_below_deg, the drop must also have swung below that alpha on its way (the study's
+// P3D3: down past the low trim, then back up to the high one).
 #include <algorithm>
 #include <cmath>
 
@@ -41,6 +43,14 @@ TEST(TrimAlpha, SettledParafoilAlphaLiesInTheExpectedBand) {
   EXPECT_LE(mean_deg, hi_deg) << "settled parafoil alpha over the last " << window_s << " s";
   EXPECT_LE(hi - lo, max_spread_deg) << "alpha still swings over the settling window (mean " << mean_deg << " deg)";
   ::testing::Test::RecordProperty("settled_alpha_deg", std::to_string(mean_deg));
+  const ros::NodeHandle pnh("~");
+  if (pnh.hasParam("swing_below_deg")) {
+    const double below_deg = requiredParam<double>("swing_below_deg");
+    double lowest_deg = 1e300;
+    for (const auto& s : states) lowest_deg = std::min(lowest_deg, s.alpha_rad * kRadToDeg);
+    EXPECT_LT(lowest_deg, below_deg) << "the drop never swung below " << below_deg << " deg on its way";
+    ::testing::Test::RecordProperty("lowest_alpha_deg", std::to_string(lowest_deg));
+  }
 }
 
 }  // namespace

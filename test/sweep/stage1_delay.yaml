@@ -1,5 +1,5 @@
 # Stage 1 fired at release and 1 s later: until the canopy pulls, only the vehicle's drag brakes the
-# fall and the rigid lines push (test_sweep_line_slack.cpp).
+# fall and the rigid lines push (test_sweep_run_extremes.cpp).
 format: pds-study/1
 name: stage1_delay_test
 duration_s: 20
