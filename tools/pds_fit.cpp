@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "pds_analysis/aero_fit_output.hpp"
 #include "pds_analysis/reduction_options_cli.hpp"
@@ -10,6 +11,7 @@
 #include "pds_common/cli_checks.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/readable_number.hpp"
 #include "pds_common/script_path.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_common/interruption.hpp"
@@ -94,6 +96,7 @@ int main(int argc, char** argv) {
     run.compare = opt.compare;
     run.trim_lo_rad = base.trim_search_lo_rad;
     run.trim_hi_rad = base.trim_search_hi_rad;
+    run.basins = analysis::fitBasins(prepared, run.result);
     if (!no_plots) {
       std::vector<analysis::BeforeAfterFlight> ba;
       for (const analysis::FitFlight& f : prepared) {
@@ -122,6 +125,12 @@ int main(int argc, char** argv) {
               << run.result.diverged_trials << " trial tables diverged (counted as infinite cost), "
               << run.result.rejected_steps << " steps rejected, " << run.result.diverged_starts << " starts skipped\n"
               << "wrote " << out_dir << "/fitted_table.yaml, overlay.yaml, fit.json, report.html\n";
+    for (const analysis::FlightBasin& b : run.basins)
+      std::cout << "  " << b.flight << " settles at " << fixedText(b.flight_trim.settled_alpha_rad * 180.0 / M_PI, 2)
+                << " deg; the model at " << fixedText(b.model_before.settled_alpha_rad * 180.0 / M_PI, 2) << " (prior) and "
+                << fixedText(b.model_after.settled_alpha_rad * 180.0 / M_PI, 2) << " deg (fitted)\n";
+    std::istringstream warnings(analysis::basinWarnings(run.basins));
+    for (std::string line; std::getline(warnings, line);) std::cerr << "pds_fit: warning: " << line << "\n";
     return 0;
   }, interrupted);
 }

@@ -166,6 +166,16 @@ json aeroFitJson(const AeroFitRun& run) {
   j["plot_labels"] = {{"alpha", axisLabel(channelInfo(Channel::kAlphaParafoil))}, {"y", labels}};
   j["cost_definition"] = "trajectory cost summed over the flights; each flight's: " + trajectoryCostText(run.compare);
   j["trims"] = {{"prior", trimsJson(trimsOf(run, r.prior))}, {"fitted", trimsJson(trimsOf(run, r.table))}};
+  auto trimJson = [](const dynamics::TrimOutcome& t) {
+    return json{{"settled_alpha_deg", t.settled_alpha_rad * kRadToDeg}, {"trim", t.high_trim ? "high" : "low"}};
+  };
+  j["basins"] = json::array();
+  for (const FlightBasin& b : run.basins)
+    j["basins"].push_back({{"flight", b.flight}, {"flight_trim", trimJson(b.flight_trim)},
+                           {"model_prior", trimJson(b.model_before)}, {"model_fitted", trimJson(b.model_after)},
+                           {"prior_in_flight_basin", b.before_in_flight_basin},
+                           {"fitted_in_flight_basin", b.after_in_flight_basin}, {"lost_by_the_fit", b.lostByTheFit()}});
+  j["basin_warnings"] = basinWarnings(run.basins);
   return j;
 }
 
@@ -196,7 +206,21 @@ std::string aeroFitHtml(const AeroFitRun& run, bool with_plots) {
     for (const aero::Trim& t : trimsOf(run, *tab)) h << num(t.alpha_rad * kRadToDeg, 3) << (t.stable() ? " (stable) " : " (unstable) ");
     h << "</td></tr>\n";
   }
-  h << "</table>\n<h2>Alpha ranges visited (S' &ge; 20 m&sup2;)</h2><ul>\n";
+  h << "</table>\n";
+  if (!run.basins.empty()) {
+    h << "<h2>Each flight's settled trim</h2><table><tr><th>flight</th><th>flight</th><th>model, prior table</th>"
+         "<th>model, fitted</th></tr>\n";
+    auto cell = [](const dynamics::TrimOutcome& t) {
+      return num(t.settled_alpha_rad * kRadToDeg, 3) + std::string(t.high_trim ? " (high)" : " (low)");
+    };
+    for (const FlightBasin& b : run.basins)
+      h << "<tr" << (!b.after_in_flight_basin ? " class=\"unvisited\"" : "") << "><td>"
+        << htmlEscape(b.flight) << "</td><td>" << cell(b.flight_trim) << "</td><td>" << cell(b.model_before) << "</td><td>"
+        << cell(b.model_after) << "</td></tr>\n";
+    h << "</table>\n";
+    if (const std::string w = basinWarnings(run.basins); !w.empty()) h << "<p class=warning>" << htmlEscape(w) << "</p>\n";
+  }
+  h << "<h2>Alpha ranges visited (S' &ge; 20 m&sup2;)</h2><ul>\n";
   for (std::size_t f = 0; f < r.visited_ranges.size(); ++f) {
     h << "<li>" << (f < run.flight_names.size() ? run.flight_names[f] : std::to_string(f)) << ":";
     for (const AlphaRange& a : r.visited_ranges[f]) h << " [" << fixedText(a.lo_deg, 1) << ", " << fixedText(a.hi_deg, 1) << "]";

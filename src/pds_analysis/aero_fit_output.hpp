@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "pds_analysis/aero_fit.hpp"
+#include "pds_analysis/fit_basins.hpp"
 #include "pds_analysis/before_after.hpp"
 #include "pds_aero/confluence_moment.hpp"
 
@@ -28,6 +29,7 @@ struct AeroFitRun {
   double trim_lo_rad = -20.0 * M_PI / 180.0, trim_hi_rad = 100.0 * M_PI / 180.0;
   // The flights against the prior and the fitted table (written to comparison/ with the plots).
   std::optional<ComparisonRun> before_after;
+  std::vector<FlightBasin> basins;  // each flight's settled trim, the flight's and the model's (fit_basins.hpp)
 };
 
 nlohmann::json aeroFitJson(const AeroFitRun& run);

@@ -1,36 +1,20 @@
 // The joint fit from the study model (config/v132_study.yaml) on the shared low/high pair (an
 // independent model's flights): as pds_fit runs it (LM, the default bounds), it lowers the cost and
-// leaves each flight's simulation in the flight's own basin, P3D5 low and P3D3 high.
+// leaves each flight's simulation in the flight's own basin, P3D5 low and P3D3 high, as the fit's
+// basin report (fit_basins.hpp) says; and a basin the fit loses is warned of.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 
 #include "pds_analysis/aero_fit.hpp"
+#include "pds_analysis/fit_basins.hpp"
 #include "pds_dynamics/simulator.hpp"
 #include "pds_replay/drop_record.hpp"
 
 using namespace pds;
 
-namespace {
 namespace fs = std::filesystem;
-constexpr double kSettleWindow_s = 10.0;
-
-// Mean parafoil alpha of the flight's last 10 s, as reduced.
-double flightSettledAlpha(const analysis::FlightTarget& t) {
-  const auto& time = t.reduction.time_s;
-  const auto& alpha = t.reduction.alpha_parafoil_rad;
-  double sum = 0.0;
-  int n = 0;
-  for (std::size_t i = 0; i < time.size(); ++i)
-    if (time[i] >= time.back() - kSettleWindow_s && std::isfinite(alpha[i])) sum += alpha[i], ++n;
-  return sum / n;
-}
-
-bool settlesHigh(const dynamics::Scenario& sc) {
-  return dynamics::Simulator(sc).run().summary.trim.high_trim;
-}
-}  // namespace
 
 TEST(StudyModelFit, JointFitKeepsEachSharedFlightInItsOwnBasin) {
   const dynamics::Scenario base = dynamics::loadScenario(std::string(PDS_SOURCE_DIR) + "/config/v132_study.yaml");
@@ -41,15 +25,33 @@ TEST(StudyModelFit, JointFitKeepsEachSharedFlightInItsOwnBasin) {
   const analysis::AeroFitResult r =
       analysis::fitAeroTable(flights, base.aero, analysis::relativeFitBounds(base.aero, 0.3, 0.05), analysis::AeroFitOptions{});
   EXPECT_LT(r.final_cost, r.initial_cost);
+  const std::vector<analysis::FlightBasin> basins = analysis::fitBasins(flights, r);
+  ASSERT_EQ(basins.size(), 2u);
   const bool flight_high[] = {false, true};
-  for (std::size_t k = 0; k < flights.size(); ++k) {
-    SCOPED_TRACE(flights[k].target.name);
-    // The records themselves: P3D5 low, P3D3 high.
-    ASSERT_EQ(flightSettledAlpha(flights[k].target) > base.trim_split_alpha_rad, flight_high[k]);
-    EXPECT_EQ(settlesHigh(flights[k].scenario), flight_high[k]) << "before the fit";
-    dynamics::Scenario after = flights[k].scenario;
-    after.aero = r.table;
-    after.effects.insert(after.effects.end(), r.effects.begin(), r.effects.end());
-    EXPECT_EQ(settlesHigh(after), flight_high[k]) << "after the fit";
+  for (std::size_t k = 0; k < basins.size(); ++k) {
+    SCOPED_TRACE(basins[k].flight);
+    ASSERT_EQ(basins[k].flight_trim.high_trim, flight_high[k]);  // the records: P3D5 low, P3D3 high
+    EXPECT_EQ(basins[k].model_before.high_trim, flight_high[k]) << "before the fit";
+    EXPECT_EQ(basins[k].model_after.high_trim, flight_high[k]) << "after the fit";
+    EXPECT_TRUE(basins[k].before_in_flight_basin);
+    EXPECT_TRUE(basins[k].after_in_flight_basin);
   }
+  EXPECT_EQ(analysis::basinWarnings(basins), "");
+}
+
+TEST(StudyModelFit, ABasinLostByTheFitIsWarnedOf) {
+  analysis::FlightBasin b;
+  b.flight = "p3d5_like";
+  b.flight_trim.settled_alpha_rad = 8.91 * M_PI / 180.0;
+  b.model_before.settled_alpha_rad = 8.99 * M_PI / 180.0;
+  b.model_after.settled_alpha_rad = 26.68 * M_PI / 180.0;
+  b.after_in_flight_basin = false;
+  EXPECT_TRUE(b.lostByTheFit());
+  const std::string w = analysis::basinWarnings({b});
+  EXPECT_NE(w.find("settles p3d5_like at 26.68 deg, the flight at 8.91 deg"), std::string::npos) << w;
+  EXPECT_NE(w.find("moved it out of the flight's basin (the prior table: 8.99 deg)"), std::string::npos) << w;
+  b.before_in_flight_basin = false;
+  EXPECT_NE(analysis::basinWarnings({b}).find("did not settle it in the flight's basin either"), std::string::npos);
+  b.after_in_flight_basin = true;
+  EXPECT_EQ(analysis::basinWarnings({b}), "");
 }

@@ -1,0 +1,68 @@
+#include "pds_analysis/fit_basins.hpp"
+
+#include <cmath>
+
+#include "pds_aero/confluence_moment.hpp"
+#include "pds_analysis/run_summary.hpp"
+#include "pds_common/readable_number.hpp"
+
+namespace pds::analysis {
+namespace {
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// Whether the table's stable trim nearest `a` is the one nearest `b`.
+bool sameBasin(const aero::AeroTable& table, const dynamics::Scenario& sc, double a_rad, double b_rad) {
+  const std::vector<aero::Trim> trims =
+      aero::findTrims(table, canopyGeometry(sc), sc.trim_search_lo_rad, sc.trim_search_hi_rad);
+  auto nearest = [&](double alpha) {
+    int best = -1;
+    for (std::size_t k = 0; k < trims.size(); ++k)
+      if (trims[k].stable() && (best < 0 || std::abs(trims[k].alpha_rad - alpha) < std::abs(trims[best].alpha_rad - alpha)))
+        best = static_cast<int>(k);
+    return best;
+  };
+  const int na = nearest(a_rad);
+  return na >= 0 && na == nearest(b_rad);
+}
+
+std::string degText(const dynamics::TrimOutcome& t) { return fixedText(t.settled_alpha_rad * kRadToDeg, 2) + " deg"; }
+}  // namespace
+
+std::vector<FlightBasin> fitBasins(const std::vector<FitFlight>& flights, const AeroFitResult& r) {
+  std::vector<FlightBasin> out;
+  for (const FitFlight& f : flights) {
+    FlightBasin b;
+    b.flight = f.target.name;
+    b.flight_trim = dynamics::settledTrim(f.target.record.time_s, f.target.reduction.alpha_parafoil_rad,
+                                          dynamics::kSettlingWindow_s, f.scenario.trim_split_alpha_rad);
+    dynamics::Scenario before = f.scenario;
+    before.aero = r.prior;
+    b.model_before = dynamics::Simulator(before).run().summary.trim;
+    dynamics::Scenario after = f.scenario;
+    after.aero = r.table;
+    after.effects.insert(after.effects.end(), r.effects.begin(), r.effects.end());
+    b.model_after = dynamics::Simulator(after).run().summary.trim;
+    const double flight = b.flight_trim.settled_alpha_rad;
+    b.before_in_flight_basin = b.model_before.high_trim == b.flight_trim.high_trim &&
+                               sameBasin(r.prior, before, b.model_before.settled_alpha_rad, flight);
+    b.after_in_flight_basin = b.model_after.high_trim == b.flight_trim.high_trim &&
+                              sameBasin(r.table, after, b.model_after.settled_alpha_rad, flight);
+    out.push_back(b);
+  }
+  return out;
+}
+
+std::string basinWarnings(const std::vector<FlightBasin>& basins) {
+  std::string out;
+  for (const FlightBasin& b : basins) {
+    if (b.after_in_flight_basin) continue;
+    out += "the fitted model settles " + b.flight + " at " + degText(b.model_after) + ", the flight at " +
+           degText(b.flight_trim) + ", another trim: " +
+           (b.lostByTheFit() ? "the fit moved it out of the flight's basin (the prior table: " + degText(b.model_before) + ")"
+                             : "the prior table (" + degText(b.model_before) + ") did not settle it in the flight's basin either") +
+           "\n";
+  }
+  return out;
+}
+
+}  // namespace pds::analysis
