@@ -16,7 +16,6 @@ using Vec8 = Eigen::Matrix<double, Speed::kSize, 1>;
 constexpr double kQuatNormGain = 1.0;
 // Below this airspeed the rate-damping terms use this value, so a canopy at rest stays finite.
 constexpr double kMinAirspeedForDamping_mps = 1.0;
-// A staged canopy keeps at least this fraction of its span for roll inertia.
 
 Matrix3d skew(const Vector3d& v) {
   Matrix3d S;
