@@ -11,7 +11,6 @@
 #include "pds_common/cli_checks.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/input_error.hpp"
-#include "pds_common/readable_number.hpp"
 #include "pds_common/script_path.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_common/interruption.hpp"
@@ -125,10 +124,7 @@ int main(int argc, char** argv) {
               << run.result.diverged_trials << " trial tables diverged (counted as infinite cost), "
               << run.result.rejected_steps << " steps rejected, " << run.result.diverged_starts << " starts skipped\n"
               << "wrote " << out_dir << "/fitted_table.yaml, overlay.yaml, fit.json, report.html\n";
-    for (const analysis::FlightBasin& b : run.basins)
-      std::cout << "  " << b.flight << " settles at " << fixedText(b.flight_trim.settled_alpha_rad * 180.0 / M_PI, 2)
-                << " deg; the model at " << fixedText(b.model_before.settled_alpha_rad * 180.0 / M_PI, 2) << " (prior) and "
-                << fixedText(b.model_after.settled_alpha_rad * 180.0 / M_PI, 2) << " deg (fitted)\n";
+    for (const analysis::FlightBasin& b : run.basins) std::cout << "  " << analysis::basinLine(b) << "\n";
     std::istringstream warnings(analysis::basinWarnings(run.basins));
     for (std::string line; std::getline(warnings, line);) std::cerr << "pds_fit: warning: " << line << "\n";
     return 0;

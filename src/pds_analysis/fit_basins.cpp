@@ -2,18 +2,15 @@
 
 #include <cmath>
 
-#include "pds_aero/confluence_moment.hpp"
 #include "pds_analysis/run_summary.hpp"
+#include "pds_common/angles.hpp"
 #include "pds_common/readable_number.hpp"
 
 namespace pds::analysis {
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
-
-// Whether the table's stable trim nearest `a` is the one nearest `b`.
-bool sameBasin(const aero::AeroTable& table, const dynamics::Scenario& sc, double a_rad, double b_rad) {
-  const std::vector<aero::Trim> trims =
-      aero::findTrims(table, canopyGeometry(sc), sc.trim_search_lo_rad, sc.trim_search_hi_rad);
+// Whether the stable trim of the scenario's table nearest `a` is the one nearest `b`.
+bool sameBasin(const dynamics::Scenario& sc, double a_rad, double b_rad) {
+  const std::vector<aero::Trim> trims = tableTrims(sc);
   auto nearest = [&](double alpha) {
     int best = -1;
     for (std::size_t k = 0; k < trims.size(); ++k)
@@ -25,7 +22,7 @@ bool sameBasin(const aero::AeroTable& table, const dynamics::Scenario& sc, doubl
   return na >= 0 && na == nearest(b_rad);
 }
 
-std::string degText(const dynamics::TrimOutcome& t) { return fixedText(t.settled_alpha_rad * kRadToDeg, 2) + " deg"; }
+std::string degText(const dynamics::TrimOutcome& t) { return fixedText(degrees(t.settled_alpha_rad), 2) + " deg"; }
 }  // namespace
 
 std::vector<FlightBasin> fitBasins(const std::vector<FitFlight>& flights, const AeroFitResult& r) {
@@ -44,9 +41,9 @@ std::vector<FlightBasin> fitBasins(const std::vector<FitFlight>& flights, const 
     b.model_after = dynamics::Simulator(after).run().summary.trim;
     const double flight = b.flight_trim.settled_alpha_rad;
     b.before_in_flight_basin = b.model_before.high_trim == b.flight_trim.high_trim &&
-                               sameBasin(r.prior, before, b.model_before.settled_alpha_rad, flight);
+                               sameBasin(before, b.model_before.settled_alpha_rad, flight);
     b.after_in_flight_basin = b.model_after.high_trim == b.flight_trim.high_trim &&
-                              sameBasin(r.table, after, b.model_after.settled_alpha_rad, flight);
+                              sameBasin(after, b.model_after.settled_alpha_rad, flight);
     out.push_back(b);
   }
   return out;
@@ -63,6 +60,11 @@ std::string basinWarnings(const std::vector<FlightBasin>& basins) {
            "\n";
   }
   return out;
+}
+
+std::string basinLine(const FlightBasin& b) {
+  return b.flight + " settles at " + degText(b.flight_trim) + "; the model at " +
+         fixedText(degrees(b.model_before.settled_alpha_rad), 2) + " (prior) and " + degText(b.model_after) + " (fitted)";
 }
 
 }  // namespace pds::analysis

@@ -20,7 +20,6 @@ struct FlightBasin {
   dynamics::TrimOutcome flight_trim, model_before, model_after;
   bool before_in_flight_basin = true, after_in_flight_basin = true;
   bool lostByTheFit() const { return before_in_flight_basin && !after_in_flight_basin; }
-  bool wrongBeforeAndAfter() const { return !before_in_flight_basin && !after_in_flight_basin; }
 };
 
 // Simulates each flight's scenario with the prior table and with the fit's table and effects.
@@ -30,5 +29,7 @@ std::vector<FlightBasin> fitBasins(const std::vector<FitFlight>& flights, const 
 // "" when the fitted model settles each flight in the flight's basin; else one line per flight that
 // it does not, naming both trims.
 std::string basinWarnings(const std::vector<FlightBasin>& basins);
+// One line: where the flight settles and where the model does with the prior and the fitted table.
+std::string basinLine(const FlightBasin& b);
 
 }  // namespace pds::analysis

@@ -11,7 +11,7 @@ CanopyMass canopyMass(const ParafoilParams& p, double rho_kgpm3, double area_m2,
   m.air_kg = rho_kgpm3 * p.enclosed_volume_per_area_m * area_m2;
   m.mass_kg = p.structural_mass_kg + m.air_kg;
   const bool span_grows = area_m2 / p.final_area_m2 > kMinSpanFraction;
-  m.span_m = p.span_m * std::max(area_m2 / p.final_area_m2, kMinSpanFraction);
+  m.span_m = canopySpan_m(p, area_m2);
   const double b = m.span_m, c = p.chord_m;
   // Flat-plate inertia about its own centre (span b along x-roll, chord along pitch).
   const double mp = m.mass_kg;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 
 #include "pds_dynamics/scenario.hpp"
 
@@ -23,6 +24,11 @@ struct CanopyMass {
   double air_rate_kgps = 0.0;
   Eigen::Vector3d inertia_rate_kgm2ps = Eigen::Vector3d::Zero();
 };
+
+// The opened span at an inflated area: cells open along the span, down to kMinSpanFraction.
+inline double canopySpan_m(const ParafoilParams& p, double area_m2) {
+  return p.span_m * std::max(area_m2 / p.final_area_m2, kMinSpanFraction);
+}
 
 // rho at the canopy; area and its rate after the staging effects.
 CanopyMass canopyMass(const ParafoilParams& p, double rho_kgpm3, double area_m2, double area_rate_m2ps);

@@ -91,7 +91,7 @@ void DropPublisher::publishMarkers(const dynamics::ModelSnapshot& s) {
   using visualization_msgs::Marker;
   const ros::Time stamp = stampOf(s.t_s);
   const auto& p = scenario_.parafoil;
-  const double span_m = canopyMass(p, s.rho_kgpm3, s.area_m2, 0.0).span_m;
+  const double span_m = canopySpan_m(p, s.area_m2);
   visualization_msgs::MarkerArray a;
 
   Marker canopy = marker(frames_.parafoil, stamp, 0, Marker::CUBE, 0.95f, 0.45f, 0.1f);

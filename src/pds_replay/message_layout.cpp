@@ -85,34 +85,37 @@ MessageLayout::MessageLayout(const std::string& type, const std::string& full_de
       if (!isBuiltin(f.type) && !types_.count(f.type))
         throw std::invalid_argument("message definition of " + type + ": field " + f.name + " of " + owner_type +
                                     " has type " + f.type + ", which the definition does not describe");
-  minimumBytes(root_);  // throws on a cycle
+  for (const auto& [t, fields] : types_) facts_[t] = {countLeastBytes(t, 0), countFixedSize(t)};  // throws on a cycle
 }
 
-std::size_t MessageLayout::fieldMinimumBytes(const Field& f, int depth) const {
-  if (f.count == Count::kVariable) return 4;
-  const std::size_t one = leastBytes(f.type, depth + 1);
-  return f.count == Count::kFixed ? one * f.fixed_count : one;
-}
-
-std::size_t MessageLayout::leastBytes(const std::string& type, int depth) const {
+std::size_t MessageLayout::countLeastBytes(const std::string& type, int depth) const {
+  if (depth > kMaxDepth) throw std::invalid_argument("message definition of " + root_ + ": " + type + " nests without end");
   if (type == "string") return 4;
   if (const auto size = builtinBytes(type)) return *size;
-  return minimumBytes(type, depth);
+  std::size_t n = 0;
+  for (const Field& f : types_.at(type))
+    if (f.count == Count::kVariable) n += 4;
+    else n += countLeastBytes(f.type, depth + 1) * (f.count == Count::kFixed ? f.fixed_count : 1);
+  return n;
 }
 
-std::size_t MessageLayout::minimumBytes(const std::string& type, int depth) const {
-  if (depth > kMaxDepth) throw std::invalid_argument("message definition of " + root_ + ": " + type + " nests without end");
-  std::size_t n = 0;
-  for (const Field& f : types_.at(type)) n += fieldMinimumBytes(f, depth);
-  return n;
+bool MessageLayout::countFixedSize(const std::string& type) const {
+  if (type == "string") return false;
+  if (builtinBytes(type)) return true;
+  for (const Field& f : types_.at(type))
+    if (f.count == Count::kVariable || !countFixedSize(f.type)) return false;
+  return true;
+}
+
+std::size_t MessageLayout::leastBytes(const std::string& type) const {
+  if (type == "string") return 4;
+  if (const auto size = builtinBytes(type)) return *size;
+  return facts_.at(type).least_bytes;
 }
 
 bool MessageLayout::fixedSize(const std::string& type) const {
   if (type == "string") return false;
-  if (builtinBytes(type)) return true;
-  for (const Field& f : types_.at(type))
-    if (f.count == Count::kVariable || !fixedSize(f.type)) return false;
-  return true;
+  return builtinBytes(type) || facts_.at(type).fixed_size;
 }
 
 struct MessageLayout::Walk {

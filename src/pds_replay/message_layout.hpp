@@ -25,7 +25,7 @@ class MessageLayout {
   std::string whyNotAMessage(std::string_view bytes) const;
 
   // The fewest bytes a message of this type serializes to (every string and array empty).
-  std::size_t minimumBytes() const { return minimumBytes(root_); }
+  std::size_t minimumBytes() const { return leastBytes(root_); }
 
  private:
   enum class Count { kOne, kFixed, kVariable };
@@ -37,13 +37,20 @@ class MessageLayout {
   };
   struct Walk;
 
-  std::size_t minimumBytes(const std::string& type, int depth = 0) const;
-  std::size_t fieldMinimumBytes(const Field& f, int depth) const;
-  std::size_t leastBytes(const std::string& type, int depth = 0) const;  // one element, all empty
-  bool fixedSize(const std::string& type) const;  // no string or [] inside
+  // What the walk asks of a complex type, found once when the definition is read.
+  struct TypeFacts {
+    std::size_t least_bytes = 0;  // every string and array empty
+    bool fixed_size = true;       // no string or [] inside: its size is least_bytes
+  };
+
+  std::size_t countLeastBytes(const std::string& type, int depth) const;  // recursive, for facts_
+  bool countFixedSize(const std::string& type) const;                     // recursive, for facts_
+  std::size_t leastBytes(const std::string& type) const;  // one element: a builtin's size or facts_
+  bool fixedSize(const std::string& type) const;
 
   std::string root_;
   std::map<std::string, std::vector<Field>> types_;  // complex types only
+  std::map<std::string, TypeFacts> facts_;          // the same keys
 };
 
 }  // namespace pds::replay

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pds_aero/confluence_moment.hpp"
+#include "pds_analysis/run_summary.hpp"
 #include "pds_dynamics/simulator.hpp"
 
 using namespace pds;
@@ -24,10 +24,8 @@ struct TableTrims {
   double low_rad = NAN, unstable_rad = NAN, high_rad = NAN;
 };
 TableTrims tableTrims(const Scenario& sc) {
-  const auto trims = aero::findTrims(sc.aero, {sc.parafoil.line_length_m, sc.parafoil.chord_m, sc.parafoil.rigging_angle_rad},
-                                     sc.trim_search_lo_rad, sc.trim_search_hi_rad);
   TableTrims t;
-  for (const aero::Trim& x : trims) {
+  for (const aero::Trim& x : analysis::tableTrims(sc)) {
     if (x.stable() && std::isnan(t.low_rad)) t.low_rad = x.alpha_rad;
     else if (!x.stable() && !std::isnan(t.low_rad) && std::isnan(t.unstable_rad)) t.unstable_rad = x.alpha_rad;
     else if (x.stable() && !std::isnan(t.unstable_rad)) t.high_rad = x.alpha_rad;
