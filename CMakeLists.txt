@@ -27,11 +27,13 @@ if(PDS_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag std_msgs geometry_msgs nav_msgs rosgraph_msgs sensor_msgs
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag roslz4 std_msgs geometry_msgs nav_msgs rosgraph_msgs sensor_msgs
   visualization_msgs std_srvs tf2 tf2_ros tf2_msgs tf2_geometry_msgs tf2_eigen topic_tools message_generation rostest)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED CONFIG)
 find_package(yaml-cpp REQUIRED)
+# The bag check decompresses chunks with rosbag's codecs (src/pds_replay/bag_chunk_decompression_ros.cpp).
+find_package(BZip2 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
@@ -44,7 +46,7 @@ include(cmake/pds_messages.cmake OPTIONAL)
 catkin_package(INCLUDE_DIRS src
   LIBRARIES pds_ros pds_analysis pds_dynamics pds_replay pds_aero pds_staging pds_common
     -lsundials_cvodes -lsundials_nvecserial -lyaml-cpp -pthread
-  CATKIN_DEPENDS roscpp rosbag std_msgs geometry_msgs nav_msgs rosgraph_msgs sensor_msgs visualization_msgs std_srvs
+  CATKIN_DEPENDS roscpp rosbag roslz4 std_msgs geometry_msgs nav_msgs rosgraph_msgs sensor_msgs visualization_msgs std_srvs
     tf2_msgs tf2_ros topic_tools message_runtime
   DEPENDS EIGEN3)
 

@@ -14,6 +14,8 @@
   <build_depend>message_generation</build_depend>
   <depend>roscpp</depend>
   <depend>rosbag</depend>
+  <depend>roslz4</depend>
+  <depend>bzip2</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>

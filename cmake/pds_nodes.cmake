@@ -6,7 +6,7 @@ add_library(pds_ros STATIC ${pds_ros_srcs})
 target_include_directories(pds_ros PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(pds_ros SYSTEM PUBLIC ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION}
   ${catkin_INCLUDE_DIRS})
-target_link_libraries(pds_ros PUBLIC pds_analysis pds_dynamics pds_replay CLI11::CLI11 ${catkin_LIBRARIES})
+target_link_libraries(pds_ros PUBLIC pds_analysis pds_dynamics pds_replay CLI11::CLI11 BZip2::BZip2 ${catkin_LIBRARIES})
 add_dependencies(pds_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # executable name -> its main

@@ -13,6 +13,7 @@
 #include "pds_common/input_error.hpp"
 #include "pds_common/input_file.hpp"
 #include "pds_common/interruption.hpp"
+#include "pds_replay/bag_chunk_decompression_ros.hpp"
 #include "pds_replay/bag_file_check.hpp"
 #include "pds_replay/checked_message_ros.hpp"
 #include "pds_replay/replay_samples_ros.hpp"
@@ -91,7 +92,7 @@ BagDrop readBagDrop(const std::filesystem::path& path, const std::string& ns, Un
                     const std::string& choose_with) {
   if (const std::string why = whyNotAnInputFile(path); !why.empty()) throw InputError(path.string(), "", "bag file " + why);
   // rosbag trusts the lengths in the file (a damaged one makes it allocate gigabytes): check first.
-  replay::checkBagStructure(path);
+  replay::checkBagStructure(path, decompressBagChunk);
   try {
     return readCheckedBag(path, ns, unnamed, choose_with);
   } catch (const InputError&) {

@@ -172,8 +172,12 @@ TEST_F(BagFlights, AFileThatIsNoBagIsRefusedNamingIt) {
     note.data = "no drop here";
     bag.write("/flight/notes", ros::TIME_MIN, note);
   }
+  // An LZ4 chunk whose message claims 2.3 GB (CI's fuzz finding): its records are checked once decompressed.
+  const fs::path lz4 = tmp_.path() / "damaged_lz4.bag";
+  fs::copy_file(fs::path(PDS_SOURCE_DIR) / "test/fuzz_regressions/bag/refused_lz4_message_length_past_its_chunk", lz4);
   const std::vector<std::pair<fs::path, std::string>> cases{{text, "not a rosbag 2.0 file"},
                                                             {cut, "damaged bag"},
+                                                            {lz4, "of the chunk at byte 4117 once decompressed"},
                                                             {missing, "does not exist"},
                                                             {no_drop, "holds no drop"}};
   const fs::path out = tmp_.path() / "out";

@@ -1,7 +1,11 @@
 // The message converter and the bag I/O, without a master: exact round trips, NED/FRD -> ENU/FLU
 // done right (the tf tree reproduces the model's own positions and attitudes), records through
 // bags and back.
+#include <bzlib.h>
 #include <gtest/gtest.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <roslz4/lz4s.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -10,6 +14,7 @@
 
 #include "pds_common/input_error.hpp"
 #include "pds_dynamics/simulator.hpp"
+#include "pds_replay/bag_chunk_decompression_ros.hpp"
 #include "pds_replay/message_layout.hpp"
 #include "pds_replay/record_bag_ros.hpp"
 #include "pds_replay/replay_samples_ros.hpp"
@@ -213,6 +218,55 @@ TEST(Conversions, RecordStartingAtVehicleReleaseSurvivesABag) {
   EXPECT_FALSE(fs::exists(dir / "early.bag"));
   EXPECT_FALSE(fs::exists(dir / "early.bag.partial"));
   fs::remove_all(dir);
+}
+
+// rosbag record --lz4 / --bz2 and rosbag compress write compressed chunks; the bag check walks
+// their records once decompressed (damaged ones: test/fuzz_regressions/bag/refused_lz4_*).
+TEST(Conversions, RecordSurvivesACompressedBag) {
+  const replay::DropRecord r = sharedRecord();
+  const fs::path dir = fs::temp_directory_path() / ("pds_test_bagz_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path plain = dir / "drop.bag";
+  writeRecordBag(r, plain, "/flight", "world");
+  for (const auto& [name, compression] : {std::pair{"lz4", rosbag::compression::LZ4}, {"bz2", rosbag::compression::BZ2}}) {
+    const fs::path packed = dir / (std::string(name) + ".bag");
+    {
+      rosbag::Bag in(plain.string());
+      rosbag::Bag out(packed.string(), rosbag::bagmode::Write);
+      out.setCompression(compression);
+      for (const rosbag::MessageInstance& m : rosbag::View(in)) out.write(m.getTopic(), m.getTime(), m);
+    }
+    ASSERT_LT(fs::file_size(packed), fs::file_size(plain) / 2) << name << ": not compressed";
+    expectSameRecord(r, recordFromBag(packed), 1e-12);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Conversions, ChunkDecompressionIsRosbagsAndBounded) {
+  std::string text;
+  for (int i = 0; i < 2000; ++i) text += "record " + std::to_string(i % 37) + ";";
+  std::string bz2(text.size() + 1024, '\0');
+  unsigned int bz2_length = bz2.size();
+  ASSERT_EQ(BZ2_bzBuffToBuffCompress(bz2.data(), &bz2_length, text.data(), text.size(), 9, 0, 0), BZ_OK);
+  bz2.resize(bz2_length);
+  std::string lz4(text.size() + 1024, '\0');
+  unsigned int lz4_length = lz4.size();
+  ASSERT_EQ(roslz4_buffToBuffCompress(text.data(), text.size(), lz4.data(), &lz4_length, 6), ROSLZ4_OK);
+  lz4.resize(lz4_length);
+  for (const auto& [compression, data] : {std::pair{std::string("bz2"), bz2}, {std::string("lz4"), lz4}}) {
+    EXPECT_EQ(decompressBagChunk(compression, data, text.size()), text) << compression;
+    // More room than the data fills: what it holds, for the check to compare with the chunk's size.
+    EXPECT_EQ(decompressBagChunk(compression, data, text.size() + 10).size(), text.size()) << compression;
+    try {
+      decompressBagChunk(compression, data, text.size() - 1);
+      ADD_FAILURE() << compression << ": decompressed past the chunk's size";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("more than its size"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(decompressBagChunk(compression, data.substr(0, data.size() / 2), text.size()), std::runtime_error)
+        << compression << ": half the data";
+  }
+  EXPECT_THROW(decompressBagChunk("zstd", lz4, text.size()), std::runtime_error);
 }
 
 // The bag reader's message check (replay::MessageLayout, from the compiled definitions) agrees

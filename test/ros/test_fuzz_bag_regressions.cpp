@@ -7,8 +7,8 @@ namespace {
 
 TEST(FuzzRegressions, BagCasesAreReadOrCleanlyRefused) {
   const ReplayTally tally = replayRegressionCases("bag", runBag, 3);
-  // Both of the reader's ends are kept: bags it reads (plain and lz4) and bags it refuses.
-  EXPECT_GE(tally.accepted, 2u);
+  // Both of the reader's ends are kept: bags it reads (plain, lz4, bz2) and bags it refuses.
+  EXPECT_GE(tally.accepted, 3u);
   EXPECT_GE(tally.refused, 1u);
 }
 
