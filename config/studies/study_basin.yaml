@@ -1,7 +1,8 @@
 # The study model's basins (issue 16): initial vehicle pitch x stage-2 start, every point flown to
 # its trim. Run it on each study drop (its own wind, speed and stage-1 start at 104 s):
 #   rosrun pds pds_sweep --model config/p3d3_study.yaml --study config/studies/study_basin.yaml --out output/basin_p3d3
-# P3D5 sits at (2.5 deg, 108.11 s), P3D3 at (-0.9 deg, 108.15 s); doc/study_model.md reads the maps.
+# The map marks each drop's own point (P3D5 at 2.5 deg, 108.11 s; P3D3 at -0.9 deg, 108.15 s) and
+# the nearest change of trim along each axis; doc/study_model.md reads the maps.
 format: pds-study/1
 name: study_basin
 grid:

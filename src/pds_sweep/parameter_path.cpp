@@ -207,6 +207,36 @@ void ParameterPath::apply(Scenario& s, double v) const {
   }
 }
 
+std::optional<double> ParameterPath::valueIn(const Scenario& s) const {
+  switch (kind_) {
+    case Kind::kScalar: {
+      Scenario copy = s;  // the field table hands out references for writing
+      return kScalars[index_].ref(copy) / kScalars[index_].to_si;
+    }
+    case Kind::kHorizontalSpeed:
+      return std::hypot(s.initial.vel_ned_mps.x(), s.initial.vel_ned_mps.y());
+    case Kind::kStageStart:
+    case Kind::kStageInflate:
+    case Kind::kStageArea: {
+      if (index_ >= s.schedule.stages.size()) return std::nullopt;
+      const staging::Stage& st = s.schedule.stages[index_];
+      return kind_ == Kind::kStageStart ? st.start_s : kind_ == Kind::kStageInflate ? st.inflate_s : st.area_m2;
+    }
+    case Kind::kAero:
+      return s.aero.value(s.aero.entries()[index_]);
+    case Kind::kEffect: {
+      const auto e = std::find_if(s.effects.begin(), s.effects.end(), [&](const auto& x) { return x.id == effect_id_; });
+      if (e == s.effects.end()) return std::nullopt;
+      const auto kv = std::find_if(e->params.begin(), e->params.end(), [&](const auto& x) { return x.first == effect_param_; });
+      if (kv == e->params.end()) return std::nullopt;
+      return kv->second;
+    }
+    case Kind::kCombine:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 void combineStagesNumbered(staging::StageSchedule& schedule, std::vector<int> numbers) {
   numbers.erase(std::remove(numbers.begin(), numbers.end(), 0), numbers.end());
   std::sort(numbers.begin(), numbers.end());

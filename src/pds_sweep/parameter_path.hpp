@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ class ParameterPath {
   void checkValue(double value) const;
   // Applies `value` to `s`. Throws std::invalid_argument when it cannot be applied. Not for combine.
   void apply(dynamics::Scenario& s, double value) const;
+  // The value `s` has for this path, in the same units (what apply would have to set to change
+  // nothing). None for staging.combine and for an effect parameter the scenario does not set.
+  std::optional<double> valueIn(const dynamics::Scenario& s) const;
 
   // One line per family of paths, for messages.
   static std::string knownPaths();

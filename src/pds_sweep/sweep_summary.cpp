@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "pds_common/angles.hpp"
@@ -174,6 +175,63 @@ json gridAxes(const Study& study, const std::vector<const Run*>& runs) {
   return axes;
 }
 
+// Where the scenario itself sits on the grid (for a drop's own model file: where the drop sits):
+// its own value of every axis, the outcome at the grid point nearest it, and along each axis
+// through that point the nearest change of outcome each way (invalid runs skipped), its
+// boundary taken halfway between the two grid values. Null when an axis has no scenario value.
+json scenarioPoint(const Study& study, const dynamics::Scenario& sc, const std::vector<const Run*>& runs) {
+  const std::size_t n = study.grid.size();
+  std::vector<double> own(n), nearest(n);
+  json values = json::object(), nearest_values = json::object();
+  bool inside = true;
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::optional<double> v = study.grid[a].path.valueIn(sc);
+    if (!v) return nullptr;
+    const std::vector<double>& g = study.grid[a].values;
+    own[a] = *v;
+    nearest[a] = *std::min_element(g.begin(), g.end(), [&](double x, double y) { return std::abs(x - *v) < std::abs(y - *v); });
+    inside = inside && *v >= *std::min_element(g.begin(), g.end()) && *v <= *std::max_element(g.begin(), g.end());
+    values[study.grid[a].path.text()] = *v;
+    nearest_values[study.grid[a].path.text()] = nearest[a];
+  }
+  std::map<std::vector<double>, std::string> outcome_at;
+  for (const Run* r : runs) outcome_at[r->spec.values] = r->outcome;
+  const auto here = outcome_at.find(nearest);
+  if (here == outcome_at.end()) return nullptr;
+  json boundaries = json::object();
+  for (std::size_t a = 0; a < n; ++a) {
+    std::vector<double> line = study.grid[a].values;
+    std::sort(line.begin(), line.end());
+    const auto start = static_cast<std::ptrdiff_t>(std::find(line.begin(), line.end(), nearest[a]) - line.begin());
+    json each_way = json::object();
+    for (const int step : {-1, +1}) {
+      json found = nullptr;
+      std::vector<double> point = nearest;
+      double last_same = nearest[a];
+      for (std::ptrdiff_t i = start + step; i >= 0 && i < static_cast<std::ptrdiff_t>(line.size()); i += step) {
+        point[a] = line[static_cast<std::size_t>(i)];
+        const auto o = outcome_at.find(point);
+        if (o == outcome_at.end() || o->second == "invalid") continue;
+        if (o->second == here->second) {
+          last_same = point[a];
+          continue;
+        }
+        const double boundary = 0.5 * (last_same + point[a]);
+        found = {{"between", {last_same, point[a]}}, {"boundary", boundary}, {"outcome", o->second},
+                 {"distance", std::abs(boundary - own[a])}};
+        break;
+      }
+      each_way[step < 0 ? "below" : "above"] = found;
+    }
+    boundaries[study.grid[a].path.text()] = each_way;
+  }
+  return {{"values", values},
+          {"inside_grid", inside},
+          {"nearest_point", nearest_values},
+          {"outcome", here->second},
+          {"boundaries", boundaries}};
+}
+
 json monteCarlo(const Study& study, const std::vector<const Run*>& runs) {
   long ok = 0, low = 0;
   for (const Run* r : runs) {
@@ -293,8 +351,10 @@ json sweepSummary(const Study& study, const dynamics::Scenario& sc, const std::v
     const std::string name = variantName(v == 1);
     j["counts"][name] = counts(runs);
     j["load_envelope"][name] = envelope(runs);
-    if (study.isGrid())
+    if (study.isGrid()) {
       j["axes"][name] = gridAxes(study, runs);
+      j["scenario_point"][name] = scenarioPoint(study, sc, runs);
+    }
     else
       j["monte_carlo"][name] = monteCarlo(study, runs);
   }

@@ -69,6 +69,24 @@ TEST(SweepParameters, AeroEntriesAndEffectsAreSet) {
   EXPECT_EQ(t.effects.back().params, (std::vector<std::pair<std::string, double>>{{"factor", 0.5}, {"stage", 2.0}}));
 }
 
+TEST(SweepParameters, AScenariosOwnValueIsWhatApplyingItSets) {
+  // valueIn reads what apply writes, in the study's units, for every family of paths.
+  for (const auto& [path, v] : std::vector<std::pair<std::string, double>>{{"initial.pitch_deg", -6.5},
+                                                                          {"initial.horizontal_speed_mps", 12.0},
+                                                                          {"staging.stages[1].start_s", 108.2},
+                                                                          {"staging.stages[2].inflate_s", 1.5},
+                                                                          {"aero.CL@10deg", 0.42},
+                                                                          {"effects.stage_lift_loss.factor", 0.8}}) {
+    const dynamics::Scenario s = with(path, v);
+    const std::optional<double> back = ParameterPath::parse(path, s).valueIn(s);
+    ASSERT_TRUE(back.has_value()) << path;
+    EXPECT_NEAR(*back, v, 1e-12 * std::abs(v)) << path;
+  }
+  // The YAML's own value, unchanged (v132.yaml: pitch_deg 2.5), and none for what it does not set.
+  EXPECT_NEAR(*ParameterPath::parse("initial.pitch_deg", v132()).valueIn(v132()), 2.5, 1e-12);
+  EXPECT_FALSE(ParameterPath::parse("effects.stage_lift_loss.factor", v132()).valueIn(v132()).has_value());
+}
+
 TEST(SweepParameters, CombineMergesAfterTheOtherStageEdits) {
   const Study st = study("grid:\n  staging.stages[1].area_m2: {values: [200]}\n  staging.combine: {values: [0, 1]}\n");
   const dynamics::Scenario separate = scenarioForRun(v132(), st, runSpec(st, 0));

@@ -62,6 +62,24 @@ TEST(SweepTrimRange, PitchGridCrossesFromHighToLowAndTheReportedEdgesHold) {
   EXPECT_FALSE(at_edge.high_trim) << "alpha " << at_edge.settled_alpha_rad / kDeg;
   EXPECT_LT(at_edge.settled_alpha_rad, sc.trim_split_alpha_rad);
   EXPECT_TRUE(beyond.high_trim) << "alpha " << beyond.settled_alpha_rad / kDeg;
+  // The scenario's own point (pitch 2.5 deg, between grid values 2 and 4): low like the run at 2,
+  // with the boundary below it halfway across the reported edge.
+  const nlohmann::json& own = summary["scenario_point"]["base"];
+  ASSERT_TRUE(own.is_object()) << summary.dump(1);
+  EXPECT_EQ(own["values"]["initial.pitch_deg"].get<double>(), sc.initial.pitch_rad / kDeg);
+  EXPECT_TRUE(own["inside_grid"].get<bool>());
+  const double nearest = own["nearest_point"]["initial.pitch_deg"].get<double>();
+  EXPECT_LE(std::abs(nearest - sc.initial.pitch_rad / kDeg), 1.0);
+  EXPECT_EQ(own["outcome"], directTrim(nearest, *st.duration_s).high_trim ? "high" : "low");
+  if (first_low <= nearest && own["outcome"] == "low") {
+    const nlohmann::json& below = own["boundaries"]["initial.pitch_deg"]["below"];
+    ASSERT_TRUE(below.is_object()) << own.dump(1);
+    EXPECT_EQ(below["outcome"], "high");
+    EXPECT_EQ(below["boundary"].get<double>(), 0.5 * (first_low + last_high));
+    EXPECT_DOUBLE_EQ(below["distance"].get<double>(), sc.initial.pitch_rad / kDeg - 0.5 * (first_low + last_high));
+  } else {
+    ADD_FAILURE() << "the default scenario was expected to settle low inside the low range: " << own.dump(1);
+  }
   // And every grid value inside the range is low: the range is contiguous.
   for (const RunResult& r : results) {
     const double pitch = runSpec(st, r.index).values[0];
