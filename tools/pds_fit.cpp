@@ -47,8 +47,13 @@ int main(int argc, char** argv) {
   app.add_option("--jacobian", jacobian,
                  "lm: sensitivities (CVODES forward sensitivities, one run per flight per Jacobian) | fd (finite "
                  "differences, one run per flight per coefficient)");
-  app.add_option("--starts", opt.starts, "lm: number of starts (the prior, then random within bounds)")
-      ->check(cli::countIn(1, cli::kMaxIterations));
+  app.add_option("--starts", opt.starts,
+                 "lm: number of starts (the prior, then random within bounds); the fit is the cheapest end that "
+                 "keeps every flight in its own trim basin. 0 (default): up to 6, ending at the first that keeps them")
+      ->check(cli::countIn(0, cli::kMaxIterations));
+  bool ignore_basins = false;
+  app.add_flag("--starts-by-cost-only", ignore_basins,
+               "lm with --starts: the cheapest end even when another start keeps every flight in its own basin");
   app.add_option("--budget", opt.budget, "random: simulations (one per flight per trial)")
       ->check(cli::countIn(1, 1000000000));
   app.add_option("--seed", opt.seed, "random search and multi-start seed");
@@ -69,7 +74,7 @@ int main(int argc, char** argv) {
   return cli::runGuarded("pds_fit", [&] {
     opt.method = analysis::fitMethodFromName(method);
     opt.jacobian = analysis::jacobianMethodFromName(jacobian);
-    if (opt.starts < 1) throw InputError("--starts", "", "expected at least 1");
+    opt.prefer_basin_keeping = !ignore_basins;
     if (opt.budget < 1) throw InputError("--budget", "", "expected at least 1 simulation");
     if (!weights.empty()) analysis::loadWeights(opt.compare, weights);
     const dynamics::Scenario base = dynamics::loadScenario(model);
@@ -124,6 +129,12 @@ int main(int argc, char** argv) {
               << run.result.diverged_trials << " trial tables diverged (counted as infinite cost), "
               << run.result.rejected_steps << " steps rejected, " << run.result.diverged_starts << " starts skipped\n"
               << "wrote " << out_dir << "/fitted_table.yaml, overlay.yaml, fit.json, report.html\n";
+    for (const analysis::FitStart& st : run.result.starts) {
+      std::cout << "  start " << st.start << ": ";
+      if (st.diverged) std::cout << "diverged at its start";
+      else std::cout << "cost " << st.cost << (st.keeps_basins ? ", every flight in its own basin" : ", some flight in another basin");
+      std::cout << (st.chosen ? " (the fit)" : "") << "\n";
+    }
     for (const analysis::FlightBasin& b : run.basins) std::cout << "  " << analysis::basinLine(b) << "\n";
     std::istringstream warnings(analysis::basinWarnings(run.basins));
     for (std::string line; std::getline(warnings, line);) std::cerr << "pds_fit: warning: " << line << "\n";

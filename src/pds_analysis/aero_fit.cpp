@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "pds_common/angles.hpp"
+#include "pds_analysis/fit_basins.hpp"
 #include "pds_analysis/record_scenario.hpp"
 #include "pds_analysis/sensitivity_jacobian.hpp"
 #include "pds_common/input_error.hpp"
@@ -113,6 +114,21 @@ struct TableProblem {
     std::vector<double> r;
     return residuals(x, r) ? sumSquares(r) : kInf;
   }
+  // Whether the model at x settles every flight of the fit in the flight's own basin (one plain run
+  // per flight, in parallel; a run that diverges does not).
+  bool keepsBasins(const std::vector<double>& x, int threads) const {
+    std::vector<char> kept(use.size(), 0);
+    parallelFor(use.size(), threads, [&](std::size_t k) {
+      const FitFlight& f = (*flights)[use[k]];
+      try {
+        const dynamics::Scenario s = scenarioAt(use[k], x);
+        kept[k] = inFlightBasin(s, dynamics::Simulator(s).run().summary.trim, flightTrim(f));
+      } catch (const dynamics::SimulationError&) {
+        kept[k] = 0;  // a model that cannot fly the flight holds it in no basin
+      }
+    });
+    return std::all_of(kept.begin(), kept.end(), [](char c) { return c != 0; });
+  }
   // The Jacobian at x, whose residuals (from a plain run per flight, `residuals`) are r: the table
   // columns from one forward-sensitivity run per flight; each effect parameter's column from one
   // more run per flight (a one-sided difference, stepped away from its nearer bound).
@@ -194,6 +210,7 @@ struct MethodOutcome {
   int rejected_steps = 0, diverged_starts = 0;
   int iterations = 0;
   std::string stop_reason;
+  std::vector<FitStart> starts;  // multi-start lm only
 };
 
 LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const AeroFitOptions& o) {
@@ -221,6 +238,23 @@ LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const
   return p;
 }
 
+}  // namespace
+
+int chooseStart(const std::vector<FitStart>& starts, bool prefer_basin_keeping) {
+  const bool any_kept = prefer_basin_keeping && std::any_of(starts.begin(), starts.end(), [](const FitStart& s) {
+                          return !s.diverged && s.keeps_basins;
+                        });
+  int best = -1;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const FitStart& s = starts[k];
+    if (s.diverged || (any_kept && !s.keeps_basins)) continue;
+    if (best < 0 || s.cost < starts[static_cast<std::size_t>(best)].cost) best = static_cast<int>(k);
+  }
+  return best;
+}
+
+namespace {
+
 MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time_point t0, long sims_before,
                     std::vector<CostPoint>* history, const std::string& label) {
   const long per_eval = static_cast<long>(tp.use.size());
@@ -230,10 +264,14 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
   const long per_jacobian = sens_per_jacobian + per_eval * static_cast<long>(tp.size() - tp.tableCount());
   const std::vector<double>& x0 = tp.x0;
   std::mt19937_64 rng(o.seed);
+  const bool until_kept = o.starts == 0 && o.prefer_basin_keeping;
+  const int n_starts = o.starts > 0 ? o.starts : until_kept ? AeroFitOptions::kAutoStarts : 1;
+  const bool multi = n_starts > 1;
   MethodOutcome best;
-  best.cost = kInf;
   long sims = 0;
-  for (int s = 0; s < std::max(1, o.starts); ++s) {
+  std::vector<std::pair<std::size_t, LmResult>> ends;  // (index into best.starts, its result)
+  double lowest = kInf;
+  for (int s = 0; s < n_starts; ++s) {
     std::vector<double> start = x0;
     if (s > 0)
       for (std::size_t k = 0; k < tp.size(); ++k) start[k] = std::uniform_real_distribution<double>(tp.lo[k], tp.hi[k])(rng);
@@ -244,10 +282,12 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
       const double w = secondsSince(t0);
       if (history && s == 0) history->push_back({n, it.cost, w});
       if (o.progress)
-        o.progress(label + (o.starts > 1 ? "start " + std::to_string(s + 1) + " " : "") + "iter " +
+        o.progress(label + (multi ? "start " + std::to_string(s + 1) + " " : "") + "iter " +
                    std::to_string(it.iteration) + ": cost " + fmt(it.cost) + " (lambda " + fmt(it.lambda) + ", " +
                    std::to_string(n) + " simulations, " + fmt(w) + " s)");
     };
+    FitStart fs;
+    fs.start = s + 1;
     LmResult r;
     try {
       r = levenbergMarquardt(lmProblem(tp, start, o), lm);
@@ -255,6 +295,8 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
       if (s == 0) throw std::runtime_error(std::string("the model diverges with the starting table: ") + e.what());
       sims += per_eval;
       ++best.diverged_starts;
+      fs.diverged = true;
+      best.starts.push_back(fs);
       if (o.progress) o.progress(label + "start " + std::to_string(s + 1) + ": the model diverges there, start skipped");
       continue;  // a random start where the model cannot fly
     }
@@ -262,17 +304,42 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
     best.sensitivity_simulations += r.jacobian_evaluations * sens_per_jacobian;
     best.diverged_trials += r.failed_evaluations;
     best.rejected_steps += r.rejected_steps;
-    if (history && s > 0 && r.cost < best.cost) history->push_back({sims_before + sims, r.cost, secondsSince(t0)});
-    if (r.cost < best.cost) {
-      best.x = r.x;
-      best.std_error = r.std_error;
-      best.at_bound = r.at_bound;
-      best.covariance = r.covariance;
-      best.cost = r.cost;
-      best.iterations = r.iterations;
-      best.stop_reason = r.stop_reason + (o.starts > 1 ? " (best of " + std::to_string(o.starts) + " starts: start " + std::to_string(s + 1) + ")" : "");
+    if (history && s > 0 && r.cost < lowest) history->push_back({sims_before + sims, r.cost, secondsSince(t0)});
+    lowest = std::min(lowest, r.cost);
+    fs.cost = r.cost;
+    if (multi && o.prefer_basin_keeping) {
+      fs.keeps_basins = tp.keepsBasins(r.x, o.lm.threads);
+      sims += per_eval;
+      if (o.progress)
+        o.progress(label + "start " + std::to_string(s + 1) + ": cost " + fmt(r.cost) +
+                   (fs.keeps_basins ? ", every flight in its own basin" : ", some flight in another basin"));
     }
+    best.starts.push_back(fs);
+    ends.emplace_back(best.starts.size() - 1, std::move(r));
+    if (until_kept && fs.keeps_basins) break;
   }
+  const bool by_basin = multi && o.prefer_basin_keeping;
+  const int pick = chooseStart(best.starts, by_basin);
+  const auto chosen = std::find_if(ends.begin(), ends.end(), [&](const auto& e) { return static_cast<int>(e.first) == pick; });
+  if (chosen == ends.end()) throw std::logic_error("runLm: no start chosen");
+  const bool any_kept = best.starts[chosen->first].keeps_basins;
+  const LmResult& r = chosen->second;
+  best.starts[chosen->first].chosen = true;
+  best.x = r.x;
+  best.std_error = r.std_error;
+  best.at_bound = r.at_bound;
+  best.covariance = r.covariance;
+  best.cost = r.cost;
+  best.iterations = r.iterations;
+  best.stop_reason = r.stop_reason;
+  if (multi)
+    best.stop_reason += " (start " + std::to_string(best.starts[chosen->first].start) + " of " +
+                        std::to_string(best.starts.size()) +
+                        (!by_basin   ? ", the cheapest"
+                         : any_kept ? ", the cheapest that keeps every flight in its own basin"
+                                    : ", the cheapest; no start keeps every flight in its own basin") +
+                        ")";
+  if (!multi) best.starts.clear();
   best.simulations = sims;
   return best;
 }
@@ -521,6 +588,7 @@ AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::Ae
     x = m.x, se = m.std_error, at_bound = m.at_bound, cov = m.covariance;
     res.iterations = m.iterations;
     res.stop_reason = m.stop_reason;
+    res.starts = m.starts;
   } else if (o.method == FitMethod::kRandom) {
     MethodOutcome m = runRandom(all, o, t0, res.cost_history);
     sims += m.simulations;

@@ -75,7 +75,13 @@ struct AeroFitOptions {
   JacobianMethod jacobian = JacobianMethod::kSensitivities;
   CompareOptions compare;
   LmOptions lm;
-  int starts = 1;              // lm: multi-start (the first from the prior, the others random within bounds)
+  // lm: multi-start, the first from the prior, the others random within bounds. N > 0: N starts; 0
+  // (the default): up to kAutoStarts, ending at the first whose end keeps every flight in the
+  // flight's own basin (fit_basins.hpp). With more than one start the fit is the cheapest end that
+  // keeps every basin, and the cheapest of all only when none does.
+  int starts = 0;
+  static constexpr int kAutoStarts = 6;
+  bool prefer_basin_keeping = true;  // false: the cheapest end, whatever the basins (and auto is one start)
   long budget = 2000;          // random: simulations (one per flight per trial)
   double random_step = 0.1;    // random: initial half-width, as a fraction of each entry's bounds span
   double random_shrink = 0.7;  // random: step factor after `random_patience` trials without improvement
@@ -117,6 +123,20 @@ struct CostPoint {
   double wall_s;
 };
 
+// The end of one start of a multi-start lm fit.
+struct FitStart {
+  int start = 0;               // 1-based; start 1 is the prior
+  bool diverged = false;       // the model cannot fly its starting table: skipped
+  double cost = NAN;           // at its end
+  bool keeps_basins = false;   // its end settles every flight in the flight's own basin
+  bool chosen = false;         // the fit's result
+};
+
+// Which start is the fit (index into `starts`): the cheapest end that keeps every flight in its own
+// basin when `prefer_basin_keeping` and some end does, else the cheapest end; diverged starts never.
+// -1 when every start diverged.
+int chooseStart(const std::vector<FitStart>& starts, bool prefer_basin_keeping);
+
 struct AlphaRange {
   double lo_deg, hi_deg;
 };
@@ -145,6 +165,7 @@ struct AeroFitResult {
   long diverged_trials = 0;
   int rejected_steps = 0;
   int diverged_starts = 0;
+  std::vector<FitStart> starts;  // lm with starts > 1, in order
   double wall_s = 0.0;  // run metadata: printed by pds_fit, not written into its outputs
   int iterations = 0;
   std::string stop_reason;

@@ -127,6 +127,10 @@ json aeroFitJson(const AeroFitRun& run) {
                  {"diverged_starts", r.diverged_starts},
                  {"note", "a trial table whose simulation diverges counts as an infinite cost: the step is rejected "
                           "and lambda raised (lm), or the trial is not kept (random)"}};
+  j["starts"] = json::array();
+  for (const FitStart& st : r.starts)
+    j["starts"].push_back({{"start", st.start}, {"diverged", st.diverged}, {"cost", number(st.cost)},
+                           {"keeps_basins", st.keeps_basins}, {"chosen", st.chosen}});
   j["initial_cost"] = number(r.initial_cost);
   j["final_cost"] = number(r.final_cost);
   j["flight_cost_before"] = json::array();
@@ -219,6 +223,16 @@ std::string aeroFitHtml(const AeroFitRun& run, bool with_plots) {
         << cell(b.model_after) << "</td></tr>\n";
     h << "</table>\n";
     if (const std::string w = basinWarnings(run.basins); !w.empty()) h << "<p class=warning>" << htmlEscape(w) << "</p>\n";
+  }
+  if (!r.starts.empty()) {
+    h << "<h2>Starts</h2><p>Start 1 is the prior table, the others random within the bounds; the fit is the "
+         "cheapest end that keeps every flight in its own basin, the cheapest of all only when none does.</p>"
+         "<table><tr><th>start</th><th>cost at its end</th><th>every flight in its own basin</th></tr>\n";
+    for (const FitStart& st : r.starts)
+      h << "<tr" << (st.chosen ? " class=\"chosen\"" : "") << "><td>" << st.start << (st.chosen ? " (the fit)" : "")
+        << "</td><td>" << (st.diverged ? std::string("diverged at its start") : num(st.cost)) << "</td><td>"
+        << (st.diverged ? "-" : st.keeps_basins ? "yes" : "no") << "</td></tr>\n";
+    h << "</table>\n";
   }
   h << "<h2>Alpha ranges visited (S' &ge; 20 m&sup2;)</h2><ul>\n";
   for (std::size_t f = 0; f < r.visited_ranges.size(); ++f) {

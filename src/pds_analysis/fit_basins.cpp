@@ -25,13 +25,23 @@ bool sameBasin(const dynamics::Scenario& sc, double a_rad, double b_rad) {
 std::string degText(const dynamics::TrimOutcome& t) { return fixedText(degrees(t.settled_alpha_rad), 2) + " deg"; }
 }  // namespace
 
+dynamics::TrimOutcome flightTrim(const FitFlight& f) {
+  return dynamics::settledTrim(f.target.record.time_s, f.target.reduction.alpha_parafoil_rad, dynamics::kSettlingWindow_s,
+                               f.scenario.trim_split_alpha_rad);
+}
+
+bool inFlightBasin(const dynamics::Scenario& model, const dynamics::TrimOutcome& model_trim,
+                   const dynamics::TrimOutcome& flight_trim) {
+  return model_trim.high_trim == flight_trim.high_trim &&
+         sameBasin(model, model_trim.settled_alpha_rad, flight_trim.settled_alpha_rad);
+}
+
 std::vector<FlightBasin> fitBasins(const std::vector<FitFlight>& flights, const AeroFitResult& r) {
   std::vector<FlightBasin> out;
   for (const FitFlight& f : flights) {
     FlightBasin b;
     b.flight = f.target.name;
-    b.flight_trim = dynamics::settledTrim(f.target.record.time_s, f.target.reduction.alpha_parafoil_rad,
-                                          dynamics::kSettlingWindow_s, f.scenario.trim_split_alpha_rad);
+    b.flight_trim = flightTrim(f);
     dynamics::Scenario before = f.scenario;
     before.aero = r.prior;
     b.model_before = dynamics::Simulator(before).run().summary.trim;
@@ -39,11 +49,8 @@ std::vector<FlightBasin> fitBasins(const std::vector<FitFlight>& flights, const 
     after.aero = r.table;
     after.effects.insert(after.effects.end(), r.effects.begin(), r.effects.end());
     b.model_after = dynamics::Simulator(after).run().summary.trim;
-    const double flight = b.flight_trim.settled_alpha_rad;
-    b.before_in_flight_basin = b.model_before.high_trim == b.flight_trim.high_trim &&
-                               sameBasin(before, b.model_before.settled_alpha_rad, flight);
-    b.after_in_flight_basin = b.model_after.high_trim == b.flight_trim.high_trim &&
-                              sameBasin(after, b.model_after.settled_alpha_rad, flight);
+    b.before_in_flight_basin = inFlightBasin(before, b.model_before, b.flight_trim);
+    b.after_in_flight_basin = inFlightBasin(after, b.model_after, b.flight_trim);
     out.push_back(b);
   }
   return out;

@@ -22,6 +22,13 @@ struct FlightBasin {
   bool lostByTheFit() const { return before_in_flight_basin && !after_in_flight_basin; }
 };
 
+// The flight's own settled trim (dynamics::settledTrim of its reduced parafoil alpha).
+dynamics::TrimOutcome flightTrim(const FitFlight& f);
+// Whether `model` (a flight's scenario with some table and effects), which settled at `model_trim`,
+// is in the basin of the flight that settled at `flight_trim` (the rule above).
+bool inFlightBasin(const dynamics::Scenario& model, const dynamics::TrimOutcome& model_trim,
+                   const dynamics::TrimOutcome& flight_trim);
+
 // Simulates each flight's scenario with the prior table and with the fit's table and effects.
 // (A table without a stable trim counts every model as outside the flight's basin.)
 std::vector<FlightBasin> fitBasins(const std::vector<FitFlight>& flights, const AeroFitResult& r);
