@@ -26,6 +26,13 @@ parafoil:
   # true: the air the canopy takes in is set in motion (-dm/dt (v - wind), -dI/dt omega). With this
   # table it sends the drop to the high trim (doc/enclosed_air.md), so it stays off here.
   enclosed_air_momentum: false
+  # true: Lissaman & Brown's apparent mass and inertia tensor through Kirchhoff's equations (the
+  # steady Munk moment left in the table). With it the high-trim drops settle low
+  # (doc/apparent_mass.md), so it stays off here.
+  apparent_mass_tensor: false
+  thickness_ratio: 0.15   # t/c of the section
+  arc_ratio: 0.1          # arc height / span
+  table_includes_munk_moment: true
 canopy_derivatives:
   CY_beta: -0.5
   Cl_beta: -0.1

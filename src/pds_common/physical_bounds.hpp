@@ -19,6 +19,9 @@ inline constexpr PhysicalRange kParafoilMass_kg{0.01, 1e5, "kg"};
 inline constexpr PhysicalRange kInertia_kgm2{1e-3, 1e10, "kg m^2"};
 inline constexpr PhysicalRange kDragArea_m2{0.0, 1e4, "m^2"};
 inline constexpr PhysicalRange kArea_m2{0.0, 1e5, "m^2"};        // canopy and stage areas
+// A canopy section's thickness / chord, and its spanwise arc's height / span (Lissaman & Brown).
+inline constexpr PhysicalRange kThicknessRatio{0.01, 0.5, "(t/c)"};
+inline constexpr PhysicalRange kArcRatio{0.0, 0.5, "(a/b)"};
 inline constexpr PhysicalRange kLength_m{0.01, 1000.0, "m"};     // span, chord, lines, confluence to CG
 inline constexpr PhysicalRange kMountingAngle_deg{-90.0, 90.0, "deg"};  // rigging, hanging: tilts below a right angle
 inline constexpr PhysicalRange kEulerAngle_deg{-360.0, 360.0, "deg"};

@@ -1,8 +1,10 @@
 #include "pds_dynamics/pds_model.hpp"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "pds_aero/confluence_moment.hpp"
+#include "pds_dynamics/apparent_mass.hpp"
 #include "pds_dynamics/canopy_mass.hpp"
 
 namespace pds::dynamics {
@@ -107,6 +109,7 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const double span_m = cm.span_m;
   const double chord_m = pp.chord_m;
   const Vector3d& I_p_diag = cm.inertia_kgm2;
+  const ApparentMass am = apparentMass(pp, rho, area_m2, an.rate_m2ps);  // zero unless apparent_mass_tensor
 
   // Canopy aerodynamics at the quarter chord.
   const Vector3d v_p = v_c + R_np * w_p.cross(s_p_);
@@ -189,7 +192,21 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const Matrix3d& I_v = vehicle_inertia_h_;
   // Air set in motion, entering at the wind's velocity (variable-mass Newton: m dv/dt = F - dm/dt (v - v_in)).
   const double m_in_rate = m_added_rate + cm.air_rate_kgps;
-  const Vector3d F_p = pp.structural_mass_kg * g * e_z + R_np * F_aero_p - m_in_rate * (v_p - wind) - m_pt * a_p0;
+  Vector3d F_p = pp.structural_mass_kg * g * e_z + R_np * F_aero_p - m_in_rate * (v_p - wind) - m_pt * a_p0;
+  // Kirchhoff's equations for the apparent mass (Lamb, Hydrodynamics, section 124), body axes at
+  // the canopy's centre, air velocity u: F = -d/dt (M_a u) - w x (M_a u),
+  // M = -d/dt (I_a w) - w x (I_a w) - u x (M_a u). The u-dot and w-dot parts join the mass matrix.
+  const bool tensor = pp.apparent_mass_tensor;
+  Matrix3d M_an = Matrix3d::Zero();  // M_a in NED
+  Vector3d M_am = Vector3d::Zero();  // the moment's velocity terms
+  if (tensor) {
+    const Vector3d Mu = am.mass_kg.cwiseProduct(u_air);
+    M_an = R_np * am.mass_kg.asDiagonal() * R_np.transpose();
+    F_p += R_np * (-am.mass_rate_kgps.cwiseProduct(u_air) + am.mass_kg.cwiseProduct(w_p.cross(u_air)) - w_p.cross(Mu)) -
+           M_an * a_p0;
+    M_am = -am.inertia_rate_kgm2ps.cwiseProduct(w_p) - w_p.cross(am.inertia_kgm2.cwiseProduct(w_p));
+    if (!pp.table_includes_munk_moment) M_am -= u_air.cross(Mu);
+  }
   const Vector3d F_v = m_v * g * e_z + F_drag_v;
   const Vector3d F_v_eff = F_v - m_v * a_v0;
   const Vector3d T_v_eff = -I_v * alpha_h0 - w_h.cross(I_v * w_h);
@@ -202,13 +219,18 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   Eigen::Matrix<double, 5, 5> C = G.transpose() * vehicle_inertia_hinge_h_ * G;
   C.topLeftCorner<3, 3>() += m_pt * lever_arm_sq_p_;
   C.topLeftCorner<3, 3>().diagonal() += I_p_diag;
+  if (tensor) {
+    B.leftCols<3>() += M_an * X;
+    C.topLeftCorner<3, 3>() += X.transpose() * M_an * X;
+    C.topLeftCorner<3, 3>().diagonal() += am.inertia_kgm2;
+  }
 
   Vec8 f;
   f.head<3>() = F_p + F_v_eff;
   // Euler's equations with a growing inertia: the air taken in and the spreading span carry no
   // angular momentum in, so I dw/dt = M - w x (I w) - (dI/dt) w.
   f.segment<3>(3) = X.transpose() * F_p + M_aero_p - w_p.cross(I_p_diag.cwiseProduct(w_p)) -
-                    cm.inertia_rate_kgm2ps.cwiseProduct(w_p);
+                    cm.inertia_rate_kgm2ps.cwiseProduct(w_p) + M_am;
   f.tail<2>().setZero();
   f.tail<5>() += G.transpose() * (D.transpose() * F_v_eff + T_v_eff);
   const JointParams& j = sc.joint;
@@ -216,11 +238,20 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   f(Speed::kRelPitchRate) += -j.pitch_stiffness_nm_per_rad * th - j.pitch_damping_nms_per_rad * th_d;
 
   // M u_dot = f through the Schur complement of the m I3 block: S = C - B^T B / m is 5x5 and SPD
-  // (as M is), a quarter of the work of the 8x8 Cholesky.
-  const Eigen::Matrix<double, 5, 5> S = C - B.transpose() * B / m_tot;
+  // (as M is), a quarter of the work of the 8x8 Cholesky. With the apparent mass the block is
+  // m I3 + M_a (NED), still SPD.
   Vec8 u_dot;
-  u_dot.tail<5>() = solveSpd5(S, f.tail<5>() - B.transpose() * f.head<3>() / m_tot);
-  u_dot.head<3>() = (f.head<3>() - B * u_dot.tail<5>()) / m_tot;
+  if (!tensor) {
+    const Eigen::Matrix<double, 5, 5> S = C - B.transpose() * B / m_tot;
+    u_dot.tail<5>() = solveSpd5(S, f.tail<5>() - B.transpose() * f.head<3>() / m_tot);
+    u_dot.head<3>() = (f.head<3>() - B * u_dot.tail<5>()) / m_tot;
+  } else {
+    const Eigen::LLT<Matrix3d> top(m_tot * Matrix3d::Identity() + M_an);
+    const Eigen::Matrix<double, 3, 5> top_B = top.solve(B);
+    const Eigen::Matrix<double, 5, 5> S = C - B.transpose() * top_B;
+    u_dot.tail<5>() = solveSpd5(S, f.tail<5>() - B.transpose() * top.solve(f.head<3>()));
+    u_dot.head<3>() = top.solve(f.head<3>() - B * u_dot.tail<5>());
+  }
 
   for (int i = 0; i < 3; ++i) {
     xdot[State::kPosN + i] = v_c[i];
@@ -249,6 +280,8 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   s.parafoil_mass_kg = m_p;
   s.parafoil_inertia_kgm2 = I_p_diag;
   s.added_mass_kg = m_added;
+  s.apparent_mass_kg = am.mass_kg;
+  s.apparent_inertia_kgm2 = am.inertia_kgm2;
   s.R_np = R_np;
   s.canopy_pos_ned = r_c + R_np * s_p_;
   s.canopy_vel_ned = v_p;

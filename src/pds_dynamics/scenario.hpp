@@ -35,6 +35,15 @@ struct ParafoilParams {
   // and the growing inertia's -dI/dt omega (canopy_mass.hpp). Off by default: with it the shipped
   // table flies the default drop to the high trim (doc/enclosed_air.md).
   bool enclosed_air_momentum = false;
+  // The air around the canopy set in motion as Lissaman and Brown's apparent-mass and -inertia
+  // tensor (apparent_mass.hpp), with Kirchhoff's forces and moments. Off by default (doc/apparent_mass.md).
+  bool apparent_mass_tensor = false;
+  double thickness_ratio = 0.15;  // t/c of the canopy's section (Lissaman & Brown's t*)
+  double arc_ratio = 0.1;         // arc height / span of the canopy's spanwise curve (a*)
+  // A table fitted to (or measured in) steady flight already holds the steady potential-flow
+  // moment -u x (M_a u) (Munk's): true leaves it out of Kirchhoff's moment, so in a steady glide the
+  // tensor adds nothing and the trims stay the table's. false: the whole of Kirchhoff's equations.
+  bool table_includes_munk_moment = true;
 };
 
 // Lateral and damping derivatives a 6-DOF canopy needs to be stable (per rad, rates

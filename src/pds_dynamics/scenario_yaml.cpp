@@ -98,7 +98,8 @@ void parseVehicle(const YamlFields& f, const YAML::Node& n, VehicleParams& v) {
 
 void parseParafoil(const YamlFields& f, const YAML::Node& n, ParafoilParams& p) {
   f.onlyKeys(n, {"mass_kg", "final_area_m2", "span_m", "chord_m", "line_length_m", "rigging_angle_deg",
-                 "enclosed_volume_per_area_m", "enclosed_air_momentum"}, "parafoil");
+                 "enclosed_volume_per_area_m", "enclosed_air_momentum", "apparent_mass_tensor", "thickness_ratio",
+                 "arc_ratio", "table_includes_munk_moment"}, "parafoil");
   readBounded(f, n, "mass_kg", "parafoil", bounds::kParafoilMass_kg, p.structural_mass_kg, true);
   readBounded(f, n, "final_area_m2", "parafoil", bounds::kArea_m2, p.final_area_m2, true);
   readBounded(f, n, "span_m", "parafoil", bounds::kLength_m, p.span_m);
@@ -107,6 +108,11 @@ void parseParafoil(const YamlFields& f, const YAML::Node& n, ParafoilParams& p) 
   readBoundedDeg(f, n, "rigging_angle_deg", "parafoil", bounds::kMountingAngle_deg, p.rigging_angle_rad);
   if (n["enclosed_volume_per_area_m"]) p.enclosed_volume_per_area_m = f.nonNegative(n, "enclosed_volume_per_area_m", "parafoil");
   if (n["enclosed_air_momentum"]) p.enclosed_air_momentum = f.flag(n, "enclosed_air_momentum", "parafoil");
+  if (n["apparent_mass_tensor"]) p.apparent_mass_tensor = f.flag(n, "apparent_mass_tensor", "parafoil");
+  readBounded(f, n, "thickness_ratio", "parafoil", bounds::kThicknessRatio, p.thickness_ratio);
+  readBounded(f, n, "arc_ratio", "parafoil", bounds::kArcRatio, p.arc_ratio);
+  if (n["table_includes_munk_moment"])
+    p.table_includes_munk_moment = f.flag(n, "table_includes_munk_moment", "parafoil");
 }
 
 void parseDerivatives(const YamlFields& f, const YAML::Node& n, CanopyDerivatives& d) {

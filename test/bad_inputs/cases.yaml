@@ -205,6 +205,11 @@ cases:
     input: scenario/switch_not_true_or_false.yaml
     wrong: "a word for the enclosed-air momentum switch"
     message: ["key parafoil.enclosed_air_momentum", "expected true or false", "'sometimes'"]
+  - case: scenario_thickness_ratio_past_half
+    kind: scenario
+    input: scenario/thickness_ratio_past_half.yaml
+    wrong: "a canopy section thicker than half its chord"
+    message: ["key parafoil.thickness_ratio", "expected 0.01 to 0.5", "got 0.9"]
   - case: scenario_velocity_not_three
     kind: scenario
     input: scenario/velocity_not_three.yaml

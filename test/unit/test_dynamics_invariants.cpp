@@ -146,6 +146,73 @@ TEST(Dynamics, WithoutTheAirsMomentumTheSystemGainsMomentum) {
   EXPECT_GT(gain, 1e-3 * m0.linear_kgmps.norm());
 }
 
+// With parafoil.apparent_mass_tensor the air around the canopy carries momentum too: its impulse
+// R M_a u at the canopy's centre (u the canopy's air velocity, body axes) and R I_a w (Kirchhoff;
+// Lamb, Hydrodynamics, section 117). No wind, so u is the canopy's own velocity.
+Momentum fluidImpulse(const ModelSnapshot& s) {
+  const Eigen::Vector3d u = s.R_np.transpose() * s.canopy_vel_ned;
+  Momentum m;
+  m.linear_kgmps = s.R_np * s.apparent_mass_kg.cwiseProduct(u);
+  m.angular_kgm2ps = s.canopy_pos_ned.cross(m.linear_kgmps) + s.R_np * s.apparent_inertia_kgm2.cwiseProduct(s.omega_p_radps);
+  return m;
+}
+double fluidEnergy(const ModelSnapshot& s) {
+  const Eigen::Vector3d u = s.R_np.transpose() * s.canopy_vel_ned;
+  return 0.5 * u.dot(s.apparent_mass_kg.cwiseProduct(u)) + 0.5 * s.omega_p_radps.dot(s.apparent_inertia_kgm2.cwiseProduct(s.omega_p_radps));
+}
+
+TEST(Dynamics, MomentumWithTheAirsImpulseIsKeptWhileTheApparentMassGrows) {
+  Scenario sc = inflatingWithNoLoads(true);
+  sc.parafoil.apparent_mass_tensor = true;
+  sc.parafoil.table_includes_munk_moment = false;  // no table here: the whole of Kirchhoff's equations
+  const SimulationResult r = Simulator(sc).run();
+  auto total = [&](const ModelSnapshot& s) {
+    Momentum m = momentumOf(sc, s);
+    const Momentum f = fluidImpulse(s);
+    m.linear_kgmps += f.linear_kgmps;
+    m.angular_kgm2ps += f.angular_kgm2ps;
+    return m;
+  };
+  const Momentum m0 = total(r.samples.front());
+  const double p_scale = m0.linear_kgmps.norm();
+  const double h_scale = p_scale * (sc.parafoil.line_length_m + sc.vehicle.confluence_to_cg_m) + m0.angular_kgm2ps.norm();
+  double impulse_share = 0.0;
+  for (const ModelSnapshot& s : r.samples) {
+    const Momentum m = total(s);
+    EXPECT_NEAR((m.linear_kgmps - m0.linear_kgmps).norm(), 0.0, 1e-7 * p_scale) << "t = " << s.t_s;
+    EXPECT_NEAR((m.angular_kgm2ps - m0.angular_kgm2ps).norm(), 0.0, 1e-7 * h_scale) << "t = " << s.t_s;
+    impulse_share = std::max(impulse_share, fluidImpulse(s).linear_kgmps.norm() / p_scale);
+  }
+  // The air's impulse grew from nothing to a sizable share of the whole, so the check has teeth.
+  EXPECT_EQ(r.samples.front().apparent_mass_kg.norm(), 0.0);
+  EXPECT_GT(impulse_share, 0.02);
+}
+
+TEST(Dynamics, EnergyWithTheAirsIsKeptOnceTheCanopyIsOpen) {
+  // Kirchhoff's forces and moments do no net work on body and air together: with nothing from
+  // outside acting, body plus air kinetic energy (plus the hinge springs) stays constant after the
+  // last stage has opened (while S' grows the air is taken up inelastically).
+  Scenario sc = inflatingWithNoLoads(true);
+  sc.parafoil.apparent_mass_tensor = true;
+  sc.parafoil.table_includes_munk_moment = false;  // no table here: the whole of Kirchhoff's equations
+  sc.duration_s = 12.0;
+  const double open_s = sc.schedule.stages.back().start_s + sc.schedule.stages.back().inflate_s;
+  const SimulationResult r = Simulator(sc).run();
+  double e0 = NAN, fluid_share = 0.0, swing_lo = 1e9, swing_hi = -1e9;
+  for (const ModelSnapshot& s : r.samples) {
+    if (s.t_s < open_s + 0.1) continue;
+    const double e = totalEnergy(sc, s) + fluidEnergy(s);
+    if (std::isnan(e0)) e0 = e;
+    EXPECT_NEAR(e, e0, 1e-8 * e0) << "t = " << s.t_s;  // solver tolerance 1e-10 over 7 s: drift ~1e-9
+    fluid_share = std::max(fluid_share, fluidEnergy(s) / e);
+    swing_lo = std::min(swing_lo, s.rel_pitch_rad);
+    swing_hi = std::max(swing_hi, s.rel_pitch_rad);
+  }
+  ASSERT_FALSE(std::isnan(e0));
+  EXPECT_GT(fluid_share, 0.01);             // the air holds part of the energy
+  EXPECT_GT(swing_hi - swing_lo, 2 * kDeg);  // and energy moves between the bodies
+}
+
 TEST(Dynamics, RigidLinesPushWhenOnlyTheVehicleIsBraked) {
   // Before the canopy opens only the vehicle's drag brakes the fall, so the lines must decelerate
   // the canopy's structure: in a straight vertical fall they push it with m_p D / (m_p + m_v) and
