@@ -140,7 +140,8 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   ctx.stage_start_s = an.stage_start_s;
   ctx.alpha_rad = alpha;
   // Only effects and snapshots read the vehicle alpha: a plain right-hand side skips its atan2.
-  if (!effects_.empty() || snap) {
+  const std::optional<VehicleAero>& vehicle_aero = sc.vehicle.aero;
+  if (!effects_.empty() || snap || vehicle_aero) {
     const Vector3d u_v = R_nv.transpose() * va;
     ctx.vehicle_alpha_rad = std::atan2(u_v.z(), u_v.x());
   }
@@ -167,10 +168,23 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   double m_added = 0.0, m_added_rate = 0.0;
   for (const auto& e : effects_) e->addedMass(ctx, an.rate_m2ps, m_added, m_added_rate);
 
-  // Vehicle drag at its CG.
+  // Vehicle aerodynamics at its CG: the drag area, and with vehicle.aero its lift and pitching
+  // moment, against the vehicle's alpha.
   double cda = sc.vehicle.drag_area_m2;
+  bool vehicle_aero_out_of_range = false;  // the table holds its end values beyond its breakpoints
+  if (vehicle_aero) cda = vehicle_aero->drag_area_m2.at(ctx.vehicle_alpha_rad, vehicle_aero_out_of_range);
   for (const auto& e : effects_) e->modifyVehicleDragArea(ctx, cda);
-  const Vector3d F_drag_v = -0.5 * rho * cda * va.norm() * va;
+  Vector3d F_aero_v = -0.5 * rho * cda * va.norm() * va;
+  Vector3d T_aero_v_h = Vector3d::Zero();  // hang axes
+  if (vehicle_aero) {
+    const double q_v = 0.5 * rho * va.squaredNorm();
+    const Vector3d u_v = R_nv.transpose() * va;
+    const double xz_v = std::hypot(u_v.x(), u_v.z());
+    if (xz_v > 0.0)  // lift normal to the air velocity in the body's x-z plane, as the canopy's
+      F_aero_v += q_v * vehicle_aero->lift_area_m2.at(ctx.vehicle_alpha_rad, vehicle_aero_out_of_range) * R_nv *
+                  Vector3d(u_v.z() / xz_v, 0.0, -u_v.x() / xz_v);
+    T_aero_v_h = R_hv_ * Vector3d(0.0, q_v * vehicle_aero->pitch_moment_m3.at(ctx.vehicle_alpha_rad, vehicle_aero_out_of_range), 0.0);
+  }
 
   // Kane's method on u = (v_C, omega_P, rel yaw rate, rel pitch rate). Partial velocities:
   //   parafoil CG  v = v_C + X omega_P,            X = -R_np [s_p]x
@@ -207,9 +221,9 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
     M_am = -am.inertia_rate_kgm2ps.cwiseProduct(w_p) - w_p.cross(am.inertia_kgm2.cwiseProduct(w_p));
     if (!pp.table_includes_munk_moment) M_am -= u_air.cross(Mu);
   }
-  const Vector3d F_v = m_v * g * e_z + F_drag_v;
+  const Vector3d F_v = m_v * g * e_z + F_aero_v;
   const Vector3d F_v_eff = F_v - m_v * a_v0;
-  const Vector3d T_v_eff = -I_v * alpha_h0 - w_h.cross(I_v * w_h);
+  const Vector3d T_v_eff = T_aero_v_h - I_v * alpha_h0 - w_h.cross(I_v * w_h);
 
   // Mass matrix M = [m I3, B; B^T, C] over u, m = m_pt + m_v. X^T X and D^T D are constant (R_np
   // and R_nh are rotations), so C's vehicle part is the vehicle's inertia about the hinge.

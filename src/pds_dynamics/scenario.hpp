@@ -3,14 +3,23 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "pds_aero/aero_table.hpp"
+#include "pds_aero/piecewise_linear_table.hpp"
 #include "pds_staging/stage_schedule.hpp"
 
 namespace pds::dynamics {
+
+// The vehicle's aerodynamics against its own angle of attack (scenario key vehicle.aero), at its
+// CG: C_D S, C_L S (lift normal to its air velocity, in its x-z plane) and C_m S l (nose-up), each
+// linear between breakpoints and held beyond the ends.
+struct VehicleAero {
+  aero::PiecewiseLinearTable drag_area_m2, lift_area_m2, pitch_moment_m3;
+};
 
 struct VehicleParams {
   double mass_kg = 7250.0;
@@ -18,6 +27,7 @@ struct VehicleParams {
   double drag_area_m2 = 14.0;                              // CD*S at zero relative yaw
   double confluence_to_cg_m = 3.2;
   double hanging_angle_rad = 5.0 * M_PI / 180.0;  // vehicle body pitched up from the line axis
+  std::optional<VehicleAero> aero;  // when given, its drag area replaces drag_area_m2
 };
 
 struct ParafoilParams {

@@ -83,8 +83,34 @@ Eigen::Vector3d vec3(const YamlFields& f, const YAML::Node& n, const std::string
   return {v[0], v[1], v[2]};
 }
 
+// vehicle.aero: alpha_deg (strictly increasing, at least two) and a column of the same length for
+// each of drag_area_m2 (required), lift_area_m2 and pitch_moment_m3 (zero when left out).
+VehicleAero parseVehicleAero(const YamlFields& f, const YAML::Node& n) {
+  const std::string path = "vehicle.aero";
+  f.onlyKeys(n, {"alpha_deg", "drag_area_m2", "lift_area_m2", "pitch_moment_m3"}, path);
+  const std::vector<double> alpha_deg = f.numbers(n, "alpha_deg", path);
+  if (alpha_deg.size() < 2) f.fail(path + ".alpha_deg", "expected at least two breakpoints");
+  std::vector<double> alpha_rad;
+  for (std::size_t i = 0; i < alpha_deg.size(); ++i) {
+    if (i > 0 && !(alpha_deg[i] > alpha_deg[i - 1]))
+      f.fail(path + ".alpha_deg[" + std::to_string(i) + "]", "breakpoints must strictly increase");
+    alpha_rad.push_back(alpha_deg[i] * kDegToRad);
+  }
+  if (!n["drag_area_m2"]) f.fail(path, "expected drag_area_m2 (the vehicle's C_D S at each alpha_deg)");
+  auto column = [&](const char* key) {
+    std::vector<double> v = n[key] ? f.numbers(n, key, path) : std::vector<double>(alpha_deg.size(), 0.0);
+    if (v.size() != alpha_deg.size())
+      f.fail(YamlFields::join(path, key), "expected " + std::to_string(alpha_deg.size()) + " values (one per alpha_deg), got " +
+                                              std::to_string(v.size()));
+    return aero::PiecewiseLinearTable(key, alpha_rad, std::move(v));
+  };
+  VehicleAero a{column("drag_area_m2"), column("lift_area_m2"), column("pitch_moment_m3")};
+  checkEach(f, path + ".drag_area_m2", a.drag_area_m2.values(), bounds::kDragArea_m2);
+  return a;
+}
+
 void parseVehicle(const YamlFields& f, const YAML::Node& n, VehicleParams& v) {
-  f.onlyKeys(n, {"mass_kg", "inertia_kgm2", "drag_area_m2", "confluence_to_cg_m", "hanging_angle_deg"}, "vehicle");
+  f.onlyKeys(n, {"mass_kg", "inertia_kgm2", "drag_area_m2", "confluence_to_cg_m", "hanging_angle_deg", "aero"}, "vehicle");
   readBounded(f, n, "mass_kg", "vehicle", bounds::kVehicleMass_kg, v.mass_kg, true);
   if (n["inertia_kgm2"]) {
     v.inertia_kgm2 = vec3(f, n, "inertia_kgm2", "vehicle");
@@ -94,6 +120,7 @@ void parseVehicle(const YamlFields& f, const YAML::Node& n, VehicleParams& v) {
   readBounded(f, n, "drag_area_m2", "vehicle", bounds::kDragArea_m2, v.drag_area_m2);
   readBounded(f, n, "confluence_to_cg_m", "vehicle", bounds::kLength_m, v.confluence_to_cg_m);
   readBoundedDeg(f, n, "hanging_angle_deg", "vehicle", bounds::kMountingAngle_deg, v.hanging_angle_rad);
+  if (n["aero"]) v.aero = parseVehicleAero(f, f.requireMap(n, "aero", "vehicle"));
 }
 
 void parseParafoil(const YamlFields& f, const YAML::Node& n, ParafoilParams& p) {

@@ -210,6 +210,11 @@ cases:
     input: scenario/thickness_ratio_past_half.yaml
     wrong: "a canopy section thicker than half its chord"
     message: ["key parafoil.thickness_ratio", "expected 0.01 to 0.5", "got 0.9"]
+  - case: scenario_vehicle_aero_column_short
+    kind: scenario
+    input: scenario/vehicle_aero_column_short.yaml
+    wrong: "a vehicle lift column shorter than its alpha breakpoints"
+    message: ["key vehicle.aero.lift_area_m2", "expected 4 values (one per alpha_deg)", "got 3"]
   - case: scenario_velocity_not_three
     kind: scenario
     input: scenario/velocity_not_three.yaml
