@@ -208,6 +208,9 @@ FitBounds refitBounds(const aero::AeroTable& table, const DiagnosisOptions& opt)
 
 AeroFitOptions refitOptions(const DiagnosisOptions& opt, int threads) {
   AeroFitOptions a;
+  // One LM start, as before pds_fit's basin-keeping starts: the diagnosis reports the basin changes
+  // a candidate causes itself (basin_changes), and its many joint fits would run up to 6 starts each.
+  a.starts = 1;
   a.compare = opt.compare;
   a.lm = opt.lm;
   a.lm.threads = threads;
