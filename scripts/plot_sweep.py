@@ -113,7 +113,7 @@ class Report:
                 if pts:
                     ax.scatter([p[0] for p in pts], [p[1] for p in pts], marker="x" if status == "diverged" else "s",
                                color=OUTCOME_COLOURS[status], label=status, zorder=3)
-            own = (self.summary.get("scenario_point") or {}).get(variant)
+            own = self.scenario_point(variant)
             if own and px in own["values"] and py in own["values"]:
                 ax.scatter([own["values"][px]], [own["values"][py]], marker="*", s=220, color="gold",
                            edgecolors="k", zorder=4, label=f"the scenario itself ({self.summary['scenario']}): "
@@ -129,12 +129,16 @@ class Report:
             pngs.append(self.save(fig, f"trim_map_{variant}"))
         notes = [f"Settled parafoil alpha over {html.escape(px)} and {html.escape(py)}: blue is the "
                  "low trim, red the high trim. Crosses mark runs that diverged, squares invalid runs."]
-        notes += [self.scenario_point_text(v) for v in self.variants if self.scenario_point_text(v)]
+        notes += [t for t in map(self.scenario_point_text, self.variants) if t]
         self.sections.append(("Trim map", pngs, notes))
+
+    def scenario_point(self, variant):
+        """summary.json's scenario_point of a variant (None for Monte Carlo or an axis the scenario has no value for)."""
+        return (self.summary.get("scenario_point") or {}).get(variant)
 
     def scenario_point_text(self, variant):
         """Where the scenario itself sits (the star) and how far each way its trim changes."""
-        own = (self.summary.get("scenario_point") or {}).get(variant)
+        own = self.scenario_point(variant)
         if not own:
             return ""
         where = ", ".join(f"{html.escape(self.label.get(p, p))} = {fmt(v, 6)}" for p, v in own["values"].items())
@@ -142,7 +146,7 @@ class Report:
                 f"{'' if own['inside_grid'] else ' (outside the grid)'}; the grid point nearest it settles "
                 f"<b>{html.escape(own['outcome'])}</b>.")
         for p, ways in own["boundaries"].items():
-            found = [f"turns {html.escape(b['outcome'])} {fmt(b['distance'], 3)} {'below' if w == 'below' else 'above'} "
+            found = [f"turns {html.escape(b['outcome'])} {fmt(b['distance'], 3)} {w} "
                      f"(boundary {fmt(b['boundary'], 6)})" for w, b in ways.items() if b]
             text += (f" Along {html.escape(self.label.get(p, p))}: " +
                      ("; ".join(found) if found else "the same outcome over the whole grid") + ".")

@@ -129,12 +129,7 @@ int main(int argc, char** argv) {
               << run.result.diverged_trials << " trial tables diverged (counted as infinite cost), "
               << run.result.rejected_steps << " steps rejected, " << run.result.diverged_starts << " starts skipped\n"
               << "wrote " << out_dir << "/fitted_table.yaml, overlay.yaml, fit.json, report.html\n";
-    for (const analysis::FitStart& st : run.result.starts) {
-      std::cout << "  start " << st.start << ": ";
-      if (st.diverged) std::cout << "diverged at its start";
-      else std::cout << "cost " << st.cost << (st.keeps_basins ? ", every flight in its own basin" : ", some flight in another basin");
-      std::cout << (st.chosen ? " (the fit)" : "") << "\n";
-    }
+    for (const analysis::FitStart& st : run.result.starts) std::cout << "  " << analysis::startLine(st) << "\n";
     for (const analysis::FlightBasin& b : run.basins) std::cout << "  " << analysis::basinLine(b) << "\n";
     std::istringstream warnings(analysis::basinWarnings(run.basins));
     for (std::string line; std::getline(warnings, line);) std::cerr << "pds_fit: warning: " << line << "\n";

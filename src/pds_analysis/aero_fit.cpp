@@ -122,7 +122,7 @@ struct TableProblem {
       const FitFlight& f = (*flights)[use[k]];
       try {
         const dynamics::Scenario s = scenarioAt(use[k], x);
-        kept[k] = inFlightBasin(s, dynamics::Simulator(s).run().summary.trim, flightTrim(f));
+        kept[k] = inFlightBasin(s, dynamics::Simulator(s).run().summary.trim, flightTrim(f.target, s.trim_split_alpha_rad));
       } catch (const dynamics::SimulationError&) {
         kept[k] = 0;  // a model that cannot fly the flight holds it in no basin
       }
@@ -267,9 +267,10 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
   const bool until_kept = o.starts == 0 && o.prefer_basin_keeping;
   const int n_starts = o.starts > 0 ? o.starts : until_kept ? AeroFitOptions::kAutoStarts : 1;
   const bool multi = n_starts > 1;
+  const bool by_basin = multi && o.prefer_basin_keeping;  // each end's basins checked
   MethodOutcome best;
   long sims = 0;
-  std::vector<std::pair<std::size_t, LmResult>> ends;  // (index into best.starts, its result)
+  std::vector<LmResult> ends;  // each start's end, as best.starts (empty where it diverged)
   double lowest = kInf;
   for (int s = 0; s < n_starts; ++s) {
     std::vector<double> start = x0;
@@ -297,6 +298,7 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
       ++best.diverged_starts;
       fs.diverged = true;
       best.starts.push_back(fs);
+      ends.emplace_back();
       if (o.progress) o.progress(label + "start " + std::to_string(s + 1) + ": the model diverges there, start skipped");
       continue;  // a random start where the model cannot fly
     }
@@ -307,24 +309,21 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
     if (history && s > 0 && r.cost < lowest) history->push_back({sims_before + sims, r.cost, secondsSince(t0)});
     lowest = std::min(lowest, r.cost);
     fs.cost = r.cost;
-    if (multi && o.prefer_basin_keeping) {
+    if (by_basin) {
       fs.keeps_basins = tp.keepsBasins(r.x, o.lm.threads);
       sims += per_eval;
-      if (o.progress)
-        o.progress(label + "start " + std::to_string(s + 1) + ": cost " + fmt(r.cost) +
-                   (fs.keeps_basins ? ", every flight in its own basin" : ", some flight in another basin"));
+      if (o.progress) o.progress(label + startLine(fs));
     }
     best.starts.push_back(fs);
-    ends.emplace_back(best.starts.size() - 1, std::move(r));
+    ends.push_back(std::move(r));
     if (until_kept && fs.keeps_basins) break;
   }
-  const bool by_basin = multi && o.prefer_basin_keeping;
   const int pick = chooseStart(best.starts, by_basin);
-  const auto chosen = std::find_if(ends.begin(), ends.end(), [&](const auto& e) { return static_cast<int>(e.first) == pick; });
-  if (chosen == ends.end()) throw std::logic_error("runLm: no start chosen");
-  const bool any_kept = best.starts[chosen->first].keeps_basins;
-  const LmResult& r = chosen->second;
-  best.starts[chosen->first].chosen = true;
+  if (pick < 0) throw std::logic_error("runLm: no start chosen");  // start 1 never diverges here: it throws
+  FitStart& chosen = best.starts[static_cast<std::size_t>(pick)];
+  chosen.chosen = true;
+  const bool any_kept = chosen.keeps_basins;
+  const LmResult& r = ends[static_cast<std::size_t>(pick)];
   best.x = r.x;
   best.std_error = r.std_error;
   best.at_bound = r.at_bound;
@@ -333,7 +332,7 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
   best.iterations = r.iterations;
   best.stop_reason = r.stop_reason;
   if (multi)
-    best.stop_reason += " (start " + std::to_string(best.starts[chosen->first].start) + " of " +
+    best.stop_reason += " (start " + std::to_string(chosen.start) + " of " +
                         std::to_string(best.starts.size()) +
                         (!by_basin   ? ", the cheapest"
                          : any_kept ? ", the cheapest that keeps every flight in its own basin"

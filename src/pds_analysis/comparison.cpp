@@ -80,6 +80,11 @@ replay::FlightReductionOptions reductionOptions(const replay::DropRecordMeta& me
   return r;
 }
 
+dynamics::TrimOutcome flightTrim(const FlightTarget& t, double split_alpha_rad) {
+  return dynamics::settledTrim(t.record.time_s, t.reduction.alpha_parafoil_rad, dynamics::kSettlingWindow_s,
+                               split_alpha_rad);
+}
+
 FlightTarget prepareFlight(replay::DropRecord record, const CompareOptions& o) {
   FlightTarget t;
   t.name = record.meta.name;

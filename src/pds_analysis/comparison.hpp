@@ -77,6 +77,8 @@ struct FlightTarget {
 };
 
 FlightTarget prepareFlight(replay::DropRecord record, const CompareOptions& o);
+// Where the flight itself settles: its reduced parafoil alpha over its last kSettlingWindow_s.
+dynamics::TrimOutcome flightTrim(const FlightTarget& t, double split_alpha_rad);
 
 // A model drop on the flight's sample times (linear interpolation in time since deployment start).
 struct ModelTrack {

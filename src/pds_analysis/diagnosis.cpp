@@ -602,8 +602,7 @@ DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::D
   const WeightedResiduals noise = noiseFloor(f.target, o);
   f.noise_cost = noise.cost;
   for (std::size_t c = 0; c < kChannelCount; ++c) f.noise_channel_rms[c] = std::sqrt(noise.channel_nmse[c]) * o.scale[c];
-  f.flight_trim = dynamics::settledTrim(f.target.record.time_s, f.target.reduction.alpha_parafoil_rad,
-                                        dynamics::kSettlingWindow_s, base.trim_split_alpha_rad);
+  f.flight_trim = flightTrim(f.target, base.trim_split_alpha_rad);
   return rebaseDiagnosisFlight(f, base, o);
 }
 

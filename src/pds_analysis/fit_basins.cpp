@@ -25,11 +25,6 @@ bool sameBasin(const dynamics::Scenario& sc, double a_rad, double b_rad) {
 std::string degText(const dynamics::TrimOutcome& t) { return fixedText(degrees(t.settled_alpha_rad), 2) + " deg"; }
 }  // namespace
 
-dynamics::TrimOutcome flightTrim(const FitFlight& f) {
-  return dynamics::settledTrim(f.target.record.time_s, f.target.reduction.alpha_parafoil_rad, dynamics::kSettlingWindow_s,
-                               f.scenario.trim_split_alpha_rad);
-}
-
 bool inFlightBasin(const dynamics::Scenario& model, const dynamics::TrimOutcome& model_trim,
                    const dynamics::TrimOutcome& flight_trim) {
   return model_trim.high_trim == flight_trim.high_trim &&
@@ -41,7 +36,7 @@ std::vector<FlightBasin> fitBasins(const std::vector<FitFlight>& flights, const 
   for (const FitFlight& f : flights) {
     FlightBasin b;
     b.flight = f.target.name;
-    b.flight_trim = flightTrim(f);
+    b.flight_trim = flightTrim(f.target, f.scenario.trim_split_alpha_rad);
     dynamics::Scenario before = f.scenario;
     before.aero = r.prior;
     b.model_before = dynamics::Simulator(before).run().summary.trim;
@@ -72,6 +67,13 @@ std::string basinWarnings(const std::vector<FlightBasin>& basins) {
 std::string basinLine(const FlightBasin& b) {
   return b.flight + " settles at " + degText(b.flight_trim) + "; the model at " +
          fixedText(degrees(b.model_before.settled_alpha_rad), 2) + " (prior) and " + degText(b.model_after) + " (fitted)";
+}
+
+std::string startLine(const FitStart& s) {
+  std::string line = "start " + std::to_string(s.start) + ": ";
+  if (s.diverged) line += "diverged at its start";
+  else line += "cost " + significantText(s.cost, 6) + (s.keeps_basins ? ", every flight in its own basin" : ", some flight in another basin");
+  return line + (s.chosen ? " (the fit)" : "");
 }
 
 }  // namespace pds::analysis

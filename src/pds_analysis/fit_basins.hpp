@@ -22,8 +22,6 @@ struct FlightBasin {
   bool lostByTheFit() const { return before_in_flight_basin && !after_in_flight_basin; }
 };
 
-// The flight's own settled trim (dynamics::settledTrim of its reduced parafoil alpha).
-dynamics::TrimOutcome flightTrim(const FitFlight& f);
 // Whether `model` (a flight's scenario with some table and effects), which settled at `model_trim`,
 // is in the basin of the flight that settled at `flight_trim` (the rule above).
 bool inFlightBasin(const dynamics::Scenario& model, const dynamics::TrimOutcome& model_trim,
@@ -38,5 +36,7 @@ std::vector<FlightBasin> fitBasins(const std::vector<FitFlight>& flights, const 
 std::string basinWarnings(const std::vector<FlightBasin>& basins);
 // One line: where the flight settles and where the model does with the prior and the fitted table.
 std::string basinLine(const FlightBasin& b);
+// One line: a multi-start fit's start, its end's cost and whether it keeps every flight's basin.
+std::string startLine(const FitStart& s);
 
 }  // namespace pds::analysis

@@ -19,6 +19,13 @@ constexpr double kQuatNormGain = 1.0;
 // Below this airspeed the rate-damping terms use this value, so a canopy at rest stays finite.
 constexpr double kMinAirspeedForDamping_mps = 1.0;
 
+// The lift direction for an air velocity u in body axes: normal to u within the body's x-z plane,
+// upward (-z) at zero alpha; zero when u has no x-z part.
+Vector3d liftDirection(const Vector3d& u) {
+  const double xz = std::hypot(u.x(), u.z());
+  return xz > 0.0 ? Vector3d(u.z() / xz, 0.0, -u.x() / xz) : Vector3d::Zero();
+}
+
 Matrix3d skew(const Vector3d& v) {
   Matrix3d S;
   S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
@@ -109,7 +116,8 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const double span_m = cm.span_m;
   const double chord_m = pp.chord_m;
   const Vector3d& I_p_diag = cm.inertia_kgm2;
-  const ApparentMass am = apparentMass(pp, rho, area_m2, an.rate_m2ps);  // zero unless apparent_mass_tensor
+  const bool tensor = pp.apparent_mass_tensor;
+  const ApparentMass am = tensor ? apparentMass(pp, rho, area_m2, an.rate_m2ps) : ApparentMass{};
 
   // Canopy aerodynamics at the quarter chord.
   const Vector3d v_p = v_c + R_np * w_p.cross(s_p_);
@@ -139,10 +147,12 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   ctx.stage = an.stage;
   ctx.stage_start_s = an.stage_start_s;
   ctx.alpha_rad = alpha;
-  // Only effects and snapshots read the vehicle alpha: a plain right-hand side skips its atan2.
+  // Only effects, snapshots and a vehicle aero table read the vehicle alpha: a plain right-hand
+  // side skips its atan2.
   const std::optional<VehicleAero>& vehicle_aero = sc.vehicle.aero;
+  Vector3d u_v = Vector3d::Zero();  // the vehicle's air velocity, body axes (when needed)
   if (!effects_.empty() || snap || vehicle_aero) {
-    const Vector3d u_v = R_nv.transpose() * va;
+    u_v = R_nv.transpose() * va;
     ctx.vehicle_alpha_rad = std::atan2(u_v.z(), u_v.x());
   }
   ctx.relative_yaw_rad = psi;
@@ -156,9 +166,8 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const double V_damp = std::max(V, kMinAirspeedForDamping_mps);
   const CanopyDerivatives& d = sc.derivatives;
   const double qS = qbar * area_m2;
-  const double xz = std::hypot(u_air.x(), u_air.z());
   const Vector3d u_hat = V > 0.0 ? Vector3d(u_air / V) : Vector3d::Zero();
-  const Vector3d lift_hat = xz > 0.0 ? Vector3d(u_air.z() / xz, 0.0, -u_air.x() / xz) : Vector3d::Zero();
+  const Vector3d lift_hat = liftDirection(u_air);
   const Vector3d F_aero_p = qS * (c.CL * lift_hat - c.CD * u_hat + d.CY_beta * beta * e_y);
   const Vector3d M_aero_p =
       qS * Vector3d(span_m * (d.Cl_beta * beta + d.Cl_p * w_p.x() * span_m / (2.0 * V_damp)),
@@ -171,19 +180,15 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   // Vehicle aerodynamics at its CG: the drag area, and with vehicle.aero its lift and pitching
   // moment, against the vehicle's alpha.
   double cda = sc.vehicle.drag_area_m2;
-  bool vehicle_aero_out_of_range = false;  // the table holds its end values beyond its breakpoints
-  if (vehicle_aero) cda = vehicle_aero->drag_area_m2.at(ctx.vehicle_alpha_rad, vehicle_aero_out_of_range);
+  bool held = false;  // beyond its breakpoints the table holds its end values (not counted)
+  if (vehicle_aero) cda = vehicle_aero->drag_area_m2.at(ctx.vehicle_alpha_rad, held);
   for (const auto& e : effects_) e->modifyVehicleDragArea(ctx, cda);
   Vector3d F_aero_v = -0.5 * rho * cda * va.norm() * va;
   Vector3d T_aero_v_h = Vector3d::Zero();  // hang axes
   if (vehicle_aero) {
     const double q_v = 0.5 * rho * va.squaredNorm();
-    const Vector3d u_v = R_nv.transpose() * va;
-    const double xz_v = std::hypot(u_v.x(), u_v.z());
-    if (xz_v > 0.0)  // lift normal to the air velocity in the body's x-z plane, as the canopy's
-      F_aero_v += q_v * vehicle_aero->lift_area_m2.at(ctx.vehicle_alpha_rad, vehicle_aero_out_of_range) * R_nv *
-                  Vector3d(u_v.z() / xz_v, 0.0, -u_v.x() / xz_v);
-    T_aero_v_h = R_hv_ * Vector3d(0.0, q_v * vehicle_aero->pitch_moment_m3.at(ctx.vehicle_alpha_rad, vehicle_aero_out_of_range), 0.0);
+    F_aero_v += q_v * vehicle_aero->lift_area_m2.at(ctx.vehicle_alpha_rad, held) * (R_nv * liftDirection(u_v));
+    T_aero_v_h = R_hv_ * Vector3d(0.0, q_v * vehicle_aero->pitch_moment_m3.at(ctx.vehicle_alpha_rad, held), 0.0);
   }
 
   // Kane's method on u = (v_C, omega_P, rel yaw rate, rel pitch rate). Partial velocities:
@@ -210,7 +215,6 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   // Kirchhoff's equations for the apparent mass (Lamb, Hydrodynamics, section 124), body axes at
   // the canopy's centre, air velocity u: F = -d/dt (M_a u) - w x (M_a u),
   // M = -d/dt (I_a w) - w x (I_a w) - u x (M_a u). The u-dot and w-dot parts join the mass matrix.
-  const bool tensor = pp.apparent_mass_tensor;
   Matrix3d M_an = Matrix3d::Zero();  // M_a in NED
   Vector3d M_am = Vector3d::Zero();  // the moment's velocity terms
   if (tensor) {

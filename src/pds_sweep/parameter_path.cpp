@@ -209,10 +209,8 @@ void ParameterPath::apply(Scenario& s, double v) const {
 
 std::optional<double> ParameterPath::valueIn(const Scenario& s) const {
   switch (kind_) {
-    case Kind::kScalar: {
-      Scenario copy = s;  // the field table hands out references for writing
-      return kScalars[index_].ref(copy) / kScalars[index_].to_si;
-    }
+    case Kind::kScalar:  // the field table's references are for writing; this only reads one
+      return kScalars[index_].ref(const_cast<Scenario&>(s)) / kScalars[index_].to_si;
     case Kind::kHorizontalSpeed:
       return std::hypot(s.initial.vel_ned_mps.x(), s.initial.vel_ned_mps.y());
     case Kind::kStageStart:

@@ -354,9 +354,9 @@ json sweepSummary(const Study& study, const dynamics::Scenario& sc, const std::v
     if (study.isGrid()) {
       j["axes"][name] = gridAxes(study, runs);
       j["scenario_point"][name] = scenarioPoint(study, sc, runs);
-    }
-    else
+    } else {
       j["monte_carlo"][name] = monteCarlo(study, runs);
+    }
   }
   if (!study.compare_combined.empty()) j["combined_comparison"] = combinedComparison(study, all);
   j["diverged_examples"] = reasons(all, RunStatus::kDiverged);

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "../unit/temp_dir_support.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_dynamics/simulator.hpp"
 #include "pds_replay/bag_chunk_decompression_ros.hpp"
@@ -184,8 +185,8 @@ TEST(Conversions, RecordSurvivesStatesAndBack) {
 
 TEST(Conversions, RecordSurvivesABagAndBack) {
   const replay::DropRecord r = sharedRecord();
-  const fs::path dir = fs::temp_directory_path() / ("pds_test_bag_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const pds::test::TempDir tmp("bag");
+  const fs::path& dir = tmp.path();
   const fs::path bag = dir / "drop.bag";
   writeRecordBag(r, bag, "/flight", "world");
   EXPECT_FALSE(fs::exists(bag.string() + ".partial"));
@@ -196,7 +197,6 @@ TEST(Conversions, RecordSurvivesABagAndBack) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/pds/state"), std::string::npos) << e.what();
   }
-  fs::remove_all(dir);
 }
 
 TEST(Conversions, RecordStartingAtVehicleReleaseSurvivesABag) {
@@ -208,8 +208,8 @@ TEST(Conversions, RecordStartingAtVehicleReleaseSurvivesABag) {
   r.meta.release_time_s -= shift;
   for (auto& st : r.meta.stages) st.start_s -= shift;
   ASSERT_EQ(r.time_s.front(), 0.0);
-  const fs::path dir = fs::temp_directory_path() / ("pds_test_bag0_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const pds::test::TempDir tmp("bag0");
+  const fs::path& dir = tmp.path();
   const fs::path bag = dir / "drop.bag";
   writeRecordBag(r, bag, "/flight", "world");
   expectSameRecord(r, recordFromBag(bag), 1e-12);
@@ -217,15 +217,14 @@ TEST(Conversions, RecordStartingAtVehicleReleaseSurvivesABag) {
   EXPECT_THROW(writeRecordBag(r, dir / "early.bag", "/flight", "world"), InputError);
   EXPECT_FALSE(fs::exists(dir / "early.bag"));
   EXPECT_FALSE(fs::exists(dir / "early.bag.partial"));
-  fs::remove_all(dir);
 }
 
 // rosbag record --lz4 / --bz2 and rosbag compress write compressed chunks; the bag check walks
 // their records once decompressed (damaged ones: test/fuzz_regressions/bag/refused_lz4_*).
 TEST(Conversions, RecordSurvivesACompressedBag) {
   const replay::DropRecord r = sharedRecord();
-  const fs::path dir = fs::temp_directory_path() / ("pds_test_bagz_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const pds::test::TempDir tmp("bagz");
+  const fs::path& dir = tmp.path();
   const fs::path plain = dir / "drop.bag";
   writeRecordBag(r, plain, "/flight", "world");
   for (const auto& [name, compression] : {std::pair{"lz4", rosbag::compression::LZ4}, {"bz2", rosbag::compression::BZ2}}) {
@@ -239,7 +238,6 @@ TEST(Conversions, RecordSurvivesACompressedBag) {
     ASSERT_LT(fs::file_size(packed), fs::file_size(plain) / 2) << name << ": not compressed";
     expectSameRecord(r, recordFromBag(packed), 1e-12);
   }
-  fs::remove_all(dir);
 }
 
 TEST(Conversions, ChunkDecompressionIsRosbagsAndBounded) {
