@@ -1,6 +1,7 @@
 #include "pds_common/interruption.hpp"
 
 #include "pds_common/staged_output.hpp"
+#include "pds_common/whole_line.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -8,7 +9,6 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
-#include <iostream>
 
 namespace pds {
 
@@ -56,9 +56,9 @@ int reportInterrupted(const char* tool, const std::string& out_dir) {
 }
 
 int reportInterrupted(const char* tool, bool kept, const std::string& where) {
-  std::cerr << tool << ": interrupted: "
-            << (kept ? "kept previous output in " + where : std::string("no output written")) << " (the unfinished one "
-            << "was removed)\n";
+  errorLine(std::string(tool) + ": interrupted: " +
+            (kept ? "kept previous output in " + where : std::string("no output written")) +
+            " (the unfinished one was removed)");
   return 128 + (interruptSignal() ? interruptSignal() : SIGINT);
 }
 

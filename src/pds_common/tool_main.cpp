@@ -1,11 +1,10 @@
 #include "pds_common/tool_main.hpp"
 
-#include <iostream>
-
 #include "pds_common/cli_checks.hpp"
 #include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
+#include "pds_common/whole_line.hpp"
 
 #ifndef PDS_VERSION
 #error "PDS_VERSION (package.xml's version) is set by CMakeLists.txt for this file"
@@ -40,18 +39,18 @@ int runGuarded(const char* tool, const std::function<int()>& work, const std::fu
   } catch (const Interrupted&) {
     return interrupted();
   } catch (const InputError& e) {
-    std::cerr << tool << ": error: " << e.what() << "\n";
+    errorLine(std::string(tool) + ": error: " + e.what());
     return kExitUsage;
   } catch (const std::exception& e) {
     if (interruptRequested()) return interrupted();
-    std::cerr << tool << ": error: " << errorText(e) << "\n";
+    errorLine(std::string(tool) + ": error: " + errorText(e));
     return kExitFailed;
   }
 }
 
 std::function<void(const std::string&)> progressLines(const std::string& prefix, bool quiet) {
   if (quiet) return [](const std::string&) {};
-  return [prefix](const std::string& line) { std::cerr << prefix << line << std::endl; };
+  return [prefix](const std::string& line) { errorLine(prefix + line); };
 }
 
 CLI::Option* addThreadsOption(CLI::App& app, int& threads, const std::string& what, const std::string& zero) {

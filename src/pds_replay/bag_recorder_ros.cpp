@@ -4,10 +4,10 @@
 #include <ros/ros.h>
 
 #include <algorithm>
-#include <iostream>
 #include <optional>
 
 #include "pds_common/input_error.hpp"
+#include "pds_common/whole_line.hpp"
 #include "pds_replay/record_bag_ros.hpp"
 #include "pds_ros/params_ros.hpp"
 
@@ -174,7 +174,7 @@ int BagRecorder::run() {
                            partial_path_.string();
   if (!lost_.empty()) throw PeerLost(lost_ + ": " + what);
   // After the shutdown rosconsole prints nothing: straight to stderr.
-  std::cerr << "pds_bag_recorder: shut down before the watched runs were complete: " << what << std::endl;
+  errorLine("pds_bag_recorder: shut down before the watched runs were complete: " + what);
   return 1;
 }
 

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <iostream>
 #include <iterator>
 #include <limits>
 #include <optional>
@@ -13,6 +12,7 @@
 #include "pds_common/input_error.hpp"
 #include "pds_common/number_range.hpp"
 #include "pds_common/quoted_text.hpp"
+#include "pds_common/whole_line.hpp"
 #include "pds_replay/drop_record_columns.hpp"
 #include "pds_replay/number_text.hpp"
 
@@ -214,7 +214,7 @@ void readDropRecordCsv(const std::filesystem::path& csv_path, DropRecord& record
                            " comma-separated fields); only the end of the file may be blank");
     rows->read(line_number, line);
     if (show_progress && ++rows_read % kProgressRows == 0)
-      std::cerr << file << ": " << rows_read << " of about " << lines.size() << " rows read" << std::endl;
+      errorLine(file + ": " + std::to_string(rows_read) + " of about " + std::to_string(lines.size()) + " rows read");
   }
   if (!header) throw InputError(file, "", "no header line: the file holds only comments or blank lines");
   if (record.time_s.empty())

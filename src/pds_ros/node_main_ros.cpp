@@ -2,10 +2,9 @@
 
 #include <ros/ros.h>
 
-#include <iostream>
-
 #include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
+#include "pds_common/whole_line.hpp"
 #include "pds_ros/params_ros.hpp"
 
 namespace pds::rosio {
@@ -14,7 +13,7 @@ namespace {
 int fail(const char* node_name, const char* what, int code) {
   // Both to rosout and to stderr: a node that exits at start may not have reached rosout.
   ROS_FATAL("%s: error: %s", node_name, what);
-  std::cerr << node_name << ": error: " << what << std::endl;
+  errorLine(std::string(node_name) + ": error: " + what);
   return code;
 }
 }  // namespace

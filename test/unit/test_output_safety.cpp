@@ -2,15 +2,20 @@
 // a user's file, or a --out that is a file, is refused and left byte for byte; a tool's own earlier
 // output is replaced; file stems cannot leave --out; a Ctrl-C (or SIGTERM) leaves no staging and
 // says what was kept; two sweeps on one --out: the second is refused.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <thread>
+#include <vector>
 
+#include "pds_common/whole_line.hpp"
 #include "temp_dir_support.hpp"
 #include "tool_process_support.hpp"
 
@@ -309,4 +314,48 @@ TEST_F(OutputSafety, ASecondSweepOnTheSameOutIsRefusedWhileTheFirstRuns) {
   const ToolRun done = pds::test::waitTool(first, first_log);
   EXPECT_EQ(done.status, 130) << done.output;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// Under roslaunch the nodes share one stderr: a message line from one process must reach it whole,
+// whatever the others write at the same time (CI once saw a node's error split by roslaunch's).
+TEST(MessageLines, StayWholeWhenProcessesShareOneStderr) {
+  pds::test::TempDir tmp("lines");
+  const fs::path log = tmp.path() / "shared_stderr.log";
+  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(fd, 0);
+  constexpr int kWriters = 4;
+  constexpr int kLines = 300;
+  std::vector<pid_t> children;
+  for (int w = 0; w < kWriters; ++w) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      // A long line of pieces, as an error message with a file name and a reason is built.
+      for (int i = 0; i < kLines; ++i)
+        pds::writeWholeLine(fd, "writer" + std::to_string(w) + ": error: " + std::string(500 + 37 * w, 'a' + w) +
+                                    " line " + std::to_string(i));
+      ::_exit(0);
+    }
+    children.push_back(pid);
+  }
+  for (const pid_t pid : children) {
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  ::close(fd);
+  std::ifstream in(log);
+  std::vector<int> seen(kWriters, 0);
+  const std::regex whole("writer([0-9]): error: [a-z]+ line ([0-9]+)");
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(line, m, whole)) << "line " << lines + 1 << " is not whole: " << line.substr(0, 120);
+    const int w = std::stoi(m[1]);
+    EXPECT_EQ(line.size(), ("writer0: error: " + std::string(500 + 37 * w, 'x') + " line " + m[2].str()).size());
+    EXPECT_EQ(std::stoi(m[2]), seen[w]++) << "writer " << w << "'s lines out of order";
+    ++lines;
+  }
+  EXPECT_EQ(lines, kWriters * kLines);
 }
