@@ -25,3 +25,9 @@ catkin_add_gtest(test_foreign_bench_diagnosis ${PROJECT_SOURCE_DIR}/test/foreign
 target_link_libraries(test_foreign_bench_diagnosis pds_foreign nlohmann_json::nlohmann_json ${GTEST_MAIN_LIBRARIES})
 target_compile_definitions(test_foreign_bench_diagnosis PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_foreign_bench_diagnosis pds_diagnose)
+
+# The trim refit on a foreign pair whose found effect flips one flight (about 1 min on 2 cores).
+catkin_add_gtest(test_foreign_trim_refit ${PROJECT_SOURCE_DIR}/test/foreign/test_foreign_trim_refit.cpp
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_foreign_trim_refit pds_foreign pds_analysis ${GTEST_MAIN_LIBRARIES})
+target_compile_definitions(test_foreign_trim_refit PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

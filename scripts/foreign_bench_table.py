@@ -68,16 +68,17 @@ def table(out, domains):
     for domain in domains:
         print(f"### pds_diagnose, domain `{domain}`{' with --refit-aero' if domain == 'equation_error' else ''}\n")
         print("| case | expected | found (rounds) | round 1: verdict | round 1: leader (largest z) | hit | cost before: low / high | "
-              "leader: cost before -> after (held out) | pds_compare low: before -> after | pds_compare high: before -> after |")
-        print("|---|---|---|---|---|---|---|---|---|---|")
+              "leader: cost before -> after (held out) | trim refit | pds_compare low: before -> after | pds_compare high: before -> after |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|")
         hits = effect_cases = alarms = null_cases = 0
+        falls = with_found = 0
         covered = comparable = 0
         cover_notes = []
         for row in rows:
             cid, expect = row["case"], row["expect"].split(",")
             diag = os.path.join(out, domain, cid, "diagnosis.json")
             if not os.path.exists(diag):
-                print(f"| {cid} | {', '.join(expect)} | (no diagnosis) | | | | | | | |")
+                print(f"| {cid} | {', '.join(expect)} | (no diagnosis) | | | | | | | | |")
                 continue
             whole = json.load(open(diag))
             d = first_round(whole)
@@ -101,10 +102,16 @@ def table(out, domains):
             if os.path.exists(cmp_path):
                 c = json.load(open(cmp_path))
                 cmp_cells = [" -> ".join(fmt(m["cost"]) for m in f["models"]) for f in c["flights"]]
+                if found:
+                    with_found += 1
+                    falls += 1 if all(f["models"][-1]["cost"] < f["models"][0]["cost"] for f in c["flights"]) else 0
+            tr = whole.get("trim_refit")
+            refit_cell = "-" if not tr else ("could not run" if tr.get("failure") else
+                                             f"{'kept' if tr['keeps_trims'] else 'finding'} ({tr['starts']} start{'s' if tr['starts'] != 1 else ''})")
             print(f"| {cid} | {', '.join(expect)} | {found_cell} | {d['verdict']} | {lead['label'] if lead else '-'} ({z:.1f}) | {hit} | "
                   f"{fmt(fl.get(row['low']))} / {fmt(fl.get(row['high']))} | "
                   f"{(fmt(lead['cost_before']) + ' -> ' + fmt(lead['cost_after']) + ' (' + format(lead['held_out_reduction_pct'], '.3g') + ' %)') if lead else '-'} | "
-                  f"{cmp_cells[0]} | {cmp_cells[1]} |")
+                  f"{refit_cell} | {cmp_cells[0]} | {cmp_cells[1]} |")
             if row["comparable"] != "-":
                 for item in row["comparable"].split(";"):
                     key, truth = item.split("=")
@@ -122,7 +129,9 @@ def table(out, domains):
                                        f"(95 %), truth {float(truth):.3g}: {'inside' if inside else 'outside'}")
         print()
         print(f"Hit rate: {hits}/{effect_cases} effect cases. False alarms: {alarms}/{null_cases} cases that expect no "
-              f"effect (null and unmodelled). Coverage of the 95 % intervals: {covered}/{comparable} comparable parameters.\n")
+              f"effect (null and unmodelled). Coverage of the 95 % intervals: {covered}/{comparable} comparable parameters. "
+              f"The error falls on every flight (pds_compare with overlay.yaml) in {falls}/{with_found} cases where something "
+              f"was found.\n")
         for n in cover_notes:
             print(f"- {n}")
         print()

@@ -77,6 +77,11 @@ int main(int argc, char** argv) {
   app.add_flag("--refit-aero", opt.refit_aero,
                "refit the aero table first (the base the candidates are judged against), then each candidate jointly "
                "with the table (slower: one joint fit per candidate)");
+  bool no_trim_refit = false;
+  app.add_flag("--no-trim-refit", no_trim_refit,
+               "when everything found moves a flight's simulated drop out of the flight's trim, only report it (default: "
+               "refit the table with the effects held, pds_fit's basin-keeping starts, and keep the table when every "
+               "flight then settles in its own trim)");
   app.add_option("--refit-coefficients", opt.refit_coefficients,
                  "with --refit-aero: only these table entries (e.g. CL@10deg CD@10deg; default: every visited one)");
   cli::addThreadsOption(app, opt.threads, "worker threads, one candidate each");
@@ -90,6 +95,7 @@ int main(int argc, char** argv) {
   cli::addQuietFlag(app, quiet);
   if (const auto status = cli::parseCommandLine(app, argc, argv)) return *status;
   opt.only_effects = only;
+  opt.refit_on_trim_flip = !no_trim_refit;
   opt.domain = *analysis::domainByName(domain);  // CLI11 checked the name
   if (!opt.refit_coefficients.empty() && !opt.refit_aero) {
     std::cerr << "pds_diagnose: error: --refit-coefficients needs --refit-aero\n";
@@ -168,6 +174,20 @@ int main(int argc, char** argv) {
                 << " moves flight " << rounds.rounds.front().flights[c.flight].target.name << "'s simulated drop to the "
                 << (c.after.high_trim ? "high" : "low") << " trim; the flight settles "
                 << (c.flight_trim.high_trim ? "high" : "low") << "\n";
+    if (rounds.trim_refit) {
+      const analysis::TrimRefit& t = *rounds.trim_refit;
+      if (!t.failure.empty())
+        std::cout << "  trim refit: could not run (" << t.failure << "); the basin change stands as a finding\n";
+      else
+        std::cout << "  trim refit (the table with everything found held, " << t.starts_tried << " start(s)): trajectory "
+                  << "cost " << t.fit_cost_before << " -> " << t.fit_cost_after << "; "
+                  << (t.keeps_trims ? "every flight in its own trim, the table is in the overlay"
+                                    : "finding (the model's trim boundary): no start keeps every flight in its own trim")
+                  << "\n";
+      for (const analysis::DiagnosisFlight& f : t.flights)
+        std::cout << "    " << f.target.name << ": settles " << (f.model_trim.high_trim ? "high" : "low") << " (the flight "
+                  << (f.flight_trim.high_trim ? "high" : "low") << "), trajectory cost " << f.cost_before << "\n";
+    }
     std::cout << rounds.simulations << " simulations in " << rounds.wall_s << " s" << " (domain " << rounds.last().domain << ")\n";
     std::cout << "wrote " << out_dir << "/diagnosis.json, report.html" << (rounds.found.empty() ? "" : ", overlay.yaml") << "\n";
     return 0;

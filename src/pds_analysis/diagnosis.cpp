@@ -194,18 +194,6 @@ double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const st
   return reductions.empty() ? 0.0 : mean / static_cast<double>(reductions.size());
 }
 
-std::vector<FitFlight> fitFlightsOf(const std::vector<DiagnosisFlight>& flights) {
-  std::vector<FitFlight> out;
-  for (const DiagnosisFlight& f : flights) out.push_back(fitFlightFor(f.target, f.scenario));
-  return out;
-}
-
-FitBounds refitBounds(const aero::AeroTable& table, const DiagnosisOptions& opt) {
-  FitBounds b = relativeFitBounds(table, opt.refit_relative, opt.refit_absolute_min);
-  if (!opt.refit_coefficients.empty()) restrictFitBounds(b, table, opt.refit_coefficients);
-  return b;
-}
-
 AeroFitOptions refitOptions(const DiagnosisOptions& opt, int threads) {
   AeroFitOptions a;
   // One LM start, as before pds_fit's basin-keeping starts: the diagnosis reports the basin changes
@@ -299,6 +287,18 @@ std::vector<DiagnosisFlight> inSegmentedView(const std::vector<DiagnosisFlight>&
 }
 
 }  // namespace
+
+std::vector<FitFlight> fitFlightsOf(const std::vector<DiagnosisFlight>& flights) {
+  std::vector<FitFlight> out;
+  for (const DiagnosisFlight& f : flights) out.push_back(fitFlightFor(f.target, f.scenario));
+  return out;
+}
+
+FitBounds refitBounds(const aero::AeroTable& table, const DiagnosisOptions& opt) {
+  FitBounds b = relativeFitBounds(table, opt.refit_relative, opt.refit_absolute_min);
+  if (!opt.refit_coefficients.empty()) restrictFitBounds(b, table, opt.refit_coefficients);
+  return b;
+}
 
 void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>& subset_estimates,
                     const DiagnosisOptions& opt) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "pds_analysis/aero_fit.hpp"
 #include "pds_analysis/comparison.hpp"
 #include "pds_analysis/effect_candidates.hpp"
 #include "pds_analysis/levenberg_marquardt.hpp"
@@ -67,6 +68,9 @@ struct DiagnosisOptions {
   // deciding view's, and a disagreement is said; it decides nothing.
   std::optional<DiagnosisDomain> witness;
   std::vector<std::string> only_effects; // empty: every registered effect
+  // diagnoseInRounds: when everything found sends a flight out of the trim the model as given
+  // reached, refit the table with it held (trim_refit.hpp); false: report the basin change only.
+  bool refit_on_trim_flip = true;
   LmOptions lm;
   std::function<void(const std::string&)> progress;
 };
@@ -98,6 +102,10 @@ DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::D
 // cost_before and model_trim anew; the reduction, residual layout, noise floor and the flight's
 // own trim do not depend on the model.
 DiagnosisFlight rebaseDiagnosisFlight(DiagnosisFlight flight, const dynamics::Scenario& base, const CompareOptions& o);
+// The flights as pds_fit's (each with its scenario), and the table entries a refit moves: every one,
+// prior -+ max(refit_relative |prior|, refit_absolute_min), or only `refit_coefficients`.
+std::vector<FitFlight> fitFlightsOf(const std::vector<DiagnosisFlight>& flights);
+FitBounds refitBounds(const aero::AeroTable& table, const DiagnosisOptions& opt);
 
 struct ParameterEstimate {
   std::string name, unit;

@@ -181,6 +181,29 @@ nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptio
                                                    : "a finding about the model's trim boundary: with this effect the "
                                                      "simulated drop leaves the flight's trim for the other basin"}});
   j["basin_changes"] = changes;
+  if (rounds.trim_refit) {
+    const TrimRefit& t = *rounds.trim_refit;
+    nlohmann::json flipped = nlohmann::json::array(), after = nlohmann::json::array();
+    for (std::size_t i : t.flipped) flipped.push_back((*models.front())[i].target.name);
+    for (const DiagnosisFlight& f : t.flights)
+      after.push_back({{"flight", f.target.name},
+                       {"cost", f.cost_before},
+                       {"model_settled_alpha_deg", finiteOrNull(degrees(f.model_trim.settled_alpha_rad))},
+                       {"model_trim", trimName(f.model_trim)},
+                       {"flight_trim", trimName(f.flight_trim)}});
+    j["trim_refit"] = {{"flipped_by_found", flipped},
+                       {"starts", t.starts_tried},
+                       {"fit_cost", {t.fit_cost_before, t.fit_cost_after}},
+                       {"keeps_trims", t.keeps_trims},
+                       {"failure", t.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.failure)},
+                       {"flights", after},
+                       {"in_overlay", t.keeps_trims},
+                       {"note", t.keeps_trims ? "the table refitted with everything found held keeps every flight in its "
+                                                "own trim: it is the overlay's table (fitted_table.yaml)"
+                                              : "a finding about the model's trim boundary: no refit start keeps every "
+                                                "flight in its own trim with what was found; the overlay holds the "
+                                                "effects alone"}};
+  }
   if (rounds.witness) {
     const DiagnosisResult& w = *rounds.witness;
     nlohmann::json top = nlohmann::json::array();
@@ -211,7 +234,11 @@ std::string foundOverlayYaml(const DiagnosisRounds& r, const std::string& proven
   }
   o << "# Use it: pds_compare --model SCENARIO --overlay THIS ..., or roslaunch pds deployment.launch overlay:=THIS\n";
   o << "format: pds-scenario/1\n";
-  if (r.table) o << "aero: {table: fitted_table.yaml}  # refitted jointly with the effects (--refit-aero)\n";
+  if (r.table)
+    o << "aero: {table: fitted_table.yaml}  # "
+      << (r.trimRefitKept() ? "refitted with the effects held, which had moved a flight out of its trim"
+                            : "refitted jointly with the effects (--refit-aero)")
+      << "\n";
   o << "effects:\n";
   for (const CandidateVerdict& v : r.found) {
     o << "  - id: " << v.candidate.effect << "\n    params: {";
@@ -248,6 +275,33 @@ std::string keptWindSamples(const std::vector<DiagnosisFlight>& flights) {
          std::to_string(f.target.reduction.wind_unreliable.size());
   }
   return s;
+}
+
+// The refit of the table with everything found held, run because it flipped some flight's trim.
+void trimRefitHtml(std::ostream& h, const TrimRefit& t, const std::vector<DiagnosisFlight>& as_given) {
+  h << "<h3>Table refitted because a found effect flipped a trim</h3><p>With everything found, the simulated drop of ";
+  for (std::size_t k = 0; k < t.flipped.size(); ++k)
+    h << (k == 0 ? "" : ", ") << esc(as_given[t.flipped[k]].target.name);
+  h << " leaves the trim the model as given reached.";
+  if (!t.failure.empty()) {
+    h << " No refit of the table could run (" << esc(t.failure) << "): the basin change stands as a finding about "
+         "the model's trim boundary.</p>";
+    return;
+  }
+  h << " The table was refitted with the effects held (pds_fit's lm, "
+    << t.starts_tried << " start" << (t.starts_tried == 1 ? "" : "s") << ", trajectory cost " << cost(t.fit_cost_before)
+    << " &rarr; " << cost(t.fit_cost_after) << "). ";
+  if (t.keeps_trims)
+    h << "With the refitted table every flight settles in its own trim: it is the overlay's table "
+         "(<code>fitted_table.yaml</code>) and the last column above.</p>";
+  else
+    h << "<b>No start keeps every flight in its own trim: a finding about the model's trim boundary</b>, not a worse "
+         "model; the overlay holds the effects alone. With the best refitted table:</p>";
+  h << "<ul>";
+  for (const DiagnosisFlight& f : t.flights)
+    h << "<li>" << esc(f.target.name) << ": the flight settles at the " << trimText(f.flight_trim) << ", the model at the "
+      << trimText(f.model_trim) << " (cost " << cost(f.cost_before) << ")</li>";
+  h << "</ul>";
 }
 
 // What the ranking's costs are in `domain`.
@@ -395,6 +449,7 @@ std::string diagnosisHtml(const DiagnosisRounds& rounds, const DiagnosisOptions&
        "the other trim than the flight.</p><table><tr><th class=\"l\">flight</th><th>the flight settles</th>"
        "<th>model as given</th>";
   for (const CandidateVerdict& v : rounds.found) h << "<th>+ " << esc(v.candidate.label) << "</th>";
+  if (rounds.trimRefitKept()) h << "<th>table refitted with it</th>";
   h << "</tr>";
   const std::vector<const std::vector<DiagnosisFlight>*> models = rounds.flightsByModel();
   std::vector<double> totals(models.size(), 0.0);
@@ -427,6 +482,7 @@ std::string diagnosisHtml(const DiagnosisRounds& rounds, const DiagnosisOptions&
         << "</li>";
     h << "</ul>";
   }
+  if (rounds.trim_refit) trimRefitHtml(h, *rounds.trim_refit, *models.front());
   if (!found_plots_html.empty())
     h << "<h3>Before and after adding everything found, in the channels the first leader changes most</h3>\n" << found_plots_html;
   for (std::size_t k = 0; k < rounds.rounds.size(); ++k) {

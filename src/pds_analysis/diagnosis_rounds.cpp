@@ -25,6 +25,7 @@ bool DiagnosisRounds::witnessAgrees() const {
 }
 
 const std::vector<DiagnosisFlight>& DiagnosisRounds::finalFlights() const {
+  if (trimRefitKept()) return trim_refit->flights;
   return stop == RoundsStop::kRoundLimit ? after_limit : rounds.back().flights;
 }
 
@@ -32,6 +33,7 @@ std::vector<const std::vector<DiagnosisFlight>*> DiagnosisRounds::flightsByModel
   std::vector<const std::vector<DiagnosisFlight>*> m;
   for (const DiagnosisRound& r : rounds) m.push_back(&r.flights);
   if (stop == RoundsStop::kRoundLimit) m.push_back(&after_limit);
+  if (trimRefitKept()) m.push_back(&trim_refit->flights);
   return m;
 }
 
@@ -93,6 +95,19 @@ DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<Dia
       out.after_limit = std::move(flights);
       break;
     }
+  }
+  if (opt.refit_on_trim_flip && !out.found.empty() &&
+      !flightsFlippedByFound(out.rounds.front().flights, out.finalFlights()).empty()) {
+    if (opt.progress)
+      opt.progress("everything found moves some flight's simulated drop out of the flight's own trim: refitting the "
+                   "table with it held (the study's own step)");
+    out.trim_refit = refitForFlippedTrims(out.rounds.front().flights, out.finalFlights(), out.withFound(base), opt);
+    out.simulations += out.trim_refit->simulations;
+    if (out.trim_refit->keeps_trims) out.table = out.trim_refit->table;
+    if (opt.progress)
+      opt.progress(out.trim_refit->keeps_trims
+                       ? "trim refit: with the refitted table every flight settles in its own trim (the table goes into the overlay)"
+                       : "trim refit: no start keeps every flight in its own trim: a finding about the model's trim boundary");
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pds_analysis/diagnosis.hpp"
+#include "pds_analysis/trim_refit.hpp"
 
 namespace pds::analysis {
 
@@ -47,6 +48,10 @@ struct DiagnosisRounds {
   // the last round's flights are those with everything found).
   std::vector<DiagnosisFlight> after_limit;
   std::vector<BasinChange> basin_changes;     // every flight a leader moved to the other trim
+  // When everything found flipped some flight out of its trim (options.refit_on_trim_flip): the
+  // table refitted with it held; `table` is that table only when the refit keeps every trim.
+  std::optional<TrimRefit> trim_refit;
+  bool trimRefitKept() const { return trim_refit && trim_refit->keeps_trims; }
   RoundsStop stop = RoundsStop::kNothingSignificant;
   // options.witness's view of round 1 (the model as given), when asked for.
   std::optional<DiagnosisResult> witness;
@@ -55,9 +60,11 @@ struct DiagnosisRounds {
   long simulations = 0;
   double wall_s = 0.0;
   const DiagnosisResult& last() const { return rounds.back().result; }
-  // The flights against base + everything found (cost_before: each flight's final cost).
+  // The flights against base + everything found, with the trim refit's table when it was kept
+  // (cost_before: each flight's final cost).
   const std::vector<DiagnosisFlight>& finalFlights() const;
-  // The flights as each model judged them: as given, then after each round's leader.
+  // The flights as each model judged them: as given, then after each round's leader (and with the
+  // trim refit's table when it was kept).
   std::vector<const std::vector<DiagnosisFlight>*> flightsByModel() const;
   // base + every effect found (and the refitted table): the scenario overlay.yaml describes.
   dynamics::Scenario withFound(dynamics::Scenario base) const;
