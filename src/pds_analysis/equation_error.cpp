@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "pds_analysis/noise_floor.hpp"
+#include "pds_dynamics/apparent_mass.hpp"
 #include "pds_dynamics/canopy_mass.hpp"
 #include "pds_replay/smoothing_derivative.hpp"
 #include "pds_staging/stage_schedule.hpp"
@@ -151,10 +152,23 @@ EquationErrorPrediction predictEquationError(const EquationErrorFlight& f, const
     // Air moving with the canopy: the enclosed air (pds_model.cpp) and any added mass, and the
     // air they take in per second, set in motion from the wind's velocity.
     const dynamics::CanopyMass cm = dynamics::canopyMass(pp, red.rho_kgpm3[i], area_m2, rate_m2ps);
+    // The apparent-mass tensor (parafoil.apparent_mass_tensor, the apparent_mass effect) in the flight
+    // plane: its masses along and across the air velocity at the canopy's alpha (the rotation terms of
+    // Kirchhoff's equations left out, as the study's F = Ma reduction leaves the canopy's rotation).
+    const double sa = std::sin(ctx.alpha_rad), ca = std::cos(ctx.alpha_rad);
+    double m_along = 0.0, m_across = 0.0, m_along_rate = 0.0;
+    if (const double k = dynamics::apparentMassTensorScale(pp, effects); k > 0.0) {
+      const dynamics::ApparentMass am =
+          dynamics::scaled(dynamics::lissamanBrownTensor(pp, red.rho_kgpm3[i], area_m2, rate_m2ps), k);
+      m_along = am.mass_kg.x() * ca * ca + am.mass_kg.z() * sa * sa;
+      m_across = am.mass_kg.x() * sa * sa + am.mass_kg.z() * ca * ca;
+      m_along_rate = am.mass_rate_kgps.x() * ca * ca + am.mass_rate_kgps.z() * sa * sa;
+    }
     const double m_x = cm.air_kg + m_added;
     const double q = red.q_pa[i], v = red.V_r_smooth_mps[i];
-    lift_n[i] = q * c.CL * area_m2 - m_x * v * red.dgamma_dt_radps[i];
-    drag_n[i] = q * (c.CD * area_m2 + cda - cda_meta) + m_x * red.dVr_dt_mps2[i] + (m_added_rate + cm.air_rate_kgps) * v;
+    lift_n[i] = q * c.CL * area_m2 - (m_x + m_across) * v * red.dgamma_dt_radps[i];
+    drag_n[i] = q * (c.CD * area_m2 + cda - cda_meta) + (m_x + m_along) * red.dVr_dt_mps2[i] +
+                (m_added_rate + m_along_rate + cm.air_rate_kgps) * v;
   }
   const std::vector<double> lift_red = asReduced(red.time_s, lift_n, f.compare);
   const std::vector<double> drag_red = asReduced(red.time_s, drag_n, f.compare);

@@ -6,8 +6,26 @@
 namespace pds::dynamics {
 
 ApparentMass apparentMass(const ParafoilParams& p, double rho, double area_m2, double area_rate_m2ps) {
+  return p.apparent_mass_tensor ? lissamanBrownTensor(p, rho, area_m2, area_rate_m2ps) : ApparentMass{};
+}
+
+double apparentMassTensorScale(const ParafoilParams& p, const EffectList& effects) {
+  double k = p.apparent_mass_tensor ? 1.0 : 0.0;
+  for (const auto& e : effects) k += e->apparentMassTensorScale();
+  return k;
+}
+
+ApparentMass scaled(ApparentMass am, double factor) {
+  am.mass_kg *= factor;
+  am.inertia_kgm2 *= factor;
+  am.mass_rate_kgps *= factor;
+  am.inertia_rate_kgm2ps *= factor;
+  return am;
+}
+
+ApparentMass lissamanBrownTensor(const ParafoilParams& p, double rho, double area_m2, double area_rate_m2ps) {
   ApparentMass am;
-  if (!p.apparent_mass_tensor || area_m2 <= 0.0) return am;
+  if (area_m2 <= 0.0) return am;
   const double b = p.span_m * area_m2 / p.final_area_m2;  // the opened span
   const double b_rate = p.span_m * area_rate_m2ps / p.final_area_m2;
   const double c = p.chord_m, ts = p.thickness_ratio, as = p.arc_ratio;

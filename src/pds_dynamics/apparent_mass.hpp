@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "pds_dynamics/effect.hpp"
 #include "pds_dynamics/scenario.hpp"
 
 namespace pds::dynamics {
@@ -22,5 +23,12 @@ struct ApparentMass {
 // rho at the canopy; area and its rate after the staging effects. Zero when
 // parafoil.apparent_mass_tensor is off.
 ApparentMass apparentMass(const ParafoilParams& p, double rho_kgpm3, double area_m2, double area_rate_m2ps);
+// The same terms whatever parafoil.apparent_mass_tensor says (the apparent_mass effect adds a
+// multiple of them).
+ApparentMass lissamanBrownTensor(const ParafoilParams& p, double rho_kgpm3, double area_m2, double area_rate_m2ps);
+// Every term times `factor`.
+ApparentMass scaled(ApparentMass am, double factor);
+// How many times the tensor acts: parafoil.apparent_mass_tensor (1) plus the effects' scales.
+double apparentMassTensorScale(const ParafoilParams& p, const EffectList& effects);
 
 }  // namespace pds::dynamics

@@ -74,6 +74,9 @@ class Effect {
   // Air mass moving with the canopy beyond the enclosed air, and its rate of change.
   virtual void addedMass(const EffectContext& /*ctx*/, double /*area_rate_m2ps*/, double& /*mass_kg*/,
                          double& /*mass_rate_kgps*/) const {}
+  // A multiple of Lissaman and Brown's apparent-mass tensor (apparent_mass.hpp) the effect adds to
+  // the canopy's (parafoil.apparent_mass_tensor on counts as 1); default none.
+  virtual double apparentMassTensorScale() const { return 0.0; }
   // What the air data system reports as wind, given the true wind at the vehicle.
   virtual void modifySensedWind(const EffectContext& /*ctx*/, Eigen::Vector3d& /*wind_ned_mps*/) const {}
   // Times where the effect switches abruptly (the integrator is restarted there), given the

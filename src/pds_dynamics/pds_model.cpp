@@ -116,8 +116,10 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const double span_m = cm.span_m;
   const double chord_m = pp.chord_m;
   const Vector3d& I_p_diag = cm.inertia_kgm2;
-  const bool tensor = pp.apparent_mass_tensor;
-  const ApparentMass am = tensor ? apparentMass(pp, rho, area_m2, an.rate_m2ps) : ApparentMass{};
+  const double tensor_scale = apparentMassTensorScale(pp, effects_);
+  const bool tensor = tensor_scale > 0.0;
+  const ApparentMass am =
+      tensor ? scaled(lissamanBrownTensor(pp, rho, area_m2, an.rate_m2ps), tensor_scale) : ApparentMass{};
 
   // Canopy aerodynamics at the quarter chord.
   const Vector3d v_p = v_c + R_np * w_p.cross(s_p_);

@@ -26,7 +26,8 @@ struct ModelSnapshot {
   double parafoil_mass_kg = 0.0;  // structure + enclosed air
   Eigen::Vector3d parafoil_inertia_kgm2;  // about its CG, parafoil body axes (diagonal)
   double added_mass_kg = 0.0;     // from effects
-  // parafoil.apparent_mass_tensor: Lissaman & Brown's terms (apparent_mass.hpp), parafoil body axes
+  // parafoil.apparent_mass_tensor and the apparent_mass effect: Lissaman & Brown's terms, scaled
+  // (apparent_mass.hpp), parafoil body axes
   Eigen::Vector3d apparent_mass_kg = Eigen::Vector3d::Zero(), apparent_inertia_kgm2 = Eigen::Vector3d::Zero();
   // Parafoil
   Eigen::Matrix3d R_np;            // parafoil body -> NED

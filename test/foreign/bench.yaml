@@ -64,7 +64,9 @@ cases:
   - id: apparent_mass    # 0.5 x Lissaman-Brown normal apparent mass
     expect: [apparent_mass]
     effects: {normal_added_mass_factor: 0.5}
-    comparable: {}
+    # pds's k scales the whole tensor; its normal term, the one that acts in the pitch plane, is the
+    # foreign one times sqrt(1 + 2 (a/b)^2 (1 - (t/c)^2)) = 1.0097 (a/b 0.1, t/c 0.15): k = 0.5 / 1.0097.
+    comparable: {apparent_mass.k: 0.495}
     drops:
       - {trim: low, initial_pitch_deg: 0.0, staging: v132, seed: 1509}
       - {trim: high, initial_pitch_deg: -21.0, staging: v132, seed: 1510}

@@ -1,6 +1,7 @@
 // Lissaman & Brown's apparent mass (parafoil.apparent_mass_tensor): the hand-derived rates are the
 // terms' time derivatives while the span opens, and with the steady Munk moment left in the table
-// a steady glide settles where the model without the tensor does, though the deployment differs.
+// a steady glide settles where the model without the tensor does, though the deployment differs;
+// the apparent_mass effect is k times the same tensor.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,4 +57,27 @@ TEST(ApparentMass, ASteadyGlideSettlesAtTheTablesTrimButTheDeploymentDiffers) {
   tensor.parafoil.table_includes_munk_moment = false;
   const SimulationResult c = Simulator(tensor).run();
   EXPECT_GT(std::abs(c.summary.trim.settled_alpha_rad - a.summary.trim.settled_alpha_rad), 1.0 * deg);
+}
+
+TEST(ApparentMass, TheEffectIsAScaleOnTheTensor) {
+  Scenario on = v132(), effect = v132(), half = v132();
+  on.parafoil.apparent_mass_tensor = true;
+  effect.effects.push_back({"apparent_mass", {{"k", 1.0}}});
+  half.effects.push_back({"apparent_mass", {{"k", 0.5}}});
+  const SimulationResult a = Simulator(on).run(), b = Simulator(effect).run(), c = Simulator(half).run();
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  ASSERT_EQ(a.samples.size(), c.samples.size());
+  double apart = 0.0, half_apart = 0.0;
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    apart = std::max(apart, std::abs(a.samples[i].alpha_rad - b.samples[i].alpha_rad));
+    half_apart = std::max(half_apart, std::abs(a.samples[i].alpha_rad - c.samples[i].alpha_rad));
+    // Every term at half, sample by sample, where the tensor is not zero.
+    if (c.samples[i].apparent_mass_kg.z() > 0.0) {
+      const ParafoilParams& p = on.parafoil;
+      const ApparentMass t = lissamanBrownTensor(p, c.samples[i].rho_kgpm3, c.samples[i].area_m2, 0.0);
+      EXPECT_NEAR(c.samples[i].apparent_mass_kg.z(), 0.5 * t.mass_kg.z(), 1e-9 * t.mass_kg.z()) << "sample " << i;
+    }
+  }
+  EXPECT_LT(apart, 1e-9) << "k = 1 is the tensor as parafoil.apparent_mass_tensor applies it";
+  EXPECT_GT(half_apart, 1e-3) << "k = 0.5 flew as k = 1";
 }

@@ -7,6 +7,7 @@
 
 #include "equation_error_test_support.hpp"
 #include "pds_analysis/equation_error.hpp"
+#include "pds_dynamics/effect_registry.hpp"
 
 #include <algorithm>
 
@@ -60,6 +61,28 @@ TEST(EquationError, TheModelAlongItsOwnCleanDropPredictsItsReducedForcesAtTrim) 
     const ForceError e_off = settledForceError(f, analysis::predictEquationError(f, off, {}), 30.0);
     EXPECT_GT(e_off.rms_drag, 2.0 * e.rms_drag);
   }
+}
+
+// The apparent-mass tensor in the view (its masses along and across the air velocity) is the
+// simulator's: on a drop flown with k = 1 the view with the effect predicts the deployment's
+// reduced forces better than without it.
+TEST(EquationError, TheApparentMassTensorInTheViewIsTheSimulators) {
+  const analysis::CompareOptions o = analysis::diagnosisCompareOptions();
+  dynamics::Scenario s = test::configScenario("p3d5_like.yaml");
+  const std::vector<dynamics::EffectSpec> am = {test::effect("apparent_mass", {{"k", 1.0}})};
+  s.effects = am;
+  const replay::DropRecord rec = analysis::recordFromSimulation(s, dynamics::Simulator(s).run());
+  s.effects.clear();
+  const analysis::DiagnosisFlight d = analysis::prepareDiagnosisFlight(s, rec, o);
+  const analysis::EquationErrorFlight f = analysis::prepareEquationErrorFlight(rec, d.scenario, o);
+  const dynamics::EffectList with = dynamics::createEffects(am, "test");
+  const ForceError without_it = settledForceError(f, analysis::predictEquationError(f, d.scenario.aero, {}), 0.0);
+  const ForceError with_it = settledForceError(f, analysis::predictEquationError(f, d.scenario.aero, with), 0.0);
+  ASSERT_GT(with_it.n, 100u);
+  // Measured: lift 0.101 -> 0.083, drag 0.0548 -> 0.0524 of the weight; with the masses along and
+  // across swapped, lift 0.100 and drag 0.0536 (what is left: the rotation terms the view omits).
+  EXPECT_LT(with_it.rms_lift, 0.9 * without_it.rms_lift);
+  EXPECT_LT(with_it.rms_drag, without_it.rms_drag);
 }
 
 TEST(EquationErrorDiagnosis, FindsTwoHiddenDeploymentEffectsInTwoRounds) {
