@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# README's figure of the physics switches (issue 16): pds_sim on the default drop (config/v132.yaml)
+# and the study drops (config/p3d5_study.yaml, config/p3d3_study.yaml), each as shipped, with the
+# enclosed air's momentum terms (parafoil.enclosed_air_momentum) and with the Lissaman-Brown
+# apparent-mass tensor (parafoil.apparent_mass_tensor), then the parafoil alpha of every run.
+# Usage: scripts/make_physics_figure.sh [OUT_PNG]     (default: doc/figures/physics_switches.png)
+#   env: PDS_BUILD_DIR (default build). About 10 s.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${PDS_BUILD_DIR:-$root/build}
+sim=$build/devel/lib/pds/pds_sim
+[ -x "$sim" ] || { echo "make_physics_figure: $sim not built (scripts/build.sh)" >&2; exit 1; }
+out_png=${1:-$root/doc/figures/physics_switches.png}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+printf 'format: pds-scenario/1\nparafoil: {enclosed_air_momentum: true}\n' > "$work/enclosed_air.yaml"
+printf 'format: pds-scenario/1\nparafoil: {apparent_mass_tensor: true}\n' > "$work/tensor.yaml"
+for scenario in v132 p3d5_study p3d3_study; do
+  "$sim" --model "$root/config/$scenario.yaml" --out "$work" --name "${scenario}__shipped" > /dev/null
+  for switch in enclosed_air tensor; do
+    "$sim" --model "$root/config/$scenario.yaml" --overlay "$work/$switch.yaml" --out "$work" \
+      --name "${scenario}__$switch" > /dev/null
+  done
+done
+mkdir -p "$(dirname "$out_png")"
+/usr/bin/python3 "$root/scripts/plot_physics_switches.py" "$work" "$out_png"
+echo "make_physics_figure: wrote $out_png"

@@ -1,0 +1,59 @@
+#!/usr/bin/python3
+"""README's figure of the physics switches: the parafoil alpha of each drop (one panel each) as
+shipped, with the enclosed air's momentum and with the apparent-mass tensor, from the
+NAME_parafoil.csv files scripts/make_physics_figure.sh has pds_sim write (NAME: SCENARIO__SWITCH).
+Usage: plot_physics_switches.py DIR OUT_PNG"""
+import csv
+import os
+import sys
+
+from plot_common import save
+
+SCENARIOS = [("v132", "default drop (config/v132.yaml)"),
+             ("p3d5_study", "P3D5 study drop (config/p3d5_study.yaml)"),
+             ("p3d3_study", "P3D3 study drop (config/p3d3_study.yaml)")]
+SWITCHES = [("shipped", "as shipped", "k", "-"),
+            ("enclosed_air", "+ enclosed-air momentum", "tab:blue", "--"),
+            ("tensor", "+ Lissaman-Brown apparent-mass tensor", "tab:red", ":")]
+
+
+def settled(alpha_deg, samples=500):
+    """The mean over the last 10 s at pds_sim's 50 Hz (the tools' settling window)."""
+    tail = alpha_deg[-samples:]
+    return sum(tail) / len(tail)
+
+
+def alpha_series(path):
+    with open(path) as f:
+        rows = csv.DictReader(line for line in f if not line.startswith("#"))
+        t, a = [], []
+        for r in rows:
+            t.append(float(r["time_s"]))
+            a.append(float(r["alpha_deg"]))
+    return t, a
+
+
+def main(work, out_png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(len(SCENARIOS), 1, figsize=(9, 8.5), sharex=True)
+    for ax, (scenario, title) in zip(axes, SCENARIOS):
+        for key, label, color, style in SWITCHES:
+            t, a = alpha_series(os.path.join(work, f"{scenario}__{key}_parafoil.csv"))
+            t = [x - t[0] for x in t]  # the runs start at deployment start
+            ax.plot(t, a, color=color, linestyle=style, linewidth=1.2,
+                    label=f"{label}: settles at {settled(a):.1f}°")
+        ax.set_title(title, fontsize=10)
+        ax.set_ylabel("parafoil alpha [deg]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper right")
+    axes[-1].set_xlabel("time since deployment start [s] (the study drops start 104 s after release)")
+    save(fig, out_png, 110)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.stderr.write(__doc__ + "\n")
+        sys.exit(2)
+    main(sys.argv[1], sys.argv[2])
