@@ -1,4 +1,5 @@
-# The study's final PDS model: ONE aerodynamic table (v132.yaml's) and both corrections the study
+# The study's final PDS model: ONE aerodynamic table (v132_study_aero.yaml: v132.yaml's with its
+# high trim moved to the study's P3D3 trim) and both corrections the study
 # hard-coded, a lower C_L in stage 1 ("the lift of the parafoil for the first stage was hard coded
 # in as a lower value") and a C_D spike in stage 2 ("during second stage, a drag increase was hard
 # coded into the program"). config/p3d5_study.yaml and config/p3d3_study.yaml fly it with each
@@ -9,6 +10,8 @@
 format: pds-scenario/1
 base: v132.yaml
 name: v132_study
+aero:
+  table: v132_study_aero.yaml
 parafoil:
   enclosed_volume_per_area_m: 0.952   # 0.081 c (v132.yaml: 0.09 c)
 canopy_derivatives:

@@ -1,8 +1,8 @@
 // The study model (config/v132_study.yaml: one table and both corrections) on the two drops, each
 // with its own initial state and stage start times, and the model's areas and inflation times:
 // P3D5 settles at the low trim in the study's band; P3D3 swings below the low trim in stage 1 and
-// back past the unstable trim in stage 2, and settles at the high one ("the vehicle had enough
-// momentum to swing back up past the 9 deg trim point").
+// back past the unstable trim in stage 2, and settles at the high one in the study's band ("the
+// vehicle had enough momentum to swing back up past the 9 deg trim point"; "near 49-50 deg").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -86,5 +86,7 @@ TEST(StudyModel, P3d3SwingsBelowTheLowTrimAndBackUpToTheHighTrim) {
   EXPECT_GT(alphaRangeInStage(r, 1).second, t.unstable_rad);  // stage 2: back up past the unstable one
   EXPECT_TRUE(r.summary.trim.high_trim);
   EXPECT_NEAR(r.summary.trim.settled_alpha_rad, t.high_rad, 0.5 * kDeg);
+  EXPECT_GE(r.summary.trim.settled_alpha_rad / kDeg, 49.0);  // the study: "near 49-50 deg"
+  EXPECT_LE(r.summary.trim.settled_alpha_rad / kDeg, 50.0);
   EXPECT_LT(r.summary.trim.alpha_spread_rad / kDeg, 1.0);
 }
