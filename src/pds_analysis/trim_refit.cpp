@@ -44,7 +44,6 @@ std::optional<TrimRefit> refitForFlippedTrims(const std::vector<DiagnosisFlight>
     out.flights = with_found;
     return out;
   }
-  out.starts = r.starts;
   out.starts_tried = r.starts.empty() ? 1 : static_cast<int>(r.starts.size());
   out.fit_cost_before = r.initial_cost;
   out.fit_cost_after = r.final_cost;

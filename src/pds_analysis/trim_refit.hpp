@@ -18,8 +18,7 @@ namespace pds::analysis {
 
 struct TrimRefit {
   std::vector<std::size_t> flipped;  // flights in their own trim as given, out of it with everything found
-  std::vector<FitStart> starts;      // the fit's lm starts (one entry per start tried)
-  int starts_tried = 0;
+  int starts_tried = 0;              // the fit's lm starts (pds_fit's auto: up to 6)
   double fit_cost_before = 0.0, fit_cost_after = 0.0;  // pds_fit's trajectory cost, all flights
   long simulations = 0;
   bool keeps_trims = false;  // with the refitted table every flight settles in its own trim

@@ -5,10 +5,6 @@
 
 namespace pds::dynamics {
 
-ApparentMass apparentMass(const ParafoilParams& p, double rho, double area_m2, double area_rate_m2ps) {
-  return p.apparent_mass_tensor ? lissamanBrownTensor(p, rho, area_m2, area_rate_m2ps) : ApparentMass{};
-}
-
 double apparentMassTensorScale(const ParafoilParams& p, const EffectList& effects) {
   double k = p.apparent_mass_tensor ? 1.0 : 0.0;
   for (const auto& e : effects) k += e->apparentMassTensorScale();

@@ -20,11 +20,8 @@ struct ApparentMass {
   Eigen::Vector3d inertia_rate_kgm2ps = Eigen::Vector3d::Zero();
 };
 
-// rho at the canopy; area and its rate after the staging effects. Zero when
-// parafoil.apparent_mass_tensor is off.
-ApparentMass apparentMass(const ParafoilParams& p, double rho_kgpm3, double area_m2, double area_rate_m2ps);
-// The same terms whatever parafoil.apparent_mass_tensor says (the apparent_mass effect adds a
-// multiple of them).
+// rho at the canopy; area and its rate after the staging effects. The model takes
+// apparentMassTensorScale() times these terms (parafoil.apparent_mass_tensor and the apparent_mass effect).
 ApparentMass lissamanBrownTensor(const ParafoilParams& p, double rho_kgpm3, double area_m2, double area_rate_m2ps);
 // Every term times `factor`.
 ApparentMass scaled(ApparentMass am, double factor);

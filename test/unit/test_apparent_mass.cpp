@@ -17,13 +17,12 @@ Scenario v132() { return loadScenario(std::string(PDS_SOURCE_DIR) + "/config/v13
 
 TEST(ApparentMass, RatesAreTheTermsDerivativesAsTheSpanOpens) {
   ParafoilParams p = v132().parafoil;
-  p.apparent_mass_tensor = true;
   p.arc_ratio = 0.12;  // every term's arc part non-zero
   const double rho = 0.7, rate = 120.0;  // m^2/s
   for (const double area : {20.0, 150.0, 400.0, 508.0}) {
     const double h = 1e-4;  // s
-    const ApparentMass mid = apparentMass(p, rho, area, rate);
-    const ApparentMass lo = apparentMass(p, rho, area - rate * h, rate), hi = apparentMass(p, rho, area + rate * h, rate);
+    const ApparentMass mid = lissamanBrownTensor(p, rho, area, rate);
+    const ApparentMass lo = lissamanBrownTensor(p, rho, area - rate * h, rate), hi = lissamanBrownTensor(p, rho, area + rate * h, rate);
     for (int i = 0; i < 3; ++i) {
       const double dm = (hi.mass_kg[i] - lo.mass_kg[i]) / (2 * h), di = (hi.inertia_kgm2[i] - lo.inertia_kgm2[i]) / (2 * h);
       EXPECT_NEAR(mid.mass_rate_kgps[i], dm, 1e-6 * std::abs(dm) + 1e-9) << "area " << area << ", mass " << i;
@@ -32,13 +31,15 @@ TEST(ApparentMass, RatesAreTheTermsDerivativesAsTheSpanOpens) {
   }
   // The open canopy (aspect ratio 3.6): the air moved normal to the chord far outweighs the air moved
   // along it, and the roll term, with the span cubed, the pitch term.
-  const ApparentMass open = apparentMass(p, rho, p.final_area_m2, 0.0);
+  const ApparentMass open = lissamanBrownTensor(p, rho, p.final_area_m2, 0.0);
   EXPECT_GT(open.mass_kg.z(), 10 * open.mass_kg.x());
   EXPECT_GT(open.inertia_kgm2.x(), 10 * open.inertia_kgm2.y());
-  // Nothing before the canopy opens; off, nothing at all.
-  EXPECT_EQ(apparentMass(p, rho, 0.0, rate).mass_kg.norm(), 0.0);
+  // Nothing before the canopy opens; with the switch off and no effect, the model takes none of it.
+  EXPECT_EQ(lissamanBrownTensor(p, rho, 0.0, rate).mass_kg.norm(), 0.0);
   p.apparent_mass_tensor = false;
-  EXPECT_EQ(apparentMass(p, rho, 508.0, rate).inertia_kgm2.norm(), 0.0);
+  EXPECT_EQ(apparentMassTensorScale(p, {}), 0.0);
+  p.apparent_mass_tensor = true;
+  EXPECT_EQ(apparentMassTensorScale(p, {}), 1.0);
 }
 
 TEST(ApparentMass, ASteadyGlideSettlesAtTheTablesTrimButTheDeploymentDiffers) {
