@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """README's figure of the physics switches: the parafoil alpha of each drop (one panel each) as
 shipped, with the enclosed air's momentum and with the apparent-mass tensor, from the
-NAME_parafoil.csv files scripts/make_physics_figure.sh has pds_sim write (NAME: SCENARIO__SWITCH).
+NAME_parafoil.csv and NAME_summary.json files scripts/make_physics_figure.sh has pds_sim write
+(NAME: SCENARIO__SWITCH).
 Usage: plot_physics_switches.py DIR OUT_PNG"""
 import csv
+import json
 import os
 import sys
 
@@ -17,10 +19,10 @@ SWITCHES = [("shipped", "as shipped", "k", "-"),
             ("tensor", "+ Lissaman-Brown apparent-mass tensor", "tab:red", ":")]
 
 
-def settled(alpha_deg, samples=500):
-    """The mean over the last 10 s at pds_sim's 50 Hz (the tools' settling window)."""
-    tail = alpha_deg[-samples:]
-    return sum(tail) / len(tail)
+def settled_alpha_deg(work, name):
+    """Where pds_sim says the run settles (NAME_summary.json)."""
+    with open(os.path.join(work, f"{name}_summary.json")) as f:
+        return json.load(f)["settled"]["alpha_deg"]
 
 
 def alpha_series(path):
@@ -40,10 +42,11 @@ def main(work, out_png):
     fig, axes = plt.subplots(len(SCENARIOS), 1, figsize=(9, 8.5), sharex=True)
     for ax, (scenario, title) in zip(axes, SCENARIOS):
         for key, label, color, style in SWITCHES:
-            t, a = alpha_series(os.path.join(work, f"{scenario}__{key}_parafoil.csv"))
+            name = f"{scenario}__{key}"
+            t, a = alpha_series(os.path.join(work, f"{name}_parafoil.csv"))
             t = [x - t[0] for x in t]  # the runs start at deployment start
             ax.plot(t, a, color=color, linestyle=style, linewidth=1.2,
-                    label=f"{label}: settles at {settled(a):.1f}°")
+                    label=f"{label}: settles at {settled_alpha_deg(work, name):.1f}°")
         ax.set_title(title, fontsize=10)
         ax.set_ylabel("parafoil alpha [deg]")
         ax.grid(alpha=0.3)

@@ -194,18 +194,6 @@ double heldOutReductionPct(const std::vector<DiagnosisFlight>& flights, const st
   return reductions.empty() ? 0.0 : mean / static_cast<double>(reductions.size());
 }
 
-AeroFitOptions refitOptions(const DiagnosisOptions& opt, int threads) {
-  AeroFitOptions a;
-  // One LM start, as before pds_fit's basin-keeping starts: the diagnosis reports the basin changes
-  // a candidate causes itself (basin_changes), and its many joint fits would run up to 6 starts each.
-  a.starts = 1;
-  a.compare = opt.compare;
-  a.lm = opt.lm;
-  a.lm.threads = threads;
-  a.lm.on_iteration = nullptr;
-  return a;
-}
-
 // The candidate's parameters and the table together, from `start` and the flights' (refitted)
 // table; its result in LmResult's terms (evaluations: simulations), the table and the
 // confounding (|correlation| of each table entry with the effect's parameters) into `v`.
@@ -298,6 +286,18 @@ FitBounds refitBounds(const aero::AeroTable& table, const DiagnosisOptions& opt)
   FitBounds b = relativeFitBounds(table, opt.refit_relative, opt.refit_absolute_min);
   if (!opt.refit_coefficients.empty()) restrictFitBounds(b, table, opt.refit_coefficients);
   return b;
+}
+
+AeroFitOptions refitOptions(const DiagnosisOptions& opt, int threads) {
+  AeroFitOptions a;
+  // One LM start, as before pds_fit's basin-keeping starts: the diagnosis reports the basin changes
+  // a candidate causes itself (basin_changes), and its many joint fits would run up to 6 starts each.
+  a.starts = 1;
+  a.compare = opt.compare;
+  a.lm = opt.lm;
+  a.lm.threads = threads;
+  a.lm.on_iteration = nullptr;
+  return a;
 }
 
 void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>& subset_estimates,

@@ -90,6 +90,8 @@ struct DiagnosisFlight {
   // Where each settles: the flight itself (its reduced parafoil alpha) and the free simulation of
   // `scenario` (the model the cost_before is of), both over their last kSettlingWindow_s.
   dynamics::TrimOutcome flight_trim, model_trim;
+  // The free simulation settles in the flight's own trim (the same side of trim_split_alpha).
+  bool inOwnTrim() const { return model_trim.high_trim == flight_trim.high_trim; }
   std::array<double, kChannelCount> noise_channel_rms{};  // SI, per channel
   // > 0: residuals from the segmented track with windows this long (cost_before is then that view's),
   // restarted with these hidden relative pitches (the model under judgement's, held for its candidates).
@@ -106,6 +108,9 @@ DiagnosisFlight rebaseDiagnosisFlight(DiagnosisFlight flight, const dynamics::Sc
 // prior -+ max(refit_relative |prior|, refit_absolute_min), or only `refit_coefficients`.
 std::vector<FitFlight> fitFlightsOf(const std::vector<DiagnosisFlight>& flights);
 FitBounds refitBounds(const aero::AeroTable& table, const DiagnosisOptions& opt);
+// pds_fit's options for the diagnosis' table refits: its comparison and LM settings, `threads`
+// workers, one LM start (set `starts` for more).
+AeroFitOptions refitOptions(const DiagnosisOptions& opt, int threads);
 
 struct ParameterEstimate {
   std::string name, unit;

@@ -197,7 +197,6 @@ nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptio
                        {"keeps_trims", t.keeps_trims},
                        {"failure", t.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.failure)},
                        {"flights", after},
-                       {"in_overlay", t.keeps_trims},
                        {"note", t.keeps_trims ? "the table refitted with everything found held keeps every flight in its "
                                                 "own trim: it is the overlay's table (fitted_table.yaml)"
                                               : "a finding about the model's trim boundary: no refit start keeps every "
@@ -459,7 +458,7 @@ std::string diagnosisHtml(const DiagnosisRounds& rounds, const DiagnosisOptions&
     double prev = flight.cost_before;
     for (std::size_t k = 0; k < models.size(); ++k) {
       const DiagnosisFlight& m = (*models[k])[i];
-      const bool other_basin = m.model_trim.high_trim != m.flight_trim.high_trim;
+      const bool other_basin = !m.inOwnTrim();
       h << "<td" << (k > 0 && m.cost_before > prev ? " class=\"worse\"" : "") << ">" << (other_basin ? "<b>" : "")
         << cost(m.cost_before) << "<br><small>" << trimText(m.model_trim) << "</small>" << (other_basin ? "</b>" : "") << "</td>";
       prev = m.cost_before;

@@ -135,6 +135,7 @@ EquationErrorPrediction predictEquationError(const EquationErrorFlight& f, const
   const dynamics::ParafoilParams& pp = f.scenario.parafoil;
   const double cda_meta = f.record.meta.vehicle_drag_area_m2;
   std::vector<double> lift_n(n, NAN), drag_n(n, NAN);
+  const double tensor_scale = dynamics::apparentMassTensorScale(pp, effects);
   for (std::size_t i = 0; i < n; ++i) {
     if (f.t_rel_s[i] < 0.0 || !std::isfinite(red.alpha_parafoil_rad[i]) || !std::isfinite(red.q_pa[i])) continue;
     double rate_m2ps = 0.0;
@@ -155,11 +156,11 @@ EquationErrorPrediction predictEquationError(const EquationErrorFlight& f, const
     // The apparent-mass tensor (parafoil.apparent_mass_tensor, the apparent_mass effect) in the flight
     // plane: its masses along and across the air velocity at the canopy's alpha (the rotation terms of
     // Kirchhoff's equations left out, as the study's F = Ma reduction leaves the canopy's rotation).
-    const double sa = std::sin(ctx.alpha_rad), ca = std::cos(ctx.alpha_rad);
     double m_along = 0.0, m_across = 0.0, m_along_rate = 0.0;
-    if (const double k = dynamics::apparentMassTensorScale(pp, effects); k > 0.0) {
+    if (tensor_scale > 0.0) {
       const dynamics::ApparentMass am =
-          dynamics::scaled(dynamics::lissamanBrownTensor(pp, red.rho_kgpm3[i], area_m2, rate_m2ps), k);
+          dynamics::scaled(dynamics::lissamanBrownTensor(pp, red.rho_kgpm3[i], area_m2, rate_m2ps), tensor_scale);
+      const double sa = std::sin(ctx.alpha_rad), ca = std::cos(ctx.alpha_rad);
       m_along = am.mass_kg.x() * ca * ca + am.mass_kg.z() * sa * sa;
       m_across = am.mass_kg.x() * sa * sa + am.mass_kg.z() * ca * ca;
       m_along_rate = am.mass_rate_kgps.x() * ca * ca + am.mass_rate_kgps.z() * sa * sa;

@@ -6,17 +6,13 @@
 
 namespace pds::analysis {
 
-namespace {
-bool inOwnTrim(const DiagnosisFlight& f) { return f.model_trim.high_trim == f.flight_trim.high_trim; }
-}  // namespace
-
 std::vector<std::size_t> flightsFlippedByFound(const std::vector<DiagnosisFlight>& as_given,
                                                const std::vector<DiagnosisFlight>& with_found) {
   if (as_given.size() != with_found.size())
     throw std::invalid_argument("flightsFlippedByFound: the same flights needed as given and with what was found");
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < as_given.size(); ++i)
-    if (inOwnTrim(as_given[i]) && !inOwnTrim(with_found[i])) out.push_back(i);
+    if (as_given[i].inOwnTrim() && !with_found[i].inOwnTrim()) out.push_back(i);
   return out;
 }
 
@@ -27,12 +23,8 @@ std::optional<TrimRefit> refitForFlippedTrims(const std::vector<DiagnosisFlight>
   out.flipped = flightsFlippedByFound(as_given, with_found);
   if (out.flipped.empty()) return std::nullopt;
   const aero::AeroTable& table = with_found.front().scenario.aero;
-  AeroFitOptions a;
+  AeroFitOptions a = refitOptions(opt, opt.threads);
   a.starts = 0;  // pds_fit's default: up to kAutoStarts, until one keeps every flight's basin
-  a.compare = opt.compare;
-  a.lm = opt.lm;
-  a.lm.threads = opt.threads;
-  a.lm.on_iteration = nullptr;
   if (opt.progress) a.progress = [&opt](const std::string& line) { opt.progress("trim refit: " + line); };
   AeroFitResult r;
   try {
@@ -55,7 +47,7 @@ std::optional<TrimRefit> refitForFlippedTrims(const std::vector<DiagnosisFlight>
   for (const DiagnosisFlight& f : with_found) {
     out.flights.push_back(rebaseDiagnosisFlight(f, refitted, opt.compare));
     out.simulations += 1;
-    out.keeps_trims = out.keeps_trims && inOwnTrim(out.flights.back());
+    out.keeps_trims = out.keeps_trims && out.flights.back().inOwnTrim();
   }
   return out;
 }

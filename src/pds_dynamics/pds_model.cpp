@@ -74,6 +74,7 @@ PdsModel::PdsModel(const Scenario& scenario, EffectList effects)
   d_h_ = Vector3d(0.0, 0.0, v.confluence_to_cg_m);
   lever_arm_sq_p_ = skew(s_p_).transpose() * skew(s_p_);
   vehicle_inertia_hinge_h_ = vehicle_inertia_h_ + v.mass_kg * skew(d_h_).transpose() * skew(d_h_);  // parallel axes
+  apparent_mass_scale_ = apparentMassTensorScale(p, effects_);
 }
 
 void PdsModel::derivatives(double t_s, const double* x, const StagingInputs& st, double* xdot) const {
@@ -116,10 +117,9 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const double span_m = cm.span_m;
   const double chord_m = pp.chord_m;
   const Vector3d& I_p_diag = cm.inertia_kgm2;
-  const double tensor_scale = apparentMassTensorScale(pp, effects_);
-  const bool tensor = tensor_scale > 0.0;
+  const bool tensor = apparent_mass_scale_ > 0.0;
   const ApparentMass am =
-      tensor ? scaled(lissamanBrownTensor(pp, rho, area_m2, an.rate_m2ps), tensor_scale) : ApparentMass{};
+      tensor ? scaled(lissamanBrownTensor(pp, rho, area_m2, an.rate_m2ps), apparent_mass_scale_) : ApparentMass{};
 
   // Canopy aerodynamics at the quarter chord.
   const Vector3d v_p = v_c + R_np * w_p.cross(s_p_);

@@ -85,6 +85,7 @@ class PdsModel {
   Eigen::Vector3d d_h_;           // confluence point -> vehicle CG, hang-frame axes
   Eigen::Matrix3d lever_arm_sq_p_;           // [s_p]x^T [s_p]x: the parafoil CG's lever, per kg
   Eigen::Matrix3d vehicle_inertia_hinge_h_;  // vehicle inertia about the confluence point, hang axes
+  double apparent_mass_scale_ = 0.0;  // apparentMassTensorScale(): the switch and the effects, fixed per run
 };
 
 // Rotation about a body axis by angle (right-handed), as the matrix whose columns are the

@@ -59,8 +59,6 @@ class TrimRefitOnTheLiftLossPair : public ::testing::Test {
   static inline dynamics::Scenario *base_ = nullptr, *found_ = nullptr;
   static inline std::vector<analysis::DiagnosisFlight>*as_given_ = nullptr, *with_found_ = nullptr;
 };
-
-bool inOwnTrim(const analysis::DiagnosisFlight& f) { return f.model_trim.high_trim == f.flight_trim.high_trim; }
 }  // namespace
 
 TEST_F(TrimRefitOnTheLiftLossPair, TheFoundEffectFlipsTheLowFlightAsTheBenchSays) {
@@ -81,7 +79,7 @@ TEST_F(TrimRefitOnTheLiftLossPair, BringsEveryFlightToItsOwnTrimAndTheErrorFalls
   ASSERT_EQ(refit->flights.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
     const analysis::DiagnosisFlight& f = refit->flights[i];
-    EXPECT_TRUE(inOwnTrim(f)) << f.target.name;
+    EXPECT_TRUE(f.inOwnTrim()) << f.target.name;
     EXPECT_LT(f.cost_before, (*as_given_)[i].cost_before) << f.target.name << ": the model as given did better";
   }
   // The flipped flight is where the refit gains; the pair as a whole is better than with the effect alone.
@@ -99,7 +97,7 @@ TEST_F(TrimRefitOnTheLiftLossPair, ATableThatCannotMoveIsReportedAsTheModelsTrim
   const auto refit = analysis::refitForFlippedTrims(*as_given_, *with_found_, *found_, o);
   ASSERT_TRUE(refit.has_value());
   EXPECT_FALSE(refit->keeps_trims);
-  EXPECT_FALSE(inOwnTrim(refit->flights[0]));
+  EXPECT_FALSE(refit->flights[0].inOwnTrim());
   EXPECT_GE(refit->starts_tried, 2) << "pds_fit's starts should have tried again before giving up";
 }
 

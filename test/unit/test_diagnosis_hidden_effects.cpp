@@ -96,7 +96,7 @@ TEST(Diagnosis, TwoHiddenEffectsAreFoundInRoundsAndTheErrorFallsOnEveryFlight) {
       EXPECT_LT(r.rounds[k].flights[i].cost_before, r.rounds[k - 1].flights[i].cost_before) << "flight " << i << ", round " << k + 1;
     EXPECT_DOUBLE_EQ(r.finalFlights()[i].cost_before, r.rounds.back().flights[i].cost_before);
     // With both effects found each simulated drop settles where its flight does.
-    EXPECT_EQ(r.finalFlights()[i].model_trim.high_trim, r.finalFlights()[i].flight_trim.high_trim) << "flight " << i;
+    EXPECT_TRUE(r.finalFlights()[i].inOwnTrim()) << "flight " << i;
   }
   // A leader may bring a drop into its flight's trim (the base model can miss it), never out of it.
   for (const analysis::BasinChange& c : r.basin_changes)
