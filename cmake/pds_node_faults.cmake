@@ -10,3 +10,7 @@ foreach(mode required watchdog)
   set_tests_properties(rostest_node_fault_${mode} PROPERTIES
     ENVIRONMENT "ROS_HOSTNAME=localhost" TIMEOUT 300)
 endforeach()
+
+# The helpers' liveness check (a process reaped between the open and the read of its stat file is gone).
+add_test(NAME ros_process_support
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/rostest/test_ros_process_support.py)

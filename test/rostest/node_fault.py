@@ -28,7 +28,7 @@ import xmlrpc.client
 
 import rosbag
 
-from ros_process_support import free_port
+from ros_process_support import free_port, running
 
 RELEASE_S, DURATION_S, RATE_HZ = 104.0, 30.0, 50.0  # test/rostest/scenarios/short_p3d5.yaml
 KILL_AT_S = RELEASE_S + 1.5  # sim time at which the victim is killed
@@ -79,15 +79,6 @@ def node_pids(master_uri):
         if code == 1:
             pids[name] = pid
     return pids
-
-
-def running(pid):
-    """Alive and not a zombie."""
-    try:
-        with open("/proc/%d/stat" % pid) as f:
-            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
-    except FileNotFoundError:
-        return False
 
 
 def wait_gone(pid, bound_s):
