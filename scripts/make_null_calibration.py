@@ -13,15 +13,17 @@ import sys
 
 
 def main(out_path, paths):
-    domain, window, per, largest = None, None, {}, []
+    domain, window, pitch, per, largest = None, None, None, {}, []
     for k, p in enumerate(paths):
         d = json.load(open(p))
         r = d["rounds"][0]
         opts, dom = d["options"], d["domain"]
         if domain is None:
-            domain, window = dom, opts.get("segment_window_s")
+            domain, window, pitch = dom, opts.get("segment_window_s"), opts["parafoil_pitch"]
         elif dom != domain:
             sys.exit(f"make_null_calibration: {p}: domain {dom}, the others' {domain}")
+        elif opts["parafoil_pitch"] != pitch:
+            sys.exit(f"make_null_calibration: {p}: reduced with parafoil_pitch {opts['parafoil_pitch']}, the others with {pitch}")
         gains = {c["label"]: c["held_out_reduction_pct"] for c in r["ranking"] if "failure" not in c}
         if not gains:
             sys.exit(f"make_null_calibration: {p}: no candidate judged")
@@ -37,6 +39,7 @@ def main(out_path, paths):
         f.write(f"domain: {domain}\n")
         if window is not None:
             f.write(f"segment_window_s: {window}\n")
+        f.write(f"parafoil_pitch: {pitch}\n")
         f.write(f"generated_by: \"{len(paths)} null pairs of test/foreign/null_calibration.yaml (the foreign model, no effect)\"\n")
         f.write("largest_held_out_pct: [" + ", ".join(f"{g:.4g}" for g in largest) + "]\n")
         f.write("held_out_pct:\n")

@@ -7,7 +7,9 @@
 #        "equation_error" for --domain equation_error --refit-aero), FOREIGN_BENCH_CASES (ids; default all),
 #        FOREIGN_BENCH_KEEP=1 keeps a case's existing diagnosis and comparison instead of running them again,
 #        FOREIGN_BENCH_MANIFEST (default test/foreign/bench.yaml), FOREIGN_BENCH_ARGS (more pds_diagnose
-#        arguments), FOREIGN_BENCH_NO_COMPARE=1 (no pds_compare per case, no table).
+#        arguments), FOREIGN_BENCH_REDUCTION_ARGS (reduction choices, e.g. "--parafoil-pitch vehicle_pitch",
+#        given to pds_diagnose and pds_compare alike), FOREIGN_BENCH_NO_COMPARE=1 (no pds_compare per
+#        case, no table).
 # Per case: OUT/DOMAIN/CASE/ (pds_diagnose), CASE.leader_overlay.yaml and CASE.compare/ (pds_compare of
 # the pair without and with the leader, for the cost per flight), logs beside them.
 set -euo pipefail
@@ -22,6 +24,7 @@ done
 mkdir -p "$out"
 manifest=${FOREIGN_BENCH_MANIFEST:-$root/test/foreign/bench.yaml}
 read -r -a extra_args <<< "${FOREIGN_BENCH_ARGS:-}"
+read -r -a reduction_args <<< "${FOREIGN_BENCH_REDUCTION_ARGS:-}"
 "$bin/pds_foreign_drop" --bench "$manifest" --out "$out/records"
 for domain in $domains; do
   mkdir -p "$out/$domain"
@@ -34,7 +37,7 @@ for domain in $domains; do
     [ "$domain" = equation_error ] && args+=(--domain equation_error --refit-aero)
     [ "$domain" = segmented ] && args+=(--domain segmented)
     [ "$domain" = trajectory ] && args+=(--domain trajectory)
-    args+=("${extra_args[@]}")
+    args+=("${extra_args[@]}" "${reduction_args[@]}")
     echo "run_foreign_bench: $domain $id"
     start=$(date +%s)
     if ! "$bin/pds_diagnose" "${args[@]}" > "$dir.log" 2>&1; then
@@ -53,7 +56,7 @@ for domain in $domains; do
       fi
       if [ -n "$overlay" ]; then
         "$bin/pds_compare" --model "$root/config/v132.yaml" --flight "$out/records/$low" --flight "$out/records/$high" \
-          --overlay "$overlay" --out "$dir.compare" > "$dir.compare.log" 2>&1 \
+          --overlay "$overlay" "${reduction_args[@]}" --out "$dir.compare" > "$dir.compare.log" 2>&1 \
           || echo "run_foreign_bench: pds_compare failed on $id ($domain), see $dir.compare.log" >&2
       fi
     fi

@@ -708,6 +708,10 @@ void requireCalibrationFits(const DiagnosisOptions& opt) {
     throw InputError(c.source, "key segment_window_s",
                      "measured with " + shortNumber(c.segment_window_s) + " s windows; this run's are " +
                          shortNumber(opt.segment_window_s) + " s (--segment-window-s or --calibration none)");
+  if (c.parafoil_pitch != replay::name(opt.compare.parafoil_pitch))
+    throw InputError(c.source, "key parafoil_pitch",
+                     "measured on flights reduced with --parafoil-pitch " + c.parafoil_pitch + "; this run's is " +
+                         replay::name(opt.compare.parafoil_pitch) + " (give a calibration made with it or --calibration none)");
 }
 
 DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const DiagnosisOptions& opt) {

@@ -110,6 +110,7 @@ nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<Diagnos
                   {"parameter_penalty_pct", o.parameter_penalty_pct},
                   {"significance_z", o.significance_z},
                   {"min_held_out_reduction_pct", o.min_held_out_reduction_pct},
+                  {"parafoil_pitch", replay::name(o.compare.parafoil_pitch)},
                   {"held_out", flights.size() >= 2 ? "leave one flight out" : "alternate time windows"}};
   if (o.domain == DiagnosisDomain::kSegmented) j["options"]["segment_window_s"] = o.segment_window_s;
   if (o.calibration)

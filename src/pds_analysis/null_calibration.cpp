@@ -111,13 +111,15 @@ NullCalibration loadNullCalibration(const std::string& path) {
   const YamlFields f(path);
   const YAML::Node root = f.loadFile(path);
   if (!root.IsMap()) f.fail("", "expected a map (format: pds-null-calibration/1)");
-  f.onlyKeys(root, {"format", "domain", "segment_window_s", "generated_by", "largest_held_out_pct", "held_out_pct"}, "");
+  f.onlyKeys(root, {"format", "domain", "segment_window_s", "parafoil_pitch", "generated_by", "largest_held_out_pct", "held_out_pct"}, "");
   if (f.text(root, "format", "") != "pds-null-calibration/1")
     f.fail("format", "expected pds-null-calibration/1, got '" + f.text(root, "format", "") + "'");
   NullCalibration c;
   c.source = path;
   c.domain = f.text(root, "domain", "");
   if (root["segment_window_s"]) c.segment_window_s = f.positive(root, "segment_window_s", "");
+  // The gains depend on how the flights were reduced (the parafoil alpha above all).
+  c.parafoil_pitch = f.text(root, "parafoil_pitch", "");
   if (root["generated_by"]) c.generated_by = f.text(root, "generated_by", "");
   c.largest_held_out_pct = f.numbers(root, "largest_held_out_pct", "");
   if (c.largest_held_out_pct.size() < 3)

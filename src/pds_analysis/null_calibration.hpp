@@ -15,6 +15,7 @@ struct NullCalibration {
   std::string source;  // the file it was read from
   std::string domain;  // the diagnosis domain it was measured in (domainName)
   double segment_window_s = 0.0;
+  std::string parafoil_pitch;  // the reduction's pitch source it was measured with (replay::name)
   std::string generated_by;  // how the null pairs were made
   // One entry per null pair: each candidate's held-out reduction [%] (by label), and the largest of
   // any candidate (the gain a verdict would have named), clipped to [-100, 100].

@@ -67,9 +67,9 @@ struct FlightReductionOptions {
   bool subtract_vehicle_drag = true;
   // The FADS cannot measure wind above this vehicle angle of attack.
   double wind_unreliable_alpha_rad = kDefaultWindUnreliableAlpha_rad;
-  // Not yet the true parafoil pitch by default: on the shared records it lowers the equation-error
-  // view's cost by 45 % but hides their stage-1 lift loss from it (doc/tools.md, "Reduction").
-  ParafoilPitchSource parafoil_pitch = ParafoilPitchSource::kVehiclePitch;
+  // The study's corrected attitude ("greatly increased the accuracy in which the flight profile was
+  // represented"); the literal formula is kVehiclePitch (doc/tools.md, "Reduction").
+  ParafoilPitchSource parafoil_pitch = ParafoilPitchSource::kTrueParafoilPitch;
   WindGapPolicy wind_gaps = WindGapPolicy::kInterpolate;
 };
 

@@ -1,7 +1,9 @@
 // The two sample records in test/data/shared_records (an independent model; its README names the two effects,
 // C_L x 0.55 in stage 1 and C_D + 0.20 for the first 4 s of stage 2) diagnosed in the
 // equation-error view with the table refitted: the two effects come back in two rounds, each
-// significant, with its parameters near the README's values, and the error falls with each.
+// significant, with its parameters near the README's values, and the error falls with each. That
+// is with the study's literal alpha (--parafoil-pitch vehicle_pitch): with the default true-pitch
+// correction the lift loss does not show in this view on these records (doc/tools.md, "Reduction").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,7 +33,8 @@ std::vector<analysis::DiagnosisFlight> sharedFlights(const dynamics::Scenario& b
 
 TEST(DiagnosisSharedRecords, GiveTheirTwoEffectsInTwoRoundsInTheEquationErrorView) {
   dynamics::Scenario base = dynamics::loadScenario(std::string(PDS_SOURCE_DIR) + "/config/v132.yaml");
-  const analysis::DiagnosisOptions opt = test::equationErrorOptions();
+  analysis::DiagnosisOptions opt = test::equationErrorOptions();
+  opt.compare.parafoil_pitch = replay::ParafoilPitchSource::kVehiclePitch;
 
   const analysis::DiagnosisResult first = analysis::diagnose(sharedFlights(base, opt.compare), opt);
   ASSERT_EQ(first.verdict, analysis::Verdict::kEffectFound) << first.explanation;

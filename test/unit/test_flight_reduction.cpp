@@ -426,7 +426,7 @@ TEST(ParafoilAttitude, ReductionOutputsTruePitchAndRelativeYaw) {
 }
 
 // At relative yaw 90 deg a vehicle roll is parafoil pitch (study, Figure 3): the parafoil alpha from
-// the true parafoil pitch sees it; the study's formula as written (the default) takes the vehicle
+// the true parafoil pitch (the default) sees it; the study's formula as written takes the vehicle
 // pitch and misses the roll. At relative yaw 0 the two are the same.
 TEST(ParafoilAttitude, ParafoilAlphaUsesTheTrueParafoilPitch) {
   DropRecord r = yawedRecord(3.0, 15.0);
@@ -434,8 +434,9 @@ TEST(ParafoilAttitude, ParafoilAlphaUsesTheTrueParafoilPitch) {
   const FlightReductionOptions corrected = optionsWith(ParafoilPitchSource::kTrueParafoilPitch);
   const FlightReductionOptions lines = optionsWith(ParafoilPitchSource::kLineAxisPitch);
   const FlightReduction f = reduceFlight(r, corrected);
-  const FlightReduction v = reduceFlight(r, options());
+  const FlightReduction v = reduceFlight(r, optionsWith(ParafoilPitchSource::kVehiclePitch));
   const FlightReduction l = reduceFlight(r, lines);
+  EXPECT_EQ(options().parafoil_pitch, ParafoilPitchSource::kTrueParafoilPitch) << "the default";
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double gamma = f.gamma_rad[i];
     EXPECT_NEAR(f.alpha_parafoil_rad[i], -gamma + f.true_parafoil_pitch_rad[i] - rigging_hanging_rad, 1e-12);

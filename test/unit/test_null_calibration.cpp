@@ -1,12 +1,13 @@
 // The verdict's null calibration (null_calibration.hpp): the Student-t distribution against known
 // values, the stated false-alarm rate of the prediction bound on normal null draws, and the reader's
-// errors.
+// errors, and the refusal of a calibration for a run that views the flights otherwise.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <random>
 
+#include "pds_analysis/diagnosis.hpp"
 #include "pds_analysis/null_calibration.hpp"
 #include "pds_common/input_error.hpp"
 #include "temp_dir_support.hpp"
@@ -51,19 +52,45 @@ TEST(NullCalibration, ReaderNamesTheKey) {
   const test::TempDir dir("null_calibration");
   const std::string path = (dir.path() / "cal.yaml").string();
   auto write = [&](const std::string& text) { std::ofstream(path) << text; };
-  write("format: pds-null-calibration/1\ndomain: segmented\nsegment_window_s: 8\nlargest_held_out_pct: [1, 2, 3]\n"
+  write("format: pds-null-calibration/1\ndomain: segmented\nsegment_window_s: 8\nparafoil_pitch: true_parafoil_pitch\nlargest_held_out_pct: [1, 2, 3]\n"
         "held_out_pct: {inflation_lag: [1, -500, 3]}\n");
   const analysis::NullCalibration c = analysis::loadNullCalibration(path);
   EXPECT_EQ(c.held_out_pct.at("inflation_lag")[1], -analysis::kHeldOutClip_pct) << "a gain below -100 % is clipped";
-  write("format: pds-null-calibration/1\ndomain: segmented\nlargest_held_out_pct: [1, 2, 3]\nheld_out_pct: {x: [1, 2]}\n");
+  write("format: pds-null-calibration/1\ndomain: segmented\nparafoil_pitch: vehicle_pitch\nlargest_held_out_pct: [1, 2, 3]\nheld_out_pct: {x: [1, 2]}\n");
   try {
     analysis::loadNullCalibration(path);
     FAIL() << "a label with the wrong number of values was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("held_out_pct.x"), std::string::npos) << e.what();
   }
-  write("format: pds-null-calibration/1\ndomain: segmented\nlargest_held_out_pct: [1, 2]\nheld_out_pct: {}\n");
+  write("format: pds-null-calibration/1\ndomain: segmented\nparafoil_pitch: vehicle_pitch\nlargest_held_out_pct: [1, 2]\nheld_out_pct: {}\n");
   EXPECT_THROW(analysis::loadNullCalibration(path), InputError);
+}
+
+// A calibration is a null for one view of the flights: its domain, window and reduction. A run that
+// reduces the flights another way would judge its gains against the wrong null.
+TEST(NullCalibration, IsRefusedForAnotherReduction) {
+  analysis::DiagnosisOptions o;
+  o.domain = analysis::DiagnosisDomain::kSegmented;
+  analysis::NullCalibration c;
+  c.source = "cal.yaml";
+  c.domain = "segmented";
+  c.segment_window_s = o.segment_window_s;
+  c.parafoil_pitch = replay::name(o.compare.parafoil_pitch);
+  c.largest_held_out_pct = {1.0, 2.0, 3.0};
+  o.calibration = c;
+  EXPECT_NO_THROW(analysis::requireCalibrationFits(o));
+  o.compare.parafoil_pitch = replay::ParafoilPitchSource::kLineAxisPitch;
+  try {
+    analysis::requireCalibrationFits(o);
+    FAIL() << "a calibration of another reduction was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("parafoil_pitch"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("line_axis_pitch"), std::string::npos) << e.what();
+  }
+  o.compare.parafoil_pitch = replay::FlightReductionOptions{}.parafoil_pitch;
+  o.calibration->segment_window_s = 2.0 * o.segment_window_s;
+  EXPECT_THROW(analysis::requireCalibrationFits(o), InputError);
 }
 
 }  // namespace
