@@ -69,3 +69,7 @@ add_test(NAME plotjuggler_layout
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/plotjuggler/test_layout_fields.py
     --layout ${PROJECT_SOURCE_DIR}/config/plotjuggler_pds.xml
     --msg-python ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION})
+
+# The field echoes' parsing (test/rostest/topic_echo_checker.py): the number after rostopic's warnings.
+add_test(NAME topic_echo_parsing
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/rostest/test_topic_echo_checker.py)

@@ -12,6 +12,7 @@
 #include "pds_analysis/noise_floor.hpp"
 #include "pds_analysis/record_scenario.hpp"
 #include "pds_analysis/segmented_track.hpp"
+#include "pds_analysis/start_state_error.hpp"
 #include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
@@ -374,10 +375,18 @@ CandidateVerdict judge(const std::vector<DiagnosisFlight>& flights, const Effect
   v.cost_after = fit.cost;
   v.lm_cost_history = fit.cost_history;
   v.cost_reduction_pct = cost_before > 0.0 ? 100.0 * (cost_before - fit.cost) / cost_before : 0.0;
+  // The state each run starts from is the record's, noise and all; with the table refitted jointly
+  // the Jacobian also holds the table's columns, and this part is not measured.
+  std::vector<double> start_var;
+  if (!opt.refit_aero) start_var = startStateVariance(flights, {cand.spec(fit.x)}, fit.jacobian, fit.residuals, opt.compare, v.simulations);
   for (std::size_t i = 0; i < cand.fitted.size(); ++i) {
     const FittedParameter& fp = cand.fitted[i];
     ParameterEstimate pe{fp.name, fp.unit, fit.x[i], fit.std_error[i], fp.null_value, fit.at_bound[i], NAN};
-    if (fp.tests_presence) pe.z = std::abs(fit.x[i] - fp.null_value) / std::max(fit.std_error[i], 1e-300);
+    if (i < start_var.size()) {
+      pe.start_state_std_error = std::sqrt(start_var[i]);
+      pe.std_error = std::hypot(pe.std_error, pe.start_state_std_error);
+    }
+    if (fp.tests_presence) pe.z = std::abs(pe.value - fp.null_value) / std::max(pe.std_error, 1e-300);
     v.params.push_back(pe);
   }
   std::vector<std::vector<double>> subset_estimates;
@@ -579,15 +588,21 @@ CompareOptions diagnosisCompareOptions() {
 }
 
 bool flightResiduals(const DiagnosisFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,
-                     std::vector<double>& r, const aero::AeroTable* table) {
+                     std::vector<double>& r, const aero::AeroTable* table, const StartStateOffset* offset) {
   throwIfInterrupted();
   dynamics::Scenario s = f.scenario;
   s.effects.insert(s.effects.end(), extra.begin(), extra.end());
   if (table) s.aero = *table;
   try {
-    WeightedResiduals w = f.segment_window_s > 0.0
-                              ? weightedResiduals(f.target, segmentedTrack(s, {}, f.target, o, {f.segment_window_s, f.segment_rel_pitch_rad}), o)
-                              : evaluateModel(s, {}, f.target, o);
+    WeightedResiduals w;
+    if (f.segment_window_s > 0.0) {
+      const SegmentWindows windows{f.segment_window_s, f.segment_rel_pitch_rad};
+      w = weightedResiduals(
+          f.target, segmentedTrack(s, {}, f.target, o, windows, "model (segmented)", offset ? *offset : StartStateOffset{}), o);
+    } else {
+      if (offset) offset->applyTo(s.initial);
+      w = evaluateModel(s, {}, f.target, o);
+    }
     r = std::move(w.r);
     return true;
   } catch (const dynamics::SimulationError&) {

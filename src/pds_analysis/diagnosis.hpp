@@ -18,6 +18,7 @@
 #include "pds_analysis/effect_candidates.hpp"
 #include "pds_analysis/levenberg_marquardt.hpp"
 #include "pds_analysis/null_calibration.hpp"
+#include "pds_analysis/segmented_track.hpp"
 
 namespace pds::analysis {
 
@@ -117,6 +118,9 @@ struct ParameterEstimate {
   double value, std_error, null_value;
   bool at_bound;
   double z;  // |value - null| / std_error (presence parameters only; else NaN)
+  // The part of std_error from the state the runs start from (start_state_error.hpp); NaN where
+  // not measured (the table refitted jointly, or a perturbed start that does not run).
+  double start_state_std_error = NAN;
 };
 
 struct WhereItActs {
@@ -206,8 +210,10 @@ struct SignatureTally {
 // verdict and explanation from the ranking, costs and noise floor.
 void concludeDiagnosis(DiagnosisResult& result, const DiagnosisOptions& options);
 
-// The residual vector of one flight with extra effects (false when the simulation diverged).
+// The residual vector of one flight with extra effects (false when the simulation diverged), its
+// runs started from the record's state plus `offset` (if given).
 bool flightResiduals(const DiagnosisFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,
-                     std::vector<double>& r, const aero::AeroTable* table = nullptr);
+                     std::vector<double>& r, const aero::AeroTable* table = nullptr,
+                     const StartStateOffset* offset = nullptr);
 
 }  // namespace pds::analysis

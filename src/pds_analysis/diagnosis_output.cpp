@@ -23,6 +23,7 @@ nlohmann::json candidateJson(const CandidateVerdict& v) {
   for (const ParameterEstimate& p : v.params) {
     params[p.name] = p.value;
     estimates.push_back({{"name", p.name}, {"value", p.value}, {"std_error", finiteOrNull(p.std_error)},
+                         {"start_state_std_error", finiteOrNull(p.start_state_std_error)},
                          {"null_value", p.null_value}, {"z", finiteOrNull(p.z)}, {"at_bound", p.at_bound}, {"unit", p.unit}});
   }
   nlohmann::json j = {{"effect", v.candidate.effect},

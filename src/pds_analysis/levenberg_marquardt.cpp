@@ -170,6 +170,7 @@ LmResult levenbergMarquardt(const LmProblem& p, const LmOptions& o) {
   res.jacobian_evaluations = jacobian_evaluations;
   res.failed_evaluations = failed.load();
   res.jacobian = J;
+  res.residuals = r;
   // Residuals of smoothed 50 Hz records are correlated in time, so they hold fewer independent
   // samples than entries: the variance estimate is scaled by the integrated autocorrelation time
   // tau = 1 + 2 sum_k rho_k (summed until rho_k first drops below zero; Sokal, "Monte Carlo

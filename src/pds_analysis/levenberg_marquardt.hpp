@@ -56,6 +56,7 @@ struct LmResult {
   long failed_evaluations = 0;
   int rejected_steps = 0;  // trial steps that did not lower the cost (lambda raised)
   Eigen::MatrixXd jacobian;    // at the solution
+  std::vector<double> residuals;  // at the solution
   // s^2 (J^T J)^-1, s^2 = cost / (m - n) times the residuals' integrated autocorrelation time;
   // pseudo-inverse if singular.
   Eigen::MatrixXd covariance;

@@ -31,10 +31,11 @@ std::size_t segmentOf(const SegmentWindows& w, double t_rel_s, std::size_t windo
 }
 
 dynamics::Scenario restartedScenario(const dynamics::Scenario& scenario, const FlightTarget& target, double t_rel_s,
-                                     double run_s, double rel_pitch_rad) {
+                                     double run_s, double rel_pitch_rad, const StartStateOffset& offset) {
   dynamics::Scenario s = scenario;
   if (t_rel_s <= 0.0) {
     s.duration_s = std::min(scenario.duration_s, run_s);
+    offset.applyTo(s.initial);
     return s;
   }
   const double t_abs = target.release_time_s + t_rel_s;
@@ -48,6 +49,7 @@ dynamics::Scenario restartedScenario(const dynamics::Scenario& scenario, const F
     if (std::isfinite(yaw)) s.initial.rel_yaw_rad = std::remainder(yaw, 2.0 * M_PI);
   }
   s.initial.rel_pitch_rad = rel_pitch_rad;
+  offset.applyTo(s.initial);
   s.duration_s = std::min(run_s, scenario.release_time_s + scenario.duration_s - t_abs);
   return s;
 }
@@ -111,7 +113,7 @@ std::vector<double> estimateRestartRelPitch(const dynamics::Scenario& scenario, 
 
 ModelTrack segmentedTrack(const dynamics::Scenario& scenario, const dynamics::EffectList& effects,
                           const FlightTarget& target, const CompareOptions& o, const SegmentWindows& w,
-                          std::string label) {
+                          std::string label, const StartStateOffset& offset) {
   validateSegmentWindows(w, scenario);
   const std::vector<double> starts = segmentStarts(w, scenario.duration_s);
   ModelTrack out;
@@ -121,7 +123,7 @@ ModelTrack segmentedTrack(const dynamics::Scenario& scenario, const dynamics::Ef
   std::size_t first = 0;  // first target sample not yet scored
   for (std::size_t k = 0; k < starts.size(); ++k) {
     const double rel_pitch = k < w.restart_rel_pitch_rad.size() ? w.restart_rel_pitch_rad[k] : 0.0;
-    const dynamics::Scenario s = restartedScenario(scenario, target, starts[k], run_s, rel_pitch);
+    const dynamics::Scenario s = restartedScenario(scenario, target, starts[k], run_s, rel_pitch, offset);
     if (!(s.duration_s * s.output_rate_hz >= 2.0)) break;
     const ModelTrack run = windowRun(s, effects, target, o, scenario.release_time_s);
     for (std::size_t i = first; i < target.t_rel_s.size(); ++i) {

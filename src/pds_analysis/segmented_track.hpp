@@ -7,9 +7,22 @@
 // evidence of the whole drop.
 #pragma once
 
+#include <Eigen/Core>
+
 #include "pds_analysis/comparison.hpp"
 
 namespace pds::analysis {
+
+// An error added to the state every run starts from (each restart's, and the first run's from
+// deployment start): what the record's noise at a start does to the state a run takes from it.
+struct StartStateOffset {
+  double pitch_rad = 0.0;                                 // vehicle pitch
+  Eigen::Vector3d vel_ned_mps = Eigen::Vector3d::Zero();  // vehicle velocity
+  void applyTo(dynamics::InitialConditions& ic) const {
+    ic.pitch_rad += pitch_rad;
+    ic.vel_ned_mps += vel_ned_mps;
+  }
+};
 
 struct SegmentWindows {
   double window_s = 8.0;  // each restart runs this long (plus the reduction's smoothing window)
@@ -31,9 +44,9 @@ std::size_t segmentOf(const SegmentWindows& w, double t_rel_s, std::size_t windo
 // measured position, velocity, attitude and rates, the relative yaw the reduction estimates (vehicle
 // yaw - track heading, 0 where unknown) and the given relative pitch. Stages whose start is past
 // keep their recorded starts (time triggers fire at their planned time). At t_rel_s <= 0: the
-// scenario's own start.
+// scenario's own start. `offset` is added to the start state either way.
 dynamics::Scenario restartedScenario(const dynamics::Scenario& scenario, const FlightTarget& target, double t_rel_s,
-                                     double run_s, double rel_pitch_rad = 0.0);
+                                     double run_s, double rel_pitch_rad = 0.0, const StartStateOffset& offset = {});
 
 // The hidden relative pitch at each restart, estimated for `scenario` (with its effects) by least
 // squares of each window's run against the flight over the run; bounded to +-kMaxRestartRelPitch.
@@ -44,8 +57,9 @@ std::vector<double> estimateRestartRelPitch(const dynamics::Scenario& scenario, 
 
 // The stitched model track: every sample from the window that scores it. Throws
 // dynamics::SimulationError when a window's run diverges.
+// Every run starts from the record's state plus `offset`.
 ModelTrack segmentedTrack(const dynamics::Scenario& scenario, const dynamics::EffectList& effects,
                           const FlightTarget& target, const CompareOptions& o, const SegmentWindows& w,
-                          std::string label = "model (segmented)");
+                          std::string label = "model (segmented)", const StartStateOffset& offset = {});
 
 }  // namespace pds::analysis

@@ -35,9 +35,13 @@ def wait_until_subscribed(master, count, deadline):
 
 
 def one_number(out):
-    """The number a field echo printed (its message is the first line), or None."""
+    """The number a field echo printed, or None: the line before its message's '---' (rostopic may
+    print warnings first, e.g. "no messages received and simulated time is active" on a slow start)."""
+    lines = out.split("\n")
+    if "---" not in lines or lines.index("---") == 0:
+        return None
     try:
-        value = float(out.split("\n", 1)[0])
+        value = float(lines[lines.index("---") - 1])
     except ValueError:
         return None
     return value if math.isfinite(value) else None
