@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "diagnosis_test_support.hpp"
 #include "pds_analysis/diagnosis_rounds.hpp"
@@ -21,11 +22,9 @@ std::ostream& operator<<(std::ostream& o, const HiddenCase& c) { return o << c.n
 
 class HiddenEffect : public ::testing::TestWithParam<HiddenCase> {};
 
-// The parameter must come back within 3 reported standard errors, or within 2% where the
-// standard error is smaller than the initial-state error of a noisy record (see the note in
-// doc/diagnosis.md).
+// The parameter must come back within 3 reported standard errors (they include the start state's
+// noise, which a floor of 2 % stood in for before).
 constexpr double kSigmas = 3.0;
-constexpr double kRelativeFloor = 0.02;
 }  // namespace
 
 TEST_P(HiddenEffect, RanksFirstIsSignificantAndHalvesTheError) {
@@ -49,8 +48,9 @@ TEST_P(HiddenEffect, RanksFirstIsSignificantAndHalvesTheError) {
   for (const auto& [name, value] : c.hidden.params)
     if (name == c.checked_parameter) truth = value;
   const double est = test::estimateOf(lead, c.checked_parameter);
-  const double tol = std::max(kSigmas * test::stdErrorOf(lead, c.checked_parameter), kRelativeFloor * std::abs(truth));
-  EXPECT_NEAR(est, truth, tol) << c.checked_parameter;
+  EXPECT_NEAR(est, truth, kSigmas * test::stdErrorOf(lead, c.checked_parameter)) << c.checked_parameter;
+  std::printf("%s: %s = %.5g +- %.3g (truth %.5g, %.2f sigma)\n", c.name.c_str(), c.checked_parameter.c_str(), est,
+              test::stdErrorOf(lead, c.checked_parameter), truth, std::abs(est - truth) / test::stdErrorOf(lead, c.checked_parameter));
 }
 
 INSTANTIATE_TEST_SUITE_P(
