@@ -303,8 +303,9 @@ AeroFitOptions refitOptions(const DiagnosisOptions& opt, int threads) {
 
 void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>& subset_estimates,
                     const DiagnosisOptions& opt) {
-  // The residual-based standard error misses what differs from flight to flight (initial state,
-  // wind, sensor errors): add the jackknife spread of the subset fits (Efron & Stein 1981).
+  // The residual-based standard error (with the start state's part) misses what differs from flight
+  // to flight (wind, sensor biases, the model's mismatch): add the jackknife spread of the subset
+  // fits (Efron & Stein 1981).
   const double g = static_cast<double>(subset_estimates.size());
   for (std::size_t i = 0; i < v.params.size() && g >= 2.0; ++i) {
     double mean = 0.0, ss = 0.0;

@@ -1,7 +1,6 @@
 #include "pds_analysis/start_state_error.hpp"
 
 #include <Eigen/Dense>
-#include <map>
 
 namespace pds::analysis {
 
@@ -20,13 +19,15 @@ std::vector<Direction> directions() {
   return {{pitch, Channel::kVehiclePitch}, {north, Channel::kVhNowind}, {east, Channel::kVhNowind}, {down, Channel::kVz}};
 }
 
-// The run that scores each residual entry: the segment's window, or the one free run.
-std::vector<std::size_t> runOfEntries(const DiagnosisFlight& f) {
+// The run that scores each residual entry (the segment's window, or the one free run), and how many
+// runs there are.
+std::vector<std::size_t> runOfEntries(const DiagnosisFlight& f, std::size_t& runs) {
   std::vector<std::size_t> run(f.r_time_s.size(), 0);
+  runs = 1;
   if (!(f.segment_window_s > 0.0)) return run;
   const SegmentWindows w{f.segment_window_s, {}};
-  const std::size_t count = segmentStarts(w, f.scenario.duration_s).size();
-  for (std::size_t i = 0; i < run.size(); ++i) run[i] = segmentOf(w, f.r_time_s[i], count);
+  runs = segmentStarts(w, f.scenario.duration_s).size();
+  for (std::size_t i = 0; i < run.size(); ++i) run[i] = segmentOf(w, f.r_time_s[i], runs);
   return run;
 }
 }  // namespace
@@ -43,7 +44,8 @@ std::vector<double> startStateVariance(const std::vector<DiagnosisFlight>& fligh
   std::vector<double> r;
   for (std::size_t k = 0; k < flights.size(); ++k) {
     const DiagnosisFlight& f = flights[k];
-    const std::vector<std::size_t> run = runOfEntries(f);
+    std::size_t runs = 0;
+    const std::vector<std::size_t> run = runOfEntries(f, runs);
     for (const Direction& d : directions()) {
       const double sigma = f.noise_channel_rms[index(d.noise)];
       if (!(sigma > 0.0)) continue;
@@ -53,13 +55,12 @@ std::vector<double> startStateVariance(const std::vector<DiagnosisFlight>& fligh
       ++simulations;
       if (!flightResiduals(f, with, o, r, nullptr, &e) || r.size() != f.r_time_s.size()) return {};
       // J^T S e, run by run: each run's start carries an error of its own.
-      std::map<std::size_t, Eigen::VectorXd> moved;
+      std::vector<Eigen::VectorXd> moved(runs, Eigen::VectorXd::Zero(J.cols()));
       for (std::size_t i = 0; i < r.size(); ++i) {
         const Eigen::Index row = first_row + static_cast<Eigen::Index>(i);
-        const auto it = moved.try_emplace(run[i], Eigen::VectorXd::Zero(J.cols())).first;
-        it->second += J.row(row).transpose() * (r[i] - r0[static_cast<std::size_t>(row)]);
+        moved[run[i]] += J.row(row).transpose() * (r[i] - r0[static_cast<std::size_t>(row)]);
       }
-      for (const auto& [start, jt_dr] : moved) variance += (normal_pinv * jt_dr).cwiseAbs2();
+      for (const Eigen::VectorXd& jt_dr : moved) variance += (normal_pinv * jt_dr).cwiseAbs2();
     }
     first_row += static_cast<Eigen::Index>(f.r_time_s.size());
   }

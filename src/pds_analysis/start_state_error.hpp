@@ -15,13 +15,13 @@
 namespace pds::analysis {
 
 // The start-state variance of each fitted parameter, for the model `with` (the flights' scenarios
-// plus these effects) whose weighted residuals over all `flights` (concatenated in order) are `r`,
+// plus these effects) whose weighted residuals over all `flights` (concatenated in order) are `r0`,
 // with Jacobian `J`, at the estimate. The start-state errors: the vehicle's pitch and its north,
 // east and down velocity, each with the flight's noise level in the matching channel
-// (vehicle_pitch, Vh_nowind, Vz). Empty when a perturbed start does not run or r and J do not match
+// (vehicle_pitch, Vh_nowind, Vz). Empty when a perturbed start does not run or r0 and J do not match
 // the flights.
 std::vector<double> startStateVariance(const std::vector<DiagnosisFlight>& flights,
                                        const std::vector<dynamics::EffectSpec>& with, const Eigen::MatrixXd& J,
-                                       const std::vector<double>& r, const CompareOptions& o, long& simulations);
+                                       const std::vector<double>& r0, const CompareOptions& o, long& simulations);
 
 }  // namespace pds::analysis

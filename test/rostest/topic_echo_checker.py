@@ -38,10 +38,11 @@ def one_number(out):
     """The number a field echo printed, or None: the line before its message's '---' (rostopic may
     print warnings first, e.g. "no messages received and simulated time is active" on a slow start)."""
     lines = out.split("\n")
-    if "---" not in lines or lines.index("---") == 0:
+    end = lines.index("---") if "---" in lines else 0
+    if end == 0:
         return None
     try:
-        value = float(lines[lines.index("---") - 1])
+        value = float(lines[end - 1])
     except ValueError:
         return None
     return value if math.isfinite(value) else None
