@@ -52,7 +52,8 @@ catkin_package(INCLUDE_DIRS src
 
 # ---- ROS-free core libraries: they link no catkin library, so no ros/ include can build. ----
 function(pds_core_library name)
-  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  # Recursive: pds_analysis keeps its files in folders by job (comparison, identification, numerics, report).
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX ".*_node\\.cpp$|.*_ros\\.cpp$")
   add_library(${name} STATIC ${srcs})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -11,7 +11,7 @@
 
 #include "../test/unit/temp_dir_support.hpp"
 #include "foreign_bench.hpp"
-#include "pds_analysis/diagnosis_rounds.hpp"
+#include "pds_analysis/identification/diagnosis_rounds.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_replay/drop_record.hpp"
 

@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "../test/unit/diagnosis_test_support.hpp"
-#include "pds_analysis/aero_fit.hpp"
+#include "pds_analysis/identification/aero_fit.hpp"
 #include "pds_common/heap_retention.hpp"
 
 using namespace pds;

@@ -4,8 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include "../test/unit/diagnosis_test_support.hpp"
-#include "pds_analysis/aero_fit.hpp"
-#include "pds_analysis/sensitivity_jacobian.hpp"
+#include "pds_analysis/identification/aero_fit.hpp"
+#include "pds_analysis/numerics/sensitivity_jacobian.hpp"
 #include "pds_common/heap_retention.hpp"
 
 using namespace pds;

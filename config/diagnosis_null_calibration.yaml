@@ -1,6 +1,6 @@
 # The diagnosis' null calibration: held-out gains [%] on flight pairs with no missing effect from a
 # model that differs from pds_model in form. Made by scripts/run_null_calibration.sh; read by
-# pds_diagnose (--calibration, src/pds_analysis/null_calibration.hpp).
+# pds_diagnose (--calibration, src/pds_analysis/identification/null_calibration.hpp).
 format: pds-null-calibration/1
 domain: segmented
 segment_window_s: 8.0

@@ -5,7 +5,7 @@
 
 Each DIAGNOSIS_JSON is one null pair's diagnosis (round 1: the model as given, nothing hidden). The
 file records, per pair, every candidate's held-out reduction and the largest of any candidate, in
-the format src/pds_analysis/null_calibration.hpp reads (pds-null-calibration/1). Made by
+the format src/pds_analysis/identification/null_calibration.hpp reads (pds-null-calibration/1). Made by
 scripts/run_null_calibration.sh on the foreign model's null pairs (test/foreign/null_calibration.yaml).
 """
 import json
@@ -34,7 +34,7 @@ def main(out_path, paths):
     with open(out_path, "w") as f:
         f.write("# The diagnosis' null calibration: held-out gains [%] on flight pairs with no missing effect from a\n"
                 "# model that differs from pds_model in form. Made by scripts/run_null_calibration.sh; read by\n"
-                "# pds_diagnose (--calibration, src/pds_analysis/null_calibration.hpp).\n")
+                "# pds_diagnose (--calibration, src/pds_analysis/identification/null_calibration.hpp).\n")
         f.write("format: pds-null-calibration/1\n")
         f.write(f"domain: {domain}\n")
         if window is not None:

@@ -6,11 +6,11 @@
 #include <iostream>
 #include <optional>
 
-#include "pds_analysis/before_after.hpp"
-#include "pds_analysis/comparison_output.hpp"
-#include "pds_analysis/record_scenario.hpp"
-#include "pds_analysis/reduction_options_cli.hpp"
-#include "pds_analysis/run_summary.hpp"
+#include "pds_analysis/report/before_after.hpp"
+#include "pds_analysis/report/comparison_output.hpp"
+#include "pds_analysis/comparison/record_scenario.hpp"
+#include "pds_analysis/comparison/reduction_options_cli.hpp"
+#include "pds_analysis/report/run_summary.hpp"
 #include "pds_common/cli_checks.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"

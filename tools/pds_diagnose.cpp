@@ -8,10 +8,10 @@
 #include <optional>
 #include <unistd.h>
 
-#include "pds_analysis/before_after.hpp"
-#include "pds_analysis/diagnosis_output.hpp"
-#include "pds_analysis/diagnosis_report.hpp"
-#include "pds_analysis/reduction_options_cli.hpp"
+#include "pds_analysis/report/before_after.hpp"
+#include "pds_analysis/report/diagnosis_output.hpp"
+#include "pds_analysis/report/diagnosis_report.hpp"
+#include "pds_analysis/comparison/reduction_options_cli.hpp"
 #include "pds_dynamics/effect_registry.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/cli_checks.hpp"

@@ -5,9 +5,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "pds_analysis/aero_fit_output.hpp"
-#include "pds_analysis/reduction_options_cli.hpp"
-#include "pds_analysis/run_summary.hpp"
+#include "pds_analysis/report/aero_fit_output.hpp"
+#include "pds_analysis/comparison/reduction_options_cli.hpp"
+#include "pds_analysis/report/run_summary.hpp"
 #include "pds_common/cli_checks.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/input_error.hpp"

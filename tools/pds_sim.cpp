@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "pds_analysis/run_summary.hpp"
-#include "pds_analysis/sensor_noise.hpp"
-#include "pds_analysis/simulated_record.hpp"
-#include "pds_analysis/synthetic_truth.hpp"
+#include "pds_analysis/report/run_summary.hpp"
+#include "pds_analysis/comparison/sensor_noise.hpp"
+#include "pds_analysis/comparison/simulated_record.hpp"
+#include "pds_analysis/comparison/synthetic_truth.hpp"
 #include "pds_common/atomic_file.hpp"
 #include "pds_common/cli_checks.hpp"
 #include "pds_common/interruption.hpp"

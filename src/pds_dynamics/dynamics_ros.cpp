@@ -7,7 +7,7 @@
 #include "pds/AeroTable.h"
 #include "pds/DropRecordMeta.h"
 #include "pds/RunStatus.h"
-#include "pds_analysis/simulated_record.hpp"
+#include "pds_analysis/comparison/simulated_record.hpp"
 #include "pds_dynamics/effect_registry.hpp"
 #include "pds_ros/clock_hold_ros.hpp"
 #include "pds_ros/conversions_ros.hpp"

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "pds_analysis/simulated_record.hpp"
+#include "pds_analysis/comparison/simulated_record.hpp"
 #include "pds_common/interruption.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_common/tool_main.hpp"

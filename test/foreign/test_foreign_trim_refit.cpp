@@ -10,7 +10,7 @@
 
 #include "../unit/temp_dir_support.hpp"
 #include "foreign_bench.hpp"
-#include "pds_analysis/trim_refit.hpp"
+#include "pds_analysis/identification/trim_refit.hpp"
 #include "pds_replay/drop_record.hpp"
 
 namespace fs = std::filesystem;

@@ -18,7 +18,7 @@
 #include <stdexcept>
 
 #include "drop_listener.hpp"
-#include "pds_analysis/comparison.hpp"
+#include "pds_analysis/comparison/comparison.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_dynamics/simulator.hpp"
 #include "pds_replay/drop_record.hpp"

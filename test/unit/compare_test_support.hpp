@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "pds_analysis/simulated_record.hpp"
+#include "pds_analysis/comparison/simulated_record.hpp"
 #include "pds_dynamics/scenario.hpp"
 #include "pds_dynamics/simulator.hpp"
 #include "pds_replay/drop_record.hpp"

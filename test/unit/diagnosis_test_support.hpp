@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "pds_analysis/diagnosis.hpp"
-#include "pds_analysis/sensor_noise.hpp"
-#include "pds_analysis/simulated_record.hpp"
+#include "pds_analysis/identification/diagnosis.hpp"
+#include "pds_analysis/comparison/sensor_noise.hpp"
+#include "pds_analysis/comparison/simulated_record.hpp"
 
 namespace pds::test {
 

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "diagnosis_test_support.hpp"
-#include "pds_analysis/aero_fit.hpp"
-#include "pds_analysis/run_summary.hpp"
+#include "pds_analysis/identification/aero_fit.hpp"
+#include "pds_analysis/report/run_summary.hpp"
 #include "pds_aero/confluence_moment.hpp"
 #include "pds_common/input_error.hpp"
 #include "table_test_support.hpp"

@@ -1,11 +1,11 @@
-// Fit metrics (src/pds_analysis/fit_metrics.hpp) and the residual vector's bookkeeping.
+// Fit metrics (src/pds_analysis/comparison/fit_metrics.hpp) and the residual vector's bookkeeping.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "pds_analysis/comparison.hpp"
-#include "pds_analysis/fit_metrics.hpp"
+#include "pds_analysis/comparison/comparison.hpp"
+#include "pds_analysis/comparison/fit_metrics.hpp"
 #include "pds_common/input_error.hpp"
 
 namespace pds::analysis {

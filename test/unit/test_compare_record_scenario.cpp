@@ -1,10 +1,10 @@
-// The scenario of a recorded drop (src/pds_analysis/record_scenario.hpp).
+// The scenario of a recorded drop (src/pds_analysis/comparison/record_scenario.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "compare_test_support.hpp"
-#include "pds_analysis/record_scenario.hpp"
+#include "pds_analysis/comparison/record_scenario.hpp"
 #include "pds_common/input_error.hpp"
 
 namespace pds::analysis {

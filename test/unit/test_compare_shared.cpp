@@ -7,9 +7,9 @@
 #include <filesystem>
 
 #include "compare_test_support.hpp"
-#include "pds_analysis/comparison_report.hpp"
-#include "pds_analysis/record_scenario.hpp"
-#include "pds_analysis/run_summary.hpp"
+#include "pds_analysis/report/comparison_report.hpp"
+#include "pds_analysis/comparison/record_scenario.hpp"
+#include "pds_analysis/report/run_summary.hpp"
 
 namespace pds::analysis {
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "diagnosis_test_support.hpp"
-#include "pds_analysis/diagnosis_rounds.hpp"
+#include "pds_analysis/identification/diagnosis_rounds.hpp"
 
 using namespace pds;
 

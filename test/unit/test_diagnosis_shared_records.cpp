@@ -11,7 +11,7 @@
 #include <filesystem>
 
 #include "equation_error_test_support.hpp"
-#include "pds_analysis/diagnosis_rounds.hpp"
+#include "pds_analysis/identification/diagnosis_rounds.hpp"
 
 using namespace pds;
 namespace fs = std::filesystem;

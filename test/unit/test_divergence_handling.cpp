@@ -12,9 +12,9 @@
 #include <regex>
 
 #include "diagnosis_test_support.hpp"
-#include "pds_analysis/aero_fit.hpp"
-#include "pds_analysis/aero_fit_output.hpp"
-#include "pds_analysis/levenberg_marquardt.hpp"
+#include "pds_analysis/identification/aero_fit.hpp"
+#include "pds_analysis/report/aero_fit_output.hpp"
+#include "pds_analysis/numerics/levenberg_marquardt.hpp"
 #include "table_test_support.hpp"
 #include "tool_process_support.hpp"
 

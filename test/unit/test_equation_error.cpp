@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "equation_error_test_support.hpp"
-#include "pds_analysis/equation_error.hpp"
+#include "pds_analysis/comparison/equation_error.hpp"
 #include "pds_dynamics/effect_registry.hpp"
 
 #include <algorithm>

@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "compare_test_support.hpp"
-#include "pds_analysis/comparison.hpp"
-#include "pds_analysis/comparison_report.hpp"
-#include "pds_analysis/record_scenario.hpp"
-#include "pds_analysis/run_summary.hpp"
+#include "pds_analysis/comparison/comparison.hpp"
+#include "pds_analysis/report/comparison_report.hpp"
+#include "pds_analysis/comparison/record_scenario.hpp"
+#include "pds_analysis/report/run_summary.hpp"
 
 namespace pds::analysis {
 namespace {

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <random>
 
-#include "pds_analysis/diagnosis.hpp"
-#include "pds_analysis/null_calibration.hpp"
+#include "pds_analysis/identification/diagnosis.hpp"
+#include "pds_analysis/identification/null_calibration.hpp"
 #include "pds_common/input_error.hpp"
 #include "temp_dir_support.hpp"
 
@@ -65,6 +65,23 @@ TEST(NullCalibration, ReaderNamesTheKey) {
   }
   write("format: pds-null-calibration/1\ndomain: segmented\nparafoil_pitch: vehicle_pitch\nlargest_held_out_pct: [1, 2]\nheld_out_pct: {}\n");
   EXPECT_THROW(analysis::loadNullCalibration(path), InputError);
+  EXPECT_EQ(c.domain, analysis::DiagnosisDomain::kSegmented);
+  EXPECT_EQ(c.parafoil_pitch, replay::ParafoilPitchSource::kTrueParafoilPitch);
+  for (const char* key : {"domain: sideways", "parafoil_pitch: roll"}) {
+    const std::string k(key);
+    std::string text = "format: pds-null-calibration/1\ndomain: segmented\nparafoil_pitch: vehicle_pitch\nlargest_held_out_pct: [1, 2, 3]\nheld_out_pct: {}\n";
+    const std::string name = k.substr(0, k.find(':'));
+    const std::size_t at = text.find(name + ":");
+    text.replace(at, text.find('\n', at) - at, k);
+    write(text);
+    try {
+      analysis::loadNullCalibration(path);
+      FAIL() << "an unknown " << name << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos) << e.what();
+    }
+  }
 }
 
 // A calibration is a null for one view of the flights: its domain, window and reduction. A run that
@@ -74,9 +91,9 @@ TEST(NullCalibration, IsRefusedForAnotherReduction) {
   o.domain = analysis::DiagnosisDomain::kSegmented;
   analysis::NullCalibration c;
   c.source = "cal.yaml";
-  c.domain = "segmented";
+  c.domain = analysis::DiagnosisDomain::kSegmented;
   c.segment_window_s = o.segment_window_s;
-  c.parafoil_pitch = replay::name(o.compare.parafoil_pitch);
+  c.parafoil_pitch = o.compare.parafoil_pitch;
   c.largest_held_out_pct = {1.0, 2.0, 3.0};
   o.calibration = c;
   EXPECT_NO_THROW(analysis::requireCalibrationFits(o));

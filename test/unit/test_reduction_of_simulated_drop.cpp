@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "pds_analysis/sensor_noise.hpp"
-#include "pds_analysis/simulated_record.hpp"
+#include "pds_analysis/comparison/sensor_noise.hpp"
+#include "pds_analysis/comparison/simulated_record.hpp"
 #include "pds_replay/flight_reduction.hpp"
 
 using namespace pds;

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "diagnosis_test_support.hpp"
-#include "pds_analysis/record_scenario.hpp"
-#include "pds_analysis/segmented_track.hpp"
+#include "pds_analysis/comparison/record_scenario.hpp"
+#include "pds_analysis/comparison/segmented_track.hpp"
 #include "pds_common/angles.hpp"
 
 namespace pds {

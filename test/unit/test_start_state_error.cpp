@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "diagnosis_test_support.hpp"
-#include "pds_analysis/levenberg_marquardt.hpp"
-#include "pds_analysis/start_state_error.hpp"
+#include "pds_analysis/numerics/levenberg_marquardt.hpp"
+#include "pds_analysis/identification/start_state_error.hpp"
 
 using namespace pds;
 

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pds_analysis/run_summary.hpp"
+#include "pds_analysis/report/run_summary.hpp"
 #include "pds_dynamics/simulator.hpp"
 
 using namespace pds;

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "pds_analysis/aero_fit.hpp"
-#include "pds_analysis/fit_basins.hpp"
+#include "pds_analysis/identification/aero_fit.hpp"
+#include "pds_analysis/identification/fit_basins.hpp"
 #include "pds_dynamics/simulator.hpp"
 #include "pds_replay/drop_record.hpp"
 

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "diagnosis_test_support.hpp"
-#include "pds_analysis/aero_fit.hpp"
-#include "pds_analysis/sensitivity_jacobian.hpp"
+#include "pds_analysis/identification/aero_fit.hpp"
+#include "pds_analysis/numerics/sensitivity_jacobian.hpp"
 #include "table_test_support.hpp"
 
 using namespace pds;

@@ -1,0 +1,398 @@
+#include "pds_analysis/identification/candidate_judge.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "pds_common/angles.hpp"
+#include "pds_common/error_text.hpp"
+
+namespace pds::analysis {
+
+namespace {
+// Held-out fits of a simulated view start at the joint fit and stop after this many iterations.
+constexpr int kHeldOutIterations = 8;
+// A candidate whose start scan moves the cost by less than this fraction does not act on the flights.
+constexpr double kInertRelativeChange = 1e-7;
+// Start scans: intervals across a parameter's bounds. A simulated view scans the first presence
+// parameter (a trim flip makes the cost jump: a local fit from one start can miss the basin where
+// the effect explains the data); a view evaluated along the record, cheap, scans a grid over every
+// parameter (a window's length is as multimodal as its size).
+constexpr int kSimulatedScanPoints = 8;
+constexpr int kGridScanPoints = 4;
+constexpr double kActsFraction = 0.05;  // where it acts: change above this fraction of the flight's largest
+constexpr double kTableStep = 0.01;     // finite-difference step of a table entry (confounding)
+constexpr std::size_t kConfoundedShown = 5;
+
+LmOptions quietLm(const DiagnosisOptions& opt) {
+  LmOptions lm = opt.lm;
+  lm.threads = 1;  // candidates run in parallel instead
+  lm.on_iteration = nullptr;
+  return lm;
+}
+
+std::vector<const std::vector<char>*> pointers(const std::vector<std::vector<char>>& masks) {
+  std::vector<const std::vector<char>*> out;
+  for (const auto& m : masks) out.push_back(&m);
+  return out;
+}
+
+std::vector<double> withNuisance(const std::vector<TableParameter>& table, const std::vector<double>& theta) {
+  std::vector<double> x;
+  for (const TableParameter& t : table) x.push_back(t.start);
+  x.insert(x.end(), theta.begin(), theta.end());
+  return x;
+}
+
+std::vector<double> defaults(const EffectCandidate& c) {
+  std::vector<double> x;
+  for (const FittedParameter& p : c.fitted) x.push_back(p.start);
+  return x;
+}
+
+std::vector<std::vector<double>> scanStarts(const EffectCandidate& cand, bool simulated) {
+  std::vector<std::vector<double>> starts{defaults(cand)};
+  if (simulated) {
+    for (std::size_t i = 0; i < cand.fitted.size(); ++i) {
+      const FittedParameter& fp = cand.fitted[i];
+      if (!fp.tests_presence) continue;
+      for (int k = 0; k <= kSimulatedScanPoints; ++k) {
+        std::vector<double> x = defaults(cand);
+        x[i] = fp.lower + (fp.upper - fp.lower) * k / kSimulatedScanPoints;
+        starts.push_back(x);
+      }
+      std::vector<double> x = defaults(cand);
+      x[i] = std::clamp(fp.null_value, fp.lower, fp.upper);
+      starts.push_back(x);
+      break;
+    }
+    return starts;
+  }
+  std::vector<std::vector<double>> axes;
+  for (const FittedParameter& fp : cand.fitted) {
+    std::vector<double> a{fp.start};
+    for (int k = 0; k <= kGridScanPoints; ++k) a.push_back(fp.lower + (fp.upper - fp.lower) * k / kGridScanPoints);
+    axes.push_back(a);
+  }
+  starts.clear();
+  std::vector<std::size_t> idx(axes.size(), 0);
+  while (true) {
+    std::vector<double> x(axes.size());
+    for (std::size_t i = 0; i < axes.size(); ++i) x[i] = axes[i][idx[i]];
+    starts.push_back(x);
+    std::size_t d = 0;
+    while (d < idx.size() && ++idx[d] == axes[d].size()) idx[d++] = 0;
+    if (d == idx.size()) break;
+  }
+  return starts;
+}
+
+// The best of the scan's starts (the nuisance entries at their priors). `largest_change`: the
+// largest relative change of the cost against `base_cost` over the starts (infinite where one diverges).
+std::vector<double> bestStart(const FitProblem& p, const EffectCandidate& cand, double base_cost, double& largest_change) {
+  const std::vector<std::vector<double>> starts = scanStarts(cand, p.view().simulationsPerEvaluation() > 0);
+  std::vector<double> best = starts.front();
+  double best_cost = INFINITY;
+  largest_change = 0.0;
+  for (const auto& x : starts) {
+    const double c = p.cost(withNuisance(p.table, x));
+    if (!std::isfinite(c)) {
+      largest_change = INFINITY;
+      continue;
+    }
+    largest_change = std::max(largest_change, std::abs(c - base_cost) / std::max(base_cost, 1e-300));
+    if (c < best_cost) {
+      best_cost = c;
+      best = x;
+    }
+  }
+  return best;
+}
+
+std::vector<std::size_t> allFlights(const ResidualView& view) {
+  std::vector<std::size_t> all(view.flightCount());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  return all;
+}
+
+bool allResiduals(const ResidualView& view, const std::vector<dynamics::EffectSpec>& extra, const aero::AeroTable* table,
+                  std::vector<double>& r) {
+  r.clear();
+  std::vector<double> rf;
+  for (std::size_t k = 0; k < view.flightCount(); ++k) {
+    if (!view.residuals(k, extra, table, rf)) return false;
+    r.insert(r.end(), rf.begin(), rf.end());
+  }
+  return true;
+}
+
+void keepLargest(std::vector<std::pair<std::string, double>>& v) {
+  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  v.resize(std::min(v.size(), kConfoundedShown));
+}
+}  // namespace
+
+double nuisanceBaseCost(const FitProblem& base, const DiagnosisOptions& opt, aero::AeroTable* fitted) {
+  if (base.table.empty()) {
+    if (fitted) *fitted = base.tableAt({});
+    return base.cost({});
+  }
+  const LmResult r = levenbergMarquardt(base.lm(base.start()), quietLm(opt));
+  if (fitted) *fitted = base.tableAt(r.x);
+  return base.cost(r.x);
+}
+
+std::vector<HeldOutSplit> heldOutSplits(const ResidualView& view, double window_s,
+                                        const std::vector<TableParameter>& nuisance_table, const DiagnosisOptions& opt) {
+  std::vector<HeldOutSplit> splits;
+  const std::size_t n = view.flightCount();
+  if (n >= 2) {
+    for (std::size_t k = 0; k < n; ++k) {
+      HeldOutSplit s;
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != k) s.train.push_back(j);
+      s.test = {k};
+      splits.push_back(std::move(s));
+    }
+  } else {
+    const ResidualLayout& l = view.layout(0);
+    std::vector<char> even(l.size()), odd(l.size());
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      even[i] = static_cast<long>(std::floor(l.t_rel_s[i] / window_s)) % 2 == 0;
+      odd[i] = !even[i];
+    }
+    splits.push_back({{0}, {0}, {even}, {odd}, 0.0});
+    splits.push_back({{0}, {0}, {odd}, {even}, 0.0});
+  }
+  for (HeldOutSplit& s : splits) {
+    FitProblem base(view, s.test, pointers(s.test_masks));
+    base.table = nuisance_table;
+    s.base_cost = nuisanceBaseCost(base, opt);
+  }
+  return splits;
+}
+
+CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand, const DiagnosisOptions& opt) {
+  CandidateVerdict v;
+  v.candidate = cand;
+  v.cost_before = s.cost_before;
+  const ResidualView& view = *s.view;
+  const std::size_t nt = s.nuisance_table.size(), ne = cand.fitted.size();
+  FitProblem joint(view, allFlights(view));
+  joint.table = s.nuisance_table;
+  joint.effects = {fittedEffectOf(cand)};
+  long sims = 0;  // beyond the problems' own: pds_fit's joint fit, the start-state runs
+  LmResult fit;
+  try {
+    double largest_change = 0.0;
+    const std::vector<double> start = bestStart(joint, cand, s.cost_before, largest_change);
+    if (largest_change < kInertRelativeChange && nt == 0 && !s.joint_fit) {
+      // Across its whole range the candidate leaves the cost as it is (e.g. a stage these flights'
+      // effect-sensitive channels never see): nothing to fit, no gain to judge.
+      v.simulations = joint.simulations();
+      v.cost_after = s.cost_before;
+      v.inert = true;
+      for (std::size_t i = 0; i < ne; ++i) {
+        const FittedParameter& fp = cand.fitted[i];
+        v.params.push_back({fp.name, fp.unit, start[i], NAN, fp.null_value, false, NAN});
+      }
+      scoreCandidate(v, {}, opt);
+      return v;
+    }
+    if (s.joint_fit) {
+      fit = s.joint_fit(cand, start, v);
+      sims += fit.evaluations;
+    } else {
+      fit = levenbergMarquardt(joint.lm(withNuisance(joint.table, start)), quietLm(opt));
+    }
+  } catch (const std::exception& e) {  // pds::Interrupted is not one: Ctrl-C still unwinds
+    v.failed = true;
+    v.failure = errorText(e);
+    v.cost_after = s.cost_before;
+    v.simulations = joint.simulations() + sims;
+    return v;
+  }
+  const std::size_t at = s.joint_fit ? 0 : nt;  // the effect's parameters in fit.x
+  const std::vector<double> theta(fit.x.begin() + static_cast<long>(at), fit.x.begin() + static_cast<long>(at + ne));
+  v.diverged_evaluations = fit.failed_evaluations;
+  v.cost_after = nt > 0 ? joint.cost(fit.x) : fit.cost;  // the data's cost: lm's includes the priors' rows
+  v.lm_cost_history = fit.cost_history;
+  v.cost_reduction_pct = s.cost_before > 0.0 ? 100.0 * (s.cost_before - v.cost_after) / s.cost_before : 0.0;
+  // The state each run starts from is the record's, noise and all; with the table fitted jointly
+  // the Jacobian also holds the table's columns, and this part is not measured.
+  std::vector<double> start_var;
+  if (s.start_state_variance && nt == 0 && !s.joint_fit) start_var = s.start_state_variance(cand.spec(theta), fit, sims);
+  for (std::size_t i = 0; i < ne; ++i) {
+    const FittedParameter& fp = cand.fitted[i];
+    ParameterEstimate pe{fp.name, fp.unit, theta[i], fit.std_error[at + i], fp.null_value, fit.at_bound[at + i], NAN};
+    if (i < start_var.size()) {
+      pe.start_state_std_error = std::sqrt(start_var[i]);
+      pe.std_error = std::hypot(pe.std_error, pe.start_state_std_error);
+    }
+    if (fp.tests_presence) pe.z = std::abs(pe.value - fp.null_value) / std::max(pe.std_error, 1e-300);
+    v.params.push_back(pe);
+  }
+  if (nt > 0) {
+    // The nuisance table stays the view's: not flagged aero_refitted, so the overlay adds only the
+    // effect and the simulated before/after keeps the scenario's table.
+    v.table = joint.tableAt(fit.x);
+    const Eigen::MatrixXd& cov = fit.covariance;
+    if (cov.rows() == static_cast<Eigen::Index>(nt + ne))
+      for (std::size_t k = 0; k < nt; ++k) {
+        double best = 0.0;
+        const auto a = static_cast<Eigen::Index>(k);
+        for (std::size_t j = 0; j < ne; ++j) {
+          const auto b = static_cast<Eigen::Index>(nt + j);
+          const double c = std::abs(cov(a, b)) / std::sqrt(cov(a, a) * cov(b, b));
+          if (std::isfinite(c)) best = std::max(best, c);
+        }
+        v.confounded.emplace_back(s.nuisance_table[k].entry.name, best);
+      }
+    keepLargest(v.confounded);
+  }
+
+  // Held out: the candidate fitted (with the nuisance entries) without the test part, then the test
+  // part scored with the candidate held at those values (the nuisance entries refitted there alone),
+  // against the base model's score there. After pds_fit's joint fit, the held-out fits keep its
+  // table (fitted, like the base's, to all flights) and refit only the effect: a table that absorbed
+  // part of the effect would otherwise count the effect twice.
+  const aero::AeroTable* held_table = s.joint_fit ? &v.table : nullptr;
+  LmOptions lm = quietLm(opt);
+  if (view.simulationsPerEvaluation() > 0) lm.max_iterations = std::min(kHeldOutIterations, opt.lm.max_iterations);
+  std::vector<std::vector<double>> subset_estimates;
+  double reduction_sum = 0.0;
+  try {
+    for (const HeldOutSplit& sp : s.splits) {
+      FitProblem train(view, sp.train, pointers(sp.train_masks));
+      train.table = s.nuisance_table;
+      train.effects = joint.effects;
+      train.base_table = held_table;
+      const LmResult ft = levenbergMarquardt(train.lm(withNuisance(train.table, theta)), lm);
+      const std::vector<double> th(ft.x.begin() + static_cast<long>(nt), ft.x.end());
+      subset_estimates.push_back(th);
+      v.diverged_evaluations += ft.failed_evaluations;
+      FitProblem test(view, sp.test, pointers(sp.test_masks));
+      test.table = s.nuisance_table;
+      test.held = {cand.spec(th)};
+      test.base_table = held_table;
+      const double after = nuisanceBaseCost(test, opt);
+      reduction_sum += sp.base_cost > 0.0 ? 100.0 * (sp.base_cost - after) / sp.base_cost : 0.0;
+      sims += train.simulations() + test.simulations();
+    }
+  } catch (const std::exception& e) {  // a held-out fit the model cannot start: this candidate only
+    v.failed = true;
+    v.failure = std::string("held-out fit: ") + e.what();
+    v.simulations = joint.simulations() + sims;
+    return v;
+  }
+  v.held_out_reduction_pct = s.splits.empty() ? 0.0 : reduction_sum / static_cast<double>(s.splits.size());
+  v.simulations = joint.simulations() + sims;
+  scoreCandidate(v, subset_estimates, opt);
+  return v;
+}
+
+WhereItActs whereItActs(const ResidualView& view, const CandidateVerdict& v, const aero::AeroTable* table) {
+  WhereItActs w;
+  std::map<int, double> channel_change;
+  double lo_t = INFINITY, hi_t = -INFINITY, lo_a = INFINITY, hi_a = -INFINITY;
+  const std::vector<dynamics::EffectSpec> with{fittedSpec(v)};
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < view.flightCount(); ++k) {
+    std::vector<double> r0, r1;
+    if (!view.residuals(k, {}, table, r0) || !view.residuals(k, with, table, r1) || r0.size() != r1.size()) continue;
+    const ResidualLayout& l = view.layout(k);
+    names = l.channel_names;
+    // The change per record sample, over its channels; the first entry of each sample locates it.
+    std::map<std::size_t, std::pair<double, std::size_t>> by_sample;
+    for (std::size_t i = 0; i < r0.size() && i < l.size(); ++i) {
+      const double d = (r1[i] - r0[i]) * (r1[i] - r0[i]);
+      auto [it, fresh] = by_sample.try_emplace(l.sample[i], 0.0, i);
+      it->second.first += d;
+      channel_change[l.channel[i]] += d;
+    }
+    double peak = 0.0;
+    for (const auto& [sample, change] : by_sample) peak = std::max(peak, change.first);
+    if (!(peak > 0.0)) continue;
+    for (const auto& [sample, change] : by_sample) {
+      if (change.first < kActsFraction * peak) continue;
+      const std::size_t i = change.second;
+      lo_t = std::min(lo_t, l.time_s[i]);
+      hi_t = std::max(hi_t, l.time_s[i]);
+      if (std::isfinite(l.alpha_rad[i])) {
+        lo_a = std::min(lo_a, l.alpha_rad[i]);
+        hi_a = std::max(hi_a, l.alpha_rad[i]);
+      }
+      if (std::find(w.stages.begin(), w.stages.end(), l.stage[i] + 1) == w.stages.end()) w.stages.push_back(l.stage[i] + 1);
+    }
+  }
+  std::sort(w.stages.begin(), w.stages.end());
+  w.t_start_s = std::isfinite(lo_t) ? lo_t : 0.0;
+  w.t_end_s = std::isfinite(hi_t) ? hi_t : 0.0;
+  w.alpha_lo_deg = std::isfinite(lo_a) ? lo_a * kRadToDeg : 0.0;
+  w.alpha_hi_deg = std::isfinite(hi_a) ? hi_a * kRadToDeg : 0.0;
+  std::vector<std::pair<double, int>> ranked;
+  for (const auto& [c, change] : channel_change)
+    if (change > 0.0) ranked.emplace_back(-change, c);
+  std::sort(ranked.begin(), ranked.end());
+  for (const auto& [change, c] : ranked) w.channels.push_back(names.at(static_cast<std::size_t>(c)));
+  return w;
+}
+
+std::vector<std::pair<std::string, double>> tableConfounding(const ResidualView& view, const CandidateVerdict& v,
+                                                             int threads, long& sims) {
+  const std::vector<double> x = fittedValues(v);
+  std::vector<double> r0;
+  if (!allResiduals(view, {v.candidate.spec(x)}, nullptr, r0)) return {};
+  const std::size_t m = r0.size(), np = x.size();
+  const aero::AeroTable& table = view.table();
+  const std::vector<aero::TableEntry> entries = table.entries();
+  Eigen::MatrixXd Je(m, np), Ja(m, entries.size());
+  parallelFor(np + entries.size(), threads, [&](std::size_t j) {
+    std::vector<double> r;
+    if (j < np) {
+      std::vector<double> xj = x;
+      const FittedParameter& fp = v.candidate.fitted[j];
+      const double step = view.effectStepOfSpan() * (fp.upper - fp.lower);
+      const double h = xj[j] + step <= fp.upper ? step : -step;
+      xj[j] += h;
+      const bool ok = allResiduals(view, {v.candidate.spec(xj)}, nullptr, r) && r.size() == m;
+      for (std::size_t i = 0; i < m; ++i) Je(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = ok ? (r[i] - r0[i]) / h : 0.0;
+    } else {
+      aero::AeroTable t = table;
+      const aero::TableEntry& e = entries[j - np];
+      t.setValue(e, t.value(e) + kTableStep);
+      const bool ok = allResiduals(view, {v.candidate.spec(x)}, &t, r) && r.size() == m;
+      for (std::size_t i = 0; i < m; ++i)
+        Ja(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j - np)) = ok ? (r[i] - r0[i]) / kTableStep : 0.0;
+    }
+  });
+  sims += static_cast<long>(np + entries.size() + 1) * static_cast<long>(view.flightCount()) * view.simulationsPerEvaluation();
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    double best = 0.0;
+    const double na = Ja.col(static_cast<Eigen::Index>(e)).norm();
+    for (std::size_t j = 0; j < np; ++j) {
+      const double nj = Je.col(static_cast<Eigen::Index>(j)).norm();
+      if (na > 0.0 && nj > 0.0)
+        best = std::max(best, std::abs(Ja.col(static_cast<Eigen::Index>(e)).dot(Je.col(static_cast<Eigen::Index>(j)))) / (na * nj));
+    }
+    out.emplace_back(entries[e].name, best);
+  }
+  keepLargest(out);
+  return out;
+}
+
+void residualSignature(const ResidualView& view, const aero::AeroTable* table, DiagnosisResult& res) {
+  SignatureTally tally;
+  for (std::size_t k = 0; k < view.flightCount(); ++k) {
+    std::vector<double> r;
+    if (!view.residuals(k, {}, table, r)) continue;
+    const ResidualLayout& l = view.layout(k);
+    for (std::size_t i = 0; i < r.size() && i < l.size(); ++i)
+      tally.add(l.channel_names[static_cast<std::size_t>(l.channel[i])], l.stage[i], l.alpha_rad[i], r[i] * r[i]);
+  }
+  tally.into(res);
+}
+
+}  // namespace pds::analysis

@@ -1,0 +1,59 @@
+// The one judge of candidate effects, for every residual view (residual_view.hpp): a start scan,
+// the joint fit, the held-out fits (the error it removes on data it was not fitted to), the
+// standard errors and score; then, for the leader, where it acts and how it is confounded with the
+// table; and the base model's residual signature. pds_diagnose's domains differ only in the view
+// and in what they refit beside the candidate.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "pds_analysis/identification/diagnosis.hpp"
+#include "pds_analysis/identification/fit_problem.hpp"
+
+namespace pds::analysis {
+
+// With two flights or more each flight is left out in turn; with one, alternate windows of
+// `window_s` (fit on one set, score on the other, both ways). Masks: empty, every entry.
+struct HeldOutSplit {
+  std::vector<std::size_t> train, test;
+  std::vector<std::vector<char>> train_masks, test_masks;
+  double base_cost = 0.0;  // the base model's on the test part (the nuisance table refitted there alone)
+};
+
+struct JudgeSetup {
+  const ResidualView* view = nullptr;
+  double cost_before = 0.0;  // the base model's over every flight
+  // Table entries refitted with every candidate, a nuisance of the view (with priors; empty: the
+  // table held). The held-out score refits them on the test part alone.
+  std::vector<TableParameter> nuisance_table;
+  std::vector<HeldOutSplit> splits;  // heldOutSplits()
+  // Optional, replacing the joint fit: the candidate's parameters fitted with the table by pds_fit's
+  // engine, from `start`. Returns the effect's parameters only (evaluations: simulations) and sets
+  // v.table (then the joint table of the held-out fits), v.aero_refitted and v.confounded.
+  std::function<LmResult(const EffectCandidate&, const std::vector<double>& start, CandidateVerdict& v)> joint_fit;
+  // Optional: the variance the runs' start state adds to each fitted parameter, at the fit.
+  std::function<std::vector<double>(const dynamics::EffectSpec& fitted, const LmResult& fit, long& simulations)>
+      start_state_variance;
+};
+
+// The splits, each with its base cost (LM on the nuisance entries where there are any).
+std::vector<HeldOutSplit> heldOutSplits(const ResidualView& view, double window_s,
+                                        const std::vector<TableParameter>& nuisance_table, const DiagnosisOptions& opt);
+// The base model's cost on some flights (and masks): the nuisance entries refitted there, if any;
+// the refitted table into `fitted` (if given).
+double nuisanceBaseCost(const FitProblem& base, const DiagnosisOptions& opt, aero::AeroTable* fitted = nullptr);
+
+CandidateVerdict judgeCandidate(const JudgeSetup& setup, const EffectCandidate& candidate, const DiagnosisOptions& opt);
+
+// Where the leader changes the residuals: the samples whose change exceeds 5 % of the flight's
+// largest, their time, stages and alpha, and the channels it moves most. `table`: the model's (null:
+// the view's).
+WhereItActs whereItActs(const ResidualView& view, const CandidateVerdict& leader, const aero::AeroTable* table);
+// |correlation| of the leader's Jacobian columns with each table entry's (the five largest).
+std::vector<std::pair<std::string, double>> tableConfounding(const ResidualView& view, const CandidateVerdict& leader,
+                                                             int threads, long& simulations);
+// The base model's residual signature into res (channel, stage, alpha bin), `table` as above.
+void residualSignature(const ResidualView& view, const aero::AeroTable* table, DiagnosisResult& res);
+
+}  // namespace pds::analysis

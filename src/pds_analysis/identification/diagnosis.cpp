@@ -1,0 +1,416 @@
+#include "pds_analysis/identification/diagnosis.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "pds_common/angles.hpp"
+#include "pds_analysis/identification/aero_fit.hpp"
+#include "pds_analysis/identification/candidate_judge.hpp"
+#include "pds_analysis/comparison/noise_floor.hpp"
+#include "pds_analysis/comparison/record_scenario.hpp"
+#include "pds_analysis/comparison/segmented_track.hpp"
+#include "pds_analysis/identification/start_state_error.hpp"
+#include "pds_common/error_text.hpp"
+#include "pds_common/input_error.hpp"
+#include "pds_common/interruption.hpp"
+
+namespace pds::analysis {
+
+namespace {
+constexpr double kAlphaBin_deg = 10.0;
+
+double sumSquares(const std::vector<double>& r) {
+  double s = 0.0;
+  for (double v : r) s += v * v;
+  return s;
+}
+
+// The candidate's parameters and the table together, from `start` and the flights' (refitted)
+// table; its result in LmResult's terms (evaluations: simulations), the table and the
+// confounding (|correlation| of each table entry with the effect's parameters) into `v`.
+LmResult jointFit(const std::vector<DiagnosisFlight>& flights, const EffectCandidate& cand, const std::vector<double>& start,
+                  const DiagnosisOptions& opt, CandidateVerdict& v) {
+  const aero::AeroTable& table = flights[0].scenario.aero;
+  FitBounds b = refitBounds(table, opt);
+  FittedEffect fe{cand.effect, cand.settings, {}};
+  for (std::size_t i = 0; i < cand.fitted.size(); ++i)
+    fe.fitted.push_back({cand.fitted[i].name, cand.fitted[i].lower, cand.fitted[i].upper, start[i]});
+  b.effects = {fe};
+  const AeroFitResult r = fitAeroTable(fitFlightsOf(flights), table, b, refitOptions(opt, 1));
+  LmResult out;
+  out.cost = r.final_cost;
+  out.evaluations = r.simulations + static_cast<long>(flights.size());
+  out.failed_evaluations = r.diverged_trials;
+  for (const CostPoint& p : r.cost_history) out.cost_history.push_back(p.cost);
+  for (const EffectParameterFit& p : r.effect_parameters) {
+    out.x.push_back(p.fitted);
+    out.std_error.push_back(p.std_error);
+    out.at_bound.push_back(p.at_bound);
+  }
+  v.aero_refitted = true;
+  v.table = r.table;
+  const std::size_t ne = r.effect_parameters.size(), n = r.fitted_names.size();
+  if (static_cast<std::size_t>(r.correlation.rows()) == n)
+    for (std::size_t e = 0; e + ne < n; ++e) {
+      double best = 0.0;
+      for (std::size_t j = n - ne; j < n; ++j) {
+        const double c = std::abs(r.correlation(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(j)));
+        if (std::isfinite(c)) best = std::max(best, c);
+      }
+      v.confounded.emplace_back(r.fitted_names[e], best);
+    }
+  std::sort(v.confounded.begin(), v.confounded.end(), [](const auto& a, const auto& c) { return a.second > c.second; });
+  v.confounded.resize(std::min<std::size_t>(v.confounded.size(), 5));
+  return out;
+}
+
+// --refit-aero's first step: the table alone, jointly over the flights; the flights then carry the
+// refitted table and their cost with it.
+std::vector<DiagnosisFlight> refitTable(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& opt,
+                                        AeroRefit& out) {
+  const aero::AeroTable& prior = flights[0].scenario.aero;
+  AeroFitOptions a = refitOptions(opt, opt.threads);
+  if (opt.progress) a.progress = [&opt](const std::string& s) { opt.progress("aero refit: " + s); };
+  const AeroFitResult r = fitAeroTable(fitFlightsOf(flights), prior, refitBounds(prior, opt), a);
+  out.done = true;
+  out.cost_prior_table = r.initial_cost;
+  out.cost_refitted = r.final_cost;
+  out.table = r.table;
+  out.simulations = r.simulations + static_cast<long>(flights.size());
+  for (const CoefficientFit& c : r.coefficients)
+    if (c.fitted_flag) out.coefficients.push_back(c.name);
+  std::vector<DiagnosisFlight> refitted = flights;
+  for (DiagnosisFlight& f : refitted) {
+    f.scenario.aero = r.table;
+    std::vector<double> res;
+    if (!flightResiduals(f, {}, opt.compare, res))
+      throw std::runtime_error("the model with the refitted table diverges on flight " + f.target.name);
+    f.cost_before = sumSquares(res);
+  }
+  return refitted;
+}
+
+// The flights scored in the segmented view: their cost_before anew, in that view.
+std::vector<DiagnosisFlight> inSegmentedView(const std::vector<DiagnosisFlight>& given, const DiagnosisOptions& opt) {
+  std::vector<DiagnosisFlight> out = given;
+  for (DiagnosisFlight& f : out) {
+    validateSegmentWindows({opt.segment_window_s, {}}, f.scenario);
+    f.segment_window_s = opt.segment_window_s;
+    f.segment_rel_pitch_rad = estimateRestartRelPitch(f.scenario, f.target, opt.compare, opt.segment_window_s, opt.threads);
+    std::vector<double> r;
+    if (!flightResiduals(f, {}, opt.compare, r))
+      throw std::runtime_error("the base model diverges in a segment of flight " + f.target.name + ": nothing to diagnose against");
+    f.cost_before = sumSquares(r);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<FitFlight> fitFlightsOf(const std::vector<DiagnosisFlight>& flights) {
+  std::vector<FitFlight> out;
+  for (const DiagnosisFlight& f : flights) out.push_back(fitFlightFor(f.target, f.scenario));
+  return out;
+}
+
+FitBounds refitBounds(const aero::AeroTable& table, const DiagnosisOptions& opt) {
+  FitBounds b = relativeFitBounds(table, opt.refit_relative, opt.refit_absolute_min);
+  if (!opt.refit_coefficients.empty()) restrictFitBounds(b, table, opt.refit_coefficients);
+  return b;
+}
+
+AeroFitOptions refitOptions(const DiagnosisOptions& opt, int threads) {
+  AeroFitOptions a;
+  // One LM start, as before pds_fit's basin-keeping starts: the diagnosis reports the basin changes
+  // a candidate causes itself (basin_changes), and its many joint fits would run up to 6 starts each.
+  a.starts = 1;
+  a.compare = opt.compare;
+  a.lm = opt.lm;
+  a.lm.threads = threads;
+  a.lm.on_iteration = nullptr;
+  return a;
+}
+
+void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>& subset_estimates,
+                    const DiagnosisOptions& opt) {
+  // The residual-based standard error (with the start state's part) misses what differs from flight
+  // to flight (wind, sensor biases, the model's mismatch): add the jackknife spread of the subset
+  // fits (Efron & Stein 1981).
+  const double g = static_cast<double>(subset_estimates.size());
+  for (std::size_t i = 0; i < v.params.size() && g >= 2.0; ++i) {
+    double mean = 0.0, ss = 0.0;
+    for (const auto& e : subset_estimates) mean += e[i] / g;
+    for (const auto& e : subset_estimates) ss += (e[i] - mean) * (e[i] - mean);
+    const double jack_var = (g - 1.0) / g * ss;
+    ParameterEstimate& pe = v.params[i];
+    pe.std_error = std::sqrt(pe.std_error * pe.std_error + jack_var);
+    if (std::isfinite(pe.z)) pe.z = std::abs(pe.value - pe.null_value) / std::max(pe.std_error, 1e-300);
+  }
+  double best_z = 0.0;
+  for (const ParameterEstimate& pe : v.params)
+    if (std::isfinite(pe.z)) best_z = std::max(best_z, pe.z);
+  v.score = v.held_out_reduction_pct - opt.parameter_penalty_pct * static_cast<double>(v.candidate.fitted.size());
+  if (opt.calibration) {
+    const double g = clippedHeldOut(v.held_out_reduction_pct);
+    const auto own = opt.calibration->held_out_pct.find(v.candidate.label);
+    if (own != opt.calibration->held_out_pct.end()) v.null_probability = predictiveExceedance(own->second, g);
+    v.null_probability_any = predictiveExceedance(opt.calibration->largest_held_out_pct, g);
+    v.significant = v.null_probability_any <= opt.false_alarm_rate;
+    return;
+  }
+  v.significant = best_z >= opt.significance_z && v.held_out_reduction_pct >= opt.min_held_out_reduction_pct;
+}
+
+std::vector<double> fittedValues(const CandidateVerdict& v) {
+  std::vector<double> x;
+  for (const ParameterEstimate& p : v.params) x.push_back(p.value);
+  return x;
+}
+
+dynamics::EffectSpec fittedSpec(const CandidateVerdict& v) { return v.candidate.spec(fittedValues(v)); }
+
+void SignatureTally::add(const std::string& channel, int stage, double alpha_rad, double cost) {
+  by_channel[channel] += cost;
+  by_stage[stage < 0 ? std::string("before stage 1") : "stage " + std::to_string(stage + 1)] += cost;
+  if (!std::isfinite(alpha_rad)) return;
+  const double lo = kAlphaBin_deg * std::floor(alpha_rad * kRadToDeg / kAlphaBin_deg);
+  std::ostringstream bin;
+  bin << lo << ".." << lo + kAlphaBin_deg << " deg";
+  by_alpha[bin.str()] += cost;
+}
+
+void SignatureTally::into(DiagnosisResult& res) const {
+  auto sorted = [](const std::map<std::string, double>& m) {
+    std::vector<std::pair<std::string, double>> v(m.begin(), m.end());
+    std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    return v;
+  };
+  res.channel_cost = sorted(by_channel);
+  res.stage_cost = sorted(by_stage);
+  res.alpha_bin_cost = sorted(by_alpha);
+}
+
+const char* domainName(DiagnosisDomain d) {
+  switch (d) {
+    case DiagnosisDomain::kTrajectory: return "trajectory";
+    case DiagnosisDomain::kEquationError: return "equation_error";
+    case DiagnosisDomain::kSegmented: return "segmented";
+  }
+  return "?";
+}
+
+std::ostream& operator<<(std::ostream& os, DiagnosisDomain d) { return os << domainName(d); }
+
+const char* verdictName(Verdict v) {
+  switch (v) {
+    case Verdict::kEffectFound: return "effect_found";
+    case Verdict::kNoMissingEffect: return "no_missing_effect";
+    case Verdict::kUnexplained: return "unexplained";
+  }
+  return "?";
+}
+
+std::ostream& operator<<(std::ostream& os, Verdict v) { return os << verdictName(v); }
+
+std::optional<DiagnosisDomain> domainByName(const std::string& name) {
+  for (DiagnosisDomain d : {DiagnosisDomain::kTrajectory, DiagnosisDomain::kEquationError, DiagnosisDomain::kSegmented})
+    if (name == domainName(d)) return d;
+  return std::nullopt;
+}
+
+CompareOptions diagnosisCompareOptions() {
+  CompareOptions o;
+  o.exclude_unreliable_wind = false;
+  return o;
+}
+
+OutputErrorFlight DiagnosisFlight::outputError() const {
+  return {&target, &scenario, &layout, segment_window_s, &segment_rel_pitch_rad};
+}
+
+bool flightResiduals(const DiagnosisFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,
+                     std::vector<double>& r, const aero::AeroTable* table, const StartStateOffset* offset) {
+  return outputErrorResiduals(f.outputError(), extra, o, r, table, offset);
+}
+
+DiagnosisFlight prepareDiagnosisFlight(const dynamics::Scenario& base, replay::DropRecord record, const CompareOptions& o) {
+  DiagnosisFlight f;
+  f.target = prepareFlight(std::move(record), o);
+  f.layout = outputErrorLayout(f.target, o);
+  const WeightedResiduals noise = noiseFloor(f.target, o);
+  f.noise_cost = noise.cost;
+  for (std::size_t c = 0; c < kChannelCount; ++c) f.noise_channel_rms[c] = std::sqrt(noise.channel_nmse[c]) * o.scale[c];
+  f.flight_trim = flightTrim(f.target, base.trim_split_alpha_rad);
+  return rebaseDiagnosisFlight(f, base, o);
+}
+
+DiagnosisFlight rebaseDiagnosisFlight(DiagnosisFlight f, const dynamics::Scenario& base, const CompareOptions& o) {
+  throwIfInterrupted();
+  f.notes.clear();
+  f.scenario = scenarioForRecord(base, f.target.record, f.target.reduction, &f.notes);
+  std::vector<double> r;
+  try {
+    const ModelTrack track = simulateTrack(f.scenario, {}, f.target, o);
+    f.model_trim = *track.trim;
+    r = weightedResiduals(f.target, track, o).r;
+  } catch (const dynamics::SimulationError&) {
+    throw std::runtime_error("the base model diverges on flight " + f.target.name + ": nothing to diagnose against");
+  }
+  if (r.size() != f.layout.size())
+    throw std::logic_error("diagnosis: residual layout of flight " + f.target.name + " does not match the comparison");
+  f.cost_before = sumSquares(r);
+  return f;
+}
+
+std::vector<CandidateVerdict> judgeCandidates(const std::vector<EffectCandidate>& candidates, const DiagnosisOptions& opt,
+                                              const std::function<CandidateVerdict(const EffectCandidate&)>& judge_one) {
+  std::vector<CandidateVerdict> ranking(candidates.size());
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  parallelFor(candidates.size(), opt.threads, [&](std::size_t i) {
+    ranking[i] = judge_one(candidates[i]);
+    if (opt.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      std::ostringstream s;
+      s.precision(3);
+      s << "[" << ++done << "/" << candidates.size() << "] " << candidates[i].label << ": cost " << ranking[i].cost_after
+        << " (" << ranking[i].cost_reduction_pct << "% fitted, " << ranking[i].held_out_reduction_pct << "% held out)";
+      opt.progress(s.str());
+    }
+  });
+  rankCandidates(ranking);
+  return ranking;
+}
+
+void rankCandidates(std::vector<CandidateVerdict>& ranking) {
+  std::stable_sort(ranking.begin(), ranking.end(), [](const CandidateVerdict& a, const CandidateVerdict& b) {
+    if (a.failed != b.failed) return !a.failed;
+    return a.score > b.score;
+  });
+}
+
+void concludeDiagnosis(DiagnosisResult& res, const DiagnosisOptions& opt) {
+  // The equation-error view's floor (what it leaves on the model's own drops) is approximate: the
+  // model's drops do not fly the flights' paths. There a significant candidate is reported even
+  // under the floor, and the floor only decides between no missing effect and unexplained.
+  const bool view = res.view_floor_cost > 0.0;
+  const bool lead_significant = !res.ranking.empty() && res.ranking.front().significant;
+  const bool at_noise = res.cost_before <= opt.noise_factor * (res.view_floor_cost + res.noise_cost);
+  std::ostringstream why;
+  why.precision(3);
+  if (at_noise && !(view && lead_significant)) {
+    res.verdict = Verdict::kNoMissingEffect;
+    why << "the base model's cost " << res.cost_before << " is within " << opt.noise_factor << "x the noise floor "
+        << res.noise_cost << " (the cost a perfect model would score against these flights' sensor noise)";
+    if (view)
+      why << " plus what this view leaves on the model's own simulated drops of these flights (" << res.view_floor_cost
+          << "), and no candidate is significant";
+  } else if (!res.ranking.empty() && res.ranking.front().significant) {
+    res.verdict = Verdict::kEffectFound;
+    const CandidateVerdict& lead = res.ranking.front();
+    why << lead.candidate.label << " removes " << lead.cost_reduction_pct << "% of the cost (" << lead.held_out_reduction_pct
+        << "% on held-out data)";
+  } else {
+    res.verdict = Verdict::kUnexplained;
+    why << "the base model's cost " << res.cost_before << " is "
+        << res.cost_before / std::max(res.noise_cost + res.view_floor_cost, 1e-300) << "x the noise floor"
+        << (view ? " (with the view's own floor)" : "") << " and no candidate removes it significantly; the residual is carried by "
+        << (res.channel_cost.empty() ? std::string("?") : res.channel_cost.front().first) << " in "
+        << (res.stage_cost.empty() ? std::string("?") : res.stage_cost.front().first);
+  }
+  if (opt.calibration) {
+    why << "; calibrated on " << opt.calibration->largest_held_out_pct.size() << " null pairs (" << opt.calibration->source
+        << "): a held-out gain above " << predictiveBound(opt.calibration->largest_held_out_pct, opt.false_alarm_rate)
+        << "% appears with no effect present with probability " << opt.false_alarm_rate;
+    if (!res.ranking.empty() && std::isfinite(res.ranking.front().null_probability_any))
+      why << ", the leader's " << res.ranking.front().held_out_reduction_pct << "% with probability "
+          << res.ranking.front().null_probability_any;
+  } else {
+    why << "; uncalibrated: fixed thresholds (z >= " << opt.significance_z << ", held out >= "
+        << opt.min_held_out_reduction_pct << "%) set on pds_sim's own flights";
+  }
+  if (res.aero_refit.done)
+    why << " (judged against the table refitted alone: cost " << res.aero_refit.cost_prior_table << " with the prior table, "
+        << res.aero_refit.cost_refitted << " refitted, " << res.aero_refit.coefficients.size() << " entries)";
+  res.explanation = why.str();
+}
+
+void requireCalibrationFits(const DiagnosisOptions& opt) {
+  if (!opt.calibration) return;
+  const NullCalibration& c = *opt.calibration;
+  if (c.domain != opt.domain)
+    throw InputError(c.source, "key domain",
+                     std::string("measured in the ") + domainName(c.domain) + " domain; this run's is " + domainName(opt.domain) +
+                         " (give a calibration of that domain or --calibration none)");
+  if (opt.domain == DiagnosisDomain::kSegmented && c.segment_window_s != opt.segment_window_s)
+    throw InputError(c.source, "key segment_window_s",
+                     "measured with " + shortNumber(c.segment_window_s) + " s windows; this run's are " +
+                         shortNumber(opt.segment_window_s) + " s (--segment-window-s or --calibration none)");
+  if (c.parafoil_pitch != opt.compare.parafoil_pitch)
+    throw InputError(c.source, "key parafoil_pitch",
+                     std::string("measured on flights reduced with --parafoil-pitch ") + replay::name(c.parafoil_pitch) + "; this run's is " +
+                         replay::name(opt.compare.parafoil_pitch) + " (give a calibration made with it or --calibration none)");
+}
+
+DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const DiagnosisOptions& opt) {
+  if (opt.domain == DiagnosisDomain::kEquationError) return diagnoseEquationError(given, opt);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (given.empty()) throw std::invalid_argument("diagnose: no flight given");
+  requireCalibrationFits(opt);
+  DiagnosisResult res;
+  res.domain = opt.domain;
+  std::vector<DiagnosisFlight> in_view;
+  if (opt.domain == DiagnosisDomain::kSegmented) in_view = inSegmentedView(given, opt);
+  const std::vector<DiagnosisFlight>& viewed = opt.domain == DiagnosisDomain::kSegmented ? in_view : given;
+  std::vector<DiagnosisFlight> refitted;
+  if (opt.refit_aero) refitted = refitTable(viewed, opt, res.aero_refit);
+  const std::vector<DiagnosisFlight>& flights = opt.refit_aero ? refitted : viewed;
+  std::size_t stages = 0;
+  for (const DiagnosisFlight& f : flights) {
+    res.cost_before += f.cost_before;
+    res.noise_cost += f.noise_cost;
+    res.flight_cost_before.push_back(f.cost_before);
+    stages = std::max(stages, f.target.stage_count);
+  }
+  std::vector<OutputErrorFlight> seen;
+  for (const DiagnosisFlight& f : flights) seen.push_back(f.outputError());
+  const TrajectoryView view(seen, opt.compare);
+  residualSignature(view, nullptr, res);
+  const std::vector<EffectCandidate> candidates = enumerateCandidates(stages, opt.only_effects, flights[0].scenario.effects);
+  if (opt.progress) {
+    std::ostringstream s;
+    s << "base model: cost " << res.cost_before << " (noise floor " << res.noise_cost << ") over " << flights.size()
+      << " flight(s); trying " << candidates.size() << " candidate effects";
+    opt.progress(s.str());
+  }
+  JudgeSetup setup;
+  setup.view = &view;
+  setup.cost_before = res.cost_before;
+  setup.splits = heldOutSplits(view, opt.window_s, {}, opt);
+  if (opt.refit_aero)
+    setup.joint_fit = [&](const EffectCandidate& c, const std::vector<double>& start, CandidateVerdict& v) {
+      return jointFit(flights, c, start, opt, v);
+    };
+  else
+    setup.start_state_variance = [&](const dynamics::EffectSpec& fitted, const LmResult& fit, long& sims) {
+      return startStateVariance(flights, {fitted}, fit.jacobian, fit.residuals, opt.compare, sims);
+    };
+  res.ranking = judgeCandidates(candidates, opt, [&](const EffectCandidate& c) { return judgeCandidate(setup, c, opt); });
+  res.simulations = res.aero_refit.simulations;
+  for (const CandidateVerdict& v : res.ranking) res.simulations += v.simulations;
+  concludeDiagnosis(res, opt);
+  if (res.verdict == Verdict::kEffectFound) {
+    CandidateVerdict& lead = res.ranking.front();
+    if (opt.progress) opt.progress("leader " + lead.candidate.label + ": locating it and its confounding with the table");
+    lead.acts = whereItActs(view, lead, lead.aero_refitted ? &lead.table : nullptr);
+    if (!lead.aero_refitted) lead.confounded = tableConfounding(view, lead, opt.threads, res.simulations);
+  }
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace pds::analysis

@@ -1,0 +1,81 @@
+#include "pds_analysis/identification/effect_candidates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace pds::analysis {
+
+dynamics::EffectSpec EffectCandidate::spec(const std::vector<double>& values) const {
+  dynamics::EffectSpec s;
+  s.id = effect;
+  s.params = settings;
+  for (std::size_t i = 0; i < fitted.size(); ++i) s.params.emplace_back(fitted[i].name, values[i]);
+  return s;
+}
+
+namespace {
+bool sameSettings(const dynamics::EffectSpec& have, const EffectCandidate& c) {
+  if (have.id != c.effect) return false;
+  for (const auto& setting : c.settings) {
+    const std::string& name = setting.first;
+    const double value = setting.second;
+    const auto it = std::find_if(have.params.begin(), have.params.end(), [&](const auto& kv) { return kv.first == name; });
+    // The scenario's effect uses the default when it does not name the parameter.
+    const double v = it != have.params.end() ? it->second : dynamics::EffectRegistry::instance().create(c.effect)->parameter(name);
+    if (v != value) return false;
+  }
+  return true;
+}
+}  // namespace
+
+std::vector<EffectCandidate> enumerateCandidates(std::size_t stage_count, const std::vector<std::string>& only,
+                                                 const std::vector<dynamics::EffectSpec>& exclude) {
+  const dynamics::EffectRegistry& reg = dynamics::EffectRegistry::instance();
+  std::vector<EffectCandidate> out;
+  for (const std::string& id : reg.ids()) {
+    if (!only.empty() && std::find(only.begin(), only.end(), id) == only.end()) continue;
+    const std::unique_ptr<dynamics::Effect> proto = reg.create(id);
+    EffectCandidate base;
+    base.effect = id;
+    base.description = proto->description();
+    std::vector<std::string> discrete;
+    for (const dynamics::EffectParameter& p : proto->parameters()) {
+      if (p.discrete)
+        discrete.push_back(p.name);
+      else if (p.fixed)
+        base.settings.emplace_back(p.name, p.value);
+      else
+        base.fitted.push_back({p.name, p.value, p.lower, p.upper, p.null_value, p.tests_presence, p.unit});
+    }
+    // Discrete parameters are stage numbers: one candidate per stage the flights have.
+    std::vector<EffectCandidate> expanded{base};
+    for (const std::string& d : discrete) {
+      std::vector<EffectCandidate> next;
+      for (const EffectCandidate& c : expanded)
+        for (std::size_t k = 1; k <= stage_count; ++k) {
+          EffectCandidate e = c;
+          e.settings.emplace_back(d, static_cast<double>(k));
+          next.push_back(std::move(e));
+        }
+      expanded = std::move(next);
+    }
+    for (EffectCandidate& c : expanded) {
+      std::ostringstream label;
+      label << c.effect;
+      bool first = true;
+      for (const auto& [name, value] : c.settings) {
+        if (std::find(discrete.begin(), discrete.end(), name) == discrete.end()) continue;
+        label << (first ? "(" : ", ") << name << "=" << value;
+        first = false;
+      }
+      if (!first) label << ")";
+      c.label = label.str();
+      const bool already = std::any_of(exclude.begin(), exclude.end(), [&](const auto& e) { return sameSettings(e, c); });
+      if (!already && !c.fitted.empty()) out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+}  // namespace pds::analysis

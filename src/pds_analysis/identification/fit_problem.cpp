@@ -1,0 +1,131 @@
+#include "pds_analysis/identification/fit_problem.hpp"
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+namespace pds::analysis {
+
+FitProblem::FitProblem(const ResidualView& view, std::vector<std::size_t> flights, std::vector<const std::vector<char>*> masks)
+    : view_(&view), flights_(std::move(flights)), masks_(std::move(masks)), evaluations_(std::make_shared<std::atomic<long>>(0)) {
+  if (!masks_.empty() && masks_.size() != flights_.size())
+    throw std::invalid_argument("FitProblem: one mask per used flight, or none");
+  for (std::size_t k : flights_)
+    if (k >= view.flightCount()) throw std::invalid_argument("FitProblem: no flight " + std::to_string(k) + " in the view");
+}
+
+std::size_t FitProblem::size() const {
+  std::size_t n = table.size();
+  for (const FittedEffect& e : effects) n += e.fitted.size();
+  return n;
+}
+
+namespace {
+// One value per parameter, in the problem's order: the table's, then each effect's.
+template <class T, class OfTable, class OfEffect>
+std::vector<T> perParameter(const std::vector<TableParameter>& table, const std::vector<FittedEffect>& effects,
+                            OfTable of_table, OfEffect of_effect) {
+  std::vector<T> out;
+  for (const TableParameter& t : table) out.push_back(of_table(t));
+  for (const FittedEffect& e : effects)
+    for (const FittedEffectParameter& p : e.fitted) out.push_back(of_effect(e, p));
+  return out;
+}
+}  // namespace
+
+std::vector<std::string> FitProblem::names() const {
+  return perParameter<std::string>(table, effects, [](const TableParameter& t) { return t.entry.name; },
+                                   [](const FittedEffect& e, const FittedEffectParameter& p) { return e.id + "." + p.name; });
+}
+
+std::vector<double> FitProblem::start() const {
+  return perParameter<double>(table, effects, [](const TableParameter& t) { return t.start; },
+                              [](const FittedEffect&, const FittedEffectParameter& p) { return p.start; });
+}
+
+std::vector<double> FitProblem::lower() const {
+  return perParameter<double>(table, effects, [](const TableParameter& t) { return t.lower; },
+                              [](const FittedEffect&, const FittedEffectParameter& p) { return p.lower; });
+}
+
+std::vector<double> FitProblem::upper() const {
+  return perParameter<double>(table, effects, [](const TableParameter& t) { return t.upper; },
+                              [](const FittedEffect&, const FittedEffectParameter& p) { return p.upper; });
+}
+
+std::vector<double> FitProblem::fdSteps() const {
+  const double fraction = view_->effectStepOfSpan();
+  return perParameter<double>(table, effects, [](const TableParameter& t) { return t.fd_step; },
+                              [fraction](const FittedEffect&, const FittedEffectParameter& p) { return fraction * (p.upper - p.lower); });
+}
+
+aero::AeroTable FitProblem::tableAt(const std::vector<double>& x) const {
+  aero::AeroTable t = base_table ? *base_table : view_->table();
+  for (std::size_t k = 0; k < table.size(); ++k) t.setValue(table[k].entry, x[k]);
+  return t;
+}
+
+std::vector<dynamics::EffectSpec> FitProblem::effectsAt(const std::vector<double>& x) const {
+  std::vector<dynamics::EffectSpec> out = held;
+  std::size_t at = table.size();
+  for (const FittedEffect& e : effects) {
+    out.push_back(e.spec(x.data() + at));
+    at += e.fitted.size();
+  }
+  return out;
+}
+
+bool FitProblem::residuals(const std::vector<double>& x, std::vector<double>& r, int threads) const {
+  if (x.size() != size()) throw std::logic_error("FitProblem: " + std::to_string(x.size()) + " values for " + std::to_string(size()) + " parameters");
+  // The table is built only where the problem changes it: else each flight keeps its own.
+  const bool own_table = !table.empty() || base_table;
+  std::optional<aero::AeroTable> t;
+  if (own_table) t = tableAt(x);
+  const std::vector<dynamics::EffectSpec> extra = effectsAt(x);
+  std::vector<std::vector<double>> per(flights_.size());
+  std::vector<char> ok(flights_.size(), 1);
+  parallelFor(flights_.size(), threads, [&](std::size_t k) {
+    ok[k] = view_->residuals(flights_[k], extra, t ? &*t : nullptr, per[k]) ? 1 : 0;
+  });
+  *evaluations_ += static_cast<long>(flights_.size());
+  r.clear();
+  for (std::size_t k = 0; k < flights_.size(); ++k) {
+    if (!ok[k]) return false;
+    const std::vector<char>* mask = masks_.empty() ? nullptr : masks_[k];
+    if (mask && mask->size() != per[k].size()) throw std::logic_error("FitProblem: a mask of another length than its flight's residuals");
+    for (std::size_t i = 0; i < per[k].size(); ++i) r.push_back(!mask || (*mask)[i] ? per[k][i] : 0.0);
+  }
+  return true;
+}
+
+double FitProblem::cost(const std::vector<double>& x) const {
+  std::vector<double> r;
+  if (!residuals(x, r)) return INFINITY;
+  double c = 0.0;
+  for (double v : r) c += v * v;
+  return c;
+}
+
+LmProblem FitProblem::lm(const std::vector<double>& x0) const {
+  LmProblem p;
+  p.names = names();
+  p.lower = lower();
+  p.upper = upper();
+  p.fd_step = fdSteps();
+  p.x0 = x0;
+  p.residuals = [this](const std::vector<double>& x, std::vector<double>& r) {
+    if (!residuals(x, r)) return false;
+    for (std::size_t k = 0; k < table.size(); ++k)
+      if (table[k].prior_sigma > 0.0) r.push_back((x[k] - table[k].start) / table[k].prior_sigma);
+    return true;
+  };
+  return p;
+}
+
+FittedEffect fittedEffectOf(const EffectCandidate& c) {
+  FittedEffect e{c.effect, c.settings, {}};
+  for (const FittedParameter& p : c.fitted) e.fitted.push_back({p.name, p.lower, p.upper, p.start});
+  return e;
+}
+
+}  // namespace pds::analysis
