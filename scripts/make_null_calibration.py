@@ -5,7 +5,9 @@
 
 Each DIAGNOSIS_JSON is one null pair's diagnosis (round 1: the model as given, nothing hidden). The
 file records, per pair, every candidate's held-out reduction and the largest of any candidate, in
-the format src/pds_analysis/identification/null_calibration.hpp reads (pds-null-calibration/1). Made by
+the format src/pds_analysis/identification/null_calibration.hpp reads (pds-null-calibration/1), and each
+candidate's presence parameters' offsets from their null values (how far model-form error alone
+moves an estimate). Made by
 scripts/run_null_calibration.sh on the foreign model's null pairs (test/foreign/null_calibration.yaml).
 """
 import json
@@ -13,7 +15,7 @@ import sys
 
 
 def main(out_path, paths):
-    domain, window, pitch, per, largest = None, None, None, {}, []
+    domain, window, pitch, per, largest, offsets = None, None, None, {}, [], {}
     for k, p in enumerate(paths):
         d = json.load(open(p))
         r = d["rounds"][0]
@@ -29,6 +31,12 @@ def main(out_path, paths):
             sys.exit(f"make_null_calibration: {p}: no candidate judged")
         for label, g in gains.items():
             per.setdefault(label, [None] * len(paths))[k] = g
+        for c in r["ranking"]:
+            if "failure" in c:
+                continue
+            for e in c["estimates"]:
+                if e.get("z") is not None:  # a presence parameter (z is null for the others)
+                    offsets.setdefault(c["label"], {}).setdefault(e["name"], [None] * len(paths))[k] = e["value"] - e["null_value"]
         largest.append(max(gains.values()))
     labels = sorted(l for l, v in per.items() if None not in v)
     with open(out_path, "w") as f:
@@ -45,6 +53,11 @@ def main(out_path, paths):
         f.write("held_out_pct:\n")
         for l in labels:
             f.write(f"  \"{l}\": [" + ", ".join(f"{g:.4g}" for g in per[l]) + "]\n")
+        f.write("presence_offsets:  # fitted value - null value of each presence parameter, per null pair\n")
+        for l in sorted(offsets):
+            params = {n: v for n, v in offsets[l].items() if None not in v}
+            if params:
+                f.write(f"  \"{l}\": {{" + ", ".join(f"{n}: [" + ", ".join(f"{o:.4g}" for o in v) + "]" for n, v in sorted(params.items())) + "}\n")
 
 
 if __name__ == "__main__":

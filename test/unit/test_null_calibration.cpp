@@ -110,5 +110,50 @@ TEST(NullCalibration, IsRefusedForAnotherReduction) {
   EXPECT_THROW(analysis::requireCalibrationFits(o), InputError);
 }
 
+// What model-form error alone does to an estimate (its offsets on the null pairs) is added to the
+// standard error of that candidate's presence parameter, and to nothing else.
+TEST(NullCalibration, ModelFormOffsetsWidenOnlyTheirPresenceParameter) {
+  analysis::DiagnosisOptions o;
+  analysis::NullCalibration c;
+  c.largest_held_out_pct = {1.0, 2.0, 3.0};
+  c.presence_offsets["inflation_lag"]["tau_s"] = {0.3, -0.4, 0.5};
+  o.calibration = c;
+  const double model_form = std::sqrt((0.09 + 0.16 + 0.25) / 3.0);
+  EXPECT_NEAR(analysis::modelFormVariance(c, "inflation_lag", "tau_s"), model_form * model_form, 1e-15);
+  EXPECT_TRUE(std::isnan(analysis::modelFormVariance(c, "inflation_lag", "other")));
+  auto verdict = [](const std::string& label) {
+    analysis::CandidateVerdict v;
+    v.candidate.label = label;
+    v.candidate.fitted = {{"tau_s", 0.5, 0.0, 3.0, 0.0, true, "s"}};
+    v.params = {{"tau_s", "s", 1.0, 0.1, 0.0, false, 10.0}};
+    return v;
+  };
+  analysis::CandidateVerdict lag = verdict("inflation_lag"), other = verdict("pitch_damping");
+  analysis::scoreCandidate(lag, {}, o);
+  analysis::scoreCandidate(other, {}, o);
+  EXPECT_NEAR(lag.params[0].model_form_std_error, model_form, 1e-12);
+  EXPECT_NEAR(lag.params[0].std_error, std::hypot(0.1, model_form), 1e-12);
+  EXPECT_NEAR(lag.params[0].z, 1.0 / std::hypot(0.1, model_form), 1e-9);
+  EXPECT_DOUBLE_EQ(other.params[0].std_error, 0.1) << "no offsets for this candidate: nothing added";
+  EXPECT_TRUE(std::isnan(other.params[0].model_form_std_error));
+}
+
+TEST(NullCalibration, ReadsPresenceOffsetsOnePerNullPair) {
+  const test::TempDir dir("null_calibration_offsets");
+  const std::string path = (dir.path() / "cal.yaml").string();
+  const std::string head = "format: pds-null-calibration/1\ndomain: segmented\nparafoil_pitch: true_parafoil_pitch\n"
+                           "largest_held_out_pct: [1, 2, 3]\nheld_out_pct: {}\n";
+  std::ofstream(path) << head << "presence_offsets: {\"inflation_lag\": {tau_s: [0.1, 0.2, 0.3]}}\n";
+  const analysis::NullCalibration c = analysis::loadNullCalibration(path);
+  EXPECT_EQ(c.presence_offsets.at("inflation_lag").at("tau_s").size(), 3u);
+  std::ofstream(path) << head << "presence_offsets: {\"inflation_lag\": {tau_s: [0.1, 0.2]}}\n";
+  try {
+    analysis::loadNullCalibration(path);
+    FAIL() << "offsets of the wrong length were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("presence_offsets.inflation_lag.tau_s"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace pds

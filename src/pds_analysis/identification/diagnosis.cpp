@@ -150,6 +150,16 @@ void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>&
     pe.std_error = std::sqrt(pe.std_error * pe.std_error + jack_var);
     if (std::isfinite(pe.z)) pe.z = std::abs(pe.value - pe.null_value) / std::max(pe.std_error, 1e-300);
   }
+  // Nor does it see how the model's form biases the estimate: with a calibration that measured it,
+  // the presence parameter's mean square offset on the null pairs is added.
+  for (ParameterEstimate& pe : v.params) {
+    if (!opt.calibration || !std::isfinite(pe.std_error)) continue;
+    const double var = modelFormVariance(*opt.calibration, v.candidate.label, pe.name);
+    if (!std::isfinite(var)) continue;
+    pe.model_form_std_error = std::sqrt(var);
+    pe.std_error = std::hypot(pe.std_error, pe.model_form_std_error);
+    if (std::isfinite(pe.z)) pe.z = std::abs(pe.value - pe.null_value) / std::max(pe.std_error, 1e-300);
+  }
   double best_z = 0.0;
   for (const ParameterEstimate& pe : v.params)
     if (std::isfinite(pe.z)) best_z = std::max(best_z, pe.z);

@@ -103,6 +103,9 @@ struct ParameterEstimate {
   // The part of std_error from the state the runs start from (start_state_error.hpp); NaN where
   // not measured (the table refitted jointly, or a perturbed start that does not run).
   double start_state_std_error = NAN;
+  // The part from model-form error, with a calibration that measured it (modelFormVariance): how far
+  // this presence parameter's estimate moves on the null pairs with no effect present. NaN: none.
+  double model_form_std_error = NAN;
 };
 
 struct WhereItActs {

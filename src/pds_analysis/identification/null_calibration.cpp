@@ -108,11 +108,22 @@ double predictiveBound(const std::vector<double>& null, double alpha) {
   return m.mean + 0.5 * (lo + hi) * predictiveScale(m);
 }
 
+double modelFormVariance(const NullCalibration& c, const std::string& label, const std::string& parameter) {
+  const auto l = c.presence_offsets.find(label);
+  if (l == c.presence_offsets.end()) return NAN;
+  const auto p = l->second.find(parameter);
+  if (p == l->second.end() || p->second.empty()) return NAN;
+  double s = 0.0;
+  for (double o : p->second) s += o * o;
+  return s / static_cast<double>(p->second.size());
+}
+
 NullCalibration loadNullCalibration(const std::string& path) {
   const YamlFields f(path);
   const YAML::Node root = f.loadFile(path);
   if (!root.IsMap()) f.fail("", "expected a map (format: pds-null-calibration/1)");
-  f.onlyKeys(root, {"format", "domain", "segment_window_s", "parafoil_pitch", "generated_by", "largest_held_out_pct", "held_out_pct"}, "");
+  f.onlyKeys(root, {"format", "domain", "segment_window_s", "parafoil_pitch", "generated_by", "largest_held_out_pct", "held_out_pct",
+                    "presence_offsets"}, "");
   if (f.text(root, "format", "") != "pds-null-calibration/1")
     f.fail("format", "expected pds-null-calibration/1, got '" + f.text(root, "format", "") + "'");
   NullCalibration c;
@@ -144,6 +155,20 @@ NullCalibration loadNullCalibration(const std::string& path) {
     if (c.held_out_pct[label].size() != c.largest_held_out_pct.size())
       f.fail(YamlFields::join("held_out_pct", label), "expected one value per null pair (" +
                                                          std::to_string(c.largest_held_out_pct.size()) + ")");
+  }
+  if (root["presence_offsets"]) {
+    const YAML::Node offsets = f.requireMap(root, "presence_offsets", "");
+    for (const auto& kv : offsets) {
+      const std::string label = f.key(kv.first, "presence_offsets");
+      const std::string at = YamlFields::join("presence_offsets", label);
+      const YAML::Node params = f.requireMap(offsets, label, "presence_offsets");
+      for (const auto& pv : params) {
+        const std::string name = f.key(pv.first, at);
+        std::vector<double>& v = c.presence_offsets[label][name] = f.numbers(params, name, at);
+        if (v.size() != c.largest_held_out_pct.size())
+          f.fail(YamlFields::join(at, name), "expected one value per null pair (" + std::to_string(c.largest_held_out_pct.size()) + ")");
+      }
+    }
   }
   std::transform(c.largest_held_out_pct.begin(), c.largest_held_out_pct.end(), c.largest_held_out_pct.begin(), clippedHeldOut);
   for (auto& [label, v] : c.held_out_pct) std::transform(v.begin(), v.end(), v.begin(), clippedHeldOut);

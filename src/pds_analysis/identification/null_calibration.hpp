@@ -24,7 +24,14 @@ struct NullCalibration {
   // any candidate (the gain a verdict would have named), clipped to [-100, 100].
   std::map<std::string, std::vector<double>> held_out_pct;
   std::vector<double> largest_held_out_pct;
+  // Optional: per candidate label and presence parameter, its fitted value less its null value on
+  // each null pair: how far model-form error alone moves the estimate (modelFormVariance).
+  std::map<std::string, std::map<std::string, std::vector<double>>> presence_offsets;
 };
+
+// The mean square of a presence parameter's offsets on the null pairs (bias and spread together: the
+// truth there is the null value); NaN when the calibration has none for this candidate and parameter.
+double modelFormVariance(const NullCalibration& c, const std::string& label, const std::string& parameter);
 
 // Reads pds-null-calibration/1 YAML; pds::InputError naming the file and key.
 NullCalibration loadNullCalibration(const std::string& path);

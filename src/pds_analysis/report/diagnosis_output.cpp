@@ -24,6 +24,7 @@ nlohmann::json candidateJson(const CandidateVerdict& v) {
     params[p.name] = p.value;
     estimates.push_back({{"name", p.name}, {"value", p.value}, {"std_error", finiteOrNull(p.std_error)},
                          {"start_state_std_error", finiteOrNull(p.start_state_std_error)},
+                         {"model_form_std_error", finiteOrNull(p.model_form_std_error)},
                          {"null_value", p.null_value}, {"z", finiteOrNull(p.z)}, {"at_bound", p.at_bound}, {"unit", p.unit}});
   }
   nlohmann::json j = {{"effect", v.candidate.effect},
@@ -374,8 +375,13 @@ void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<Diag
     h << "<tr" << (v.significant ? " class=\"sig\"" : "") << "><td>" << i + 1 << "</td><td class=\"l\">" << esc(v.candidate.label)
       << "</td><td class=\"l\">";
     for (const ParameterEstimate& p : v.params)
+    {
       h << esc(p.name) << " = " << significantText(p.value, 4) << " &plusmn; " << significantText(p.std_error, 2) << " "
-        << esc(p.unit) << "<br>";
+        << esc(p.unit);
+      if (std::isfinite(p.model_form_std_error))
+        h << " (of which model form &plusmn; " << significantText(p.model_form_std_error, 2) << ", from the calibration)";
+      h << "<br>";
+    }
     if (v.failed) h << "failed: " << esc(v.failure);
     if (v.inert) h << "not fitted: the cost does not change anywhere in its range";
     h << "</td><td>" << cost(v.cost_before) << "</td><td>" << significantText(v.cost_after, 4, v.cost_before) << "</td><td>"
