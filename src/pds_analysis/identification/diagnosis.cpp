@@ -10,6 +10,7 @@
 #include "pds_common/angles.hpp"
 #include "pds_analysis/identification/aero_fit.hpp"
 #include "pds_analysis/identification/candidate_judge.hpp"
+#include "pds_analysis/identification/fit_problem.hpp"
 #include "pds_analysis/comparison/noise_floor.hpp"
 #include "pds_analysis/comparison/record_scenario.hpp"
 #include "pds_analysis/comparison/segmented_track.hpp"
@@ -36,9 +37,8 @@ LmResult jointFit(const std::vector<DiagnosisFlight>& flights, const EffectCandi
                   const DiagnosisOptions& opt, CandidateVerdict& v) {
   const aero::AeroTable& table = flights[0].scenario.aero;
   FitBounds b = refitBounds(table, opt);
-  FittedEffect fe{cand.effect, cand.settings, {}};
-  for (std::size_t i = 0; i < cand.fitted.size(); ++i)
-    fe.fitted.push_back({cand.fitted[i].name, cand.fitted[i].lower, cand.fitted[i].upper, start[i]});
+  FittedEffect fe = fittedEffectOf(cand);
+  for (std::size_t i = 0; i < fe.fitted.size(); ++i) fe.fitted[i].start = start[i];
   b.effects = {fe};
   const AeroFitResult r = fitAeroTable(fitFlightsOf(flights), table, b, refitOptions(opt, 1));
   LmResult out;

@@ -177,8 +177,9 @@ DiagnosisResult diagnoseEquationError(const std::vector<DiagnosisFlight>& flight
 std::vector<double> fittedValues(const CandidateVerdict& v);
 dynamics::EffectSpec fittedSpec(const CandidateVerdict& v);
 
-// Shared by both domains. The jackknife spread of the subset fits added to the standard errors,
-// then the score and significance of `v` (its params and held-out reduction filled in).
+// The candidate judge's last step (candidate_judge.hpp). The jackknife spread of the subset fits
+// and (with a calibration that measured it) the model-form part added to the standard errors, then
+// the score and significance of `v` (its params and held-out reduction filled in).
 void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>& subset_estimates,
                     const DiagnosisOptions& options);
 void rankCandidates(std::vector<CandidateVerdict>& ranking);  // best first, failed last
