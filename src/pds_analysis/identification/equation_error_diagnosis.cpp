@@ -70,9 +70,9 @@ double viewFloor(const std::vector<DiagnosisFlight>& given, const DiagnosisOptio
     all.push_back(all.size());
   }
   const EquationErrorView view(own, given[0].scenario.aero);
-  FitProblem floor(view, all);
-  floor.table = tableParams(own, given[0].scenario.aero, opt);
-  return nuisanceBaseCost(floor, opt);
+  FitProblem own_drops(view, all);
+  own_drops.table = tableParams(own, given[0].scenario.aero, opt);
+  return nuisanceBaseCost(own_drops, opt);
 }
 }  // namespace
 
