@@ -3,6 +3,7 @@
 // inside; degrees appear only in the record's columns and metadata.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,14 @@ inline const char* name(ParafoilPitchSource s) {
                                                       : "vehicle_pitch";
 }
 inline const char* name(WindGapPolicy p) { return p == WindGapPolicy::kInterpolate ? "interpolate" : "ground_velocity"; }
+inline constexpr ParafoilPitchSource kParafoilPitchSources[] = {
+    ParafoilPitchSource::kVehiclePitch, ParafoilPitchSource::kTrueParafoilPitch, ParafoilPitchSource::kLineAxisPitch};
+// The source of that name (name(s) == n); nullopt for any other name.
+inline std::optional<ParafoilPitchSource> parafoilPitchByName(const std::string& n) {
+  for (const ParafoilPitchSource s : kParafoilPitchSources)
+    if (n == name(s)) return s;
+  return std::nullopt;
+}
 
 inline constexpr double kDefaultWindUnreliableAlpha_rad = 30.0 * 3.14159265358979323846 / 180.0;
 // Below this S' the coefficients are NaN: before stage 1 there is no canopy, and in the first instant

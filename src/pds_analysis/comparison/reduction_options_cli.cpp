@@ -22,10 +22,9 @@ void addChoice(CLI::App& app, const std::string& flag, Enum& target, const std::
 void addReductionOptions(CLI::App& app, CompareOptions& o) {
   using replay::ParafoilPitchSource;
   using replay::WindGapPolicy;
-  addChoice(app, "--parafoil-pitch", o.parafoil_pitch,
-            {{name(ParafoilPitchSource::kVehiclePitch), ParafoilPitchSource::kVehiclePitch},
-             {name(ParafoilPitchSource::kTrueParafoilPitch), ParafoilPitchSource::kTrueParafoilPitch},
-             {name(ParafoilPitchSource::kLineAxisPitch), ParafoilPitchSource::kLineAxisPitch}},
+  std::map<std::string, ParafoilPitchSource> pitch_sources;
+  for (const ParafoilPitchSource p : replay::kParafoilPitchSources) pitch_sources[name(p)] = p;
+  addChoice(app, "--parafoil-pitch", o.parafoil_pitch, pitch_sources,
             "the pitch in the parafoil alpha, flight and model alike: vehicle_pitch (the study's alpha formula as "
             "written), true_parafoil_pitch (the vehicle's body z axis in the plane of the air velocity, the study's "
             "correction for relative yaw) or line_axis_pitch (the suspension-line axis, the hanging angle turned with "

@@ -45,7 +45,6 @@ struct TableProblem {
                                std::min(o.fd_step, kMaxFdFraction * (b.upper[i] - b.lower[i])), 0.0});
     problem.effects = b.effects;
     problem.base_table = &prior;
-    names = problem.names();
     lo = problem.lower();
     hi = problem.upper();
     x0 = problem.start();
@@ -55,10 +54,9 @@ struct TableProblem {
   std::vector<std::size_t> fit;  // entry indices
   const CompareOptions* compare;
   FitProblem problem;
-  std::vector<std::string> names;  // per parameter: name, bounds, start (the problem's)
-  std::vector<double> lo, hi, x0;
+  std::vector<double> lo, hi, x0;  // per parameter: the problem's bounds and start
 
-  std::size_t size() const { return names.size(); }
+  std::size_t size() const { return x0.size(); }
   std::size_t tableCount() const { return fit.size(); }
   aero::AeroTable tableAt(const std::vector<double>& x) const { return problem.tableAt(x); }
   std::vector<dynamics::EffectSpec> effectsAt(const std::vector<double>& x) const { return problem.effectsAt(x); }
@@ -70,7 +68,6 @@ struct TableProblem {
   }
   // Flights in parallel on up to `threads` threads; rows stacked in flight order.
   bool residuals(const std::vector<double>& x, std::vector<double>& r, int threads = 1) const {
-    throwIfInterrupted();
     return problem.residuals(x, r, threads);
   }
   double cost(const std::vector<double>& x) const { return problem.cost(x); }
@@ -174,12 +171,8 @@ struct MethodOutcome {
 };
 
 LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const AeroFitOptions& o) {
-  LmProblem p;
-  p.names = tp.names;
-  p.lower = tp.lo;
-  p.upper = tp.hi;
-  p.fd_step = tp.problem.fdSteps();
-  p.x0 = x0;
+  // The problem's own rows and steps; with finite differences the columns already run in parallel.
+  LmProblem p = tp.problem.lm(x0);
   if (o.jacobian == JacobianMethod::kSensitivities) {
     const std::vector<double> steps = p.fd_step;
     const int threads = o.lm.threads;
@@ -189,9 +182,6 @@ LmProblem lmProblem(const TableProblem& tp, const std::vector<double>& x0, const
     p.jacobian = [&tp, steps, threads](const std::vector<double>& x, const std::vector<double>& r, Eigen::MatrixXd& J) {
       return tp.jacobian(x, r, steps, threads, J);
     };
-  } else {
-    // The difference columns already run in parallel.
-    p.residuals = [&tp](const std::vector<double>& x, std::vector<double>& r) { return tp.residuals(x, r); };
   }
   return p;
 }
@@ -629,7 +619,7 @@ AeroFitResult fitAeroTable(const std::vector<FitFlight>& flights, const aero::Ae
                                        k < at_bound.size() && at_bound[k]});
       ++k;
     }
-  res.fitted_names = all.names;
+  res.fitted_names = all.problem.names();
   if (cov.rows() != static_cast<Eigen::Index>(all.size()) && o.method == FitMethod::kTrendline) {
     cov = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(se.size()), static_cast<Eigen::Index>(se.size()));
     for (std::size_t k = 0; k < se.size(); ++k) cov(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k)) = se[k] * se[k];

@@ -126,12 +126,12 @@ bool allResiduals(const ResidualView& view, const std::vector<dynamics::EffectSp
   }
   return true;
 }
+}  // namespace
 
-void keepLargest(std::vector<std::pair<std::string, double>>& v) {
+void keepLargestConfounding(std::vector<std::pair<std::string, double>>& v) {
   std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   v.resize(std::min(v.size(), kConfoundedShown));
 }
-}  // namespace
 
 double nuisanceBaseCost(const FitProblem& base, const DiagnosisOptions& opt, aero::AeroTable* fitted) {
   if (base.table.empty()) {
@@ -249,7 +249,7 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
         }
         v.confounded.emplace_back(s.nuisance_table[k].entry.name, best);
       }
-    keepLargest(v.confounded);
+    keepLargestConfounding(v.confounded);
   }
 
   // Held out: the candidate fitted (with the nuisance entries) without the test part, then the test
@@ -379,7 +379,7 @@ std::vector<std::pair<std::string, double>> tableConfounding(const ResidualView&
     }
     out.emplace_back(entries[e].name, best);
   }
-  keepLargest(out);
+  keepLargestConfounding(out);
   return out;
 }
 

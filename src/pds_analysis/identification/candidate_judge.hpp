@@ -53,6 +53,8 @@ WhereItActs whereItActs(const ResidualView& view, const CandidateVerdict& leader
 // |correlation| of the leader's Jacobian columns with each table entry's (the five largest).
 std::vector<std::pair<std::string, double>> tableConfounding(const ResidualView& view, const CandidateVerdict& leader,
                                                              int threads, long& simulations);
+// Sorts table-entry confounding largest first and keeps the five largest (what a verdict shows).
+void keepLargestConfounding(std::vector<std::pair<std::string, double>>& confounded);
 // The base model's residual signature into res (channel, stage, alpha bin), `table` as above.
 void residualSignature(const ResidualView& view, const aero::AeroTable* table, DiagnosisResult& res);
 

@@ -63,8 +63,7 @@ LmResult jointFit(const std::vector<DiagnosisFlight>& flights, const EffectCandi
       }
       v.confounded.emplace_back(r.fitted_names[e], best);
     }
-  std::sort(v.confounded.begin(), v.confounded.end(), [](const auto& a, const auto& c) { return a.second > c.second; });
-  v.confounded.resize(std::min<std::size_t>(v.confounded.size(), 5));
+  keepLargestConfounding(v.confounded);
   return out;
 }
 

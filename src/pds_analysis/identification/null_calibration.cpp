@@ -135,15 +135,10 @@ NullCalibration loadNullCalibration(const std::string& path) {
   if (root["segment_window_s"]) c.segment_window_s = f.positive(root, "segment_window_s", "");
   // The gains depend on how the flights were reduced (the parafoil alpha above all).
   const std::string pitch = f.text(root, "parafoil_pitch", "");
-  bool known = false;
-  for (const replay::ParafoilPitchSource p : {replay::ParafoilPitchSource::kTrueParafoilPitch, replay::ParafoilPitchSource::kVehiclePitch,
-                                              replay::ParafoilPitchSource::kLineAxisPitch})
-    if (pitch == replay::name(p)) {
-      c.parafoil_pitch = p;
-      known = true;
-    }
-  if (!known)
+  const std::optional<replay::ParafoilPitchSource> source = replay::parafoilPitchByName(pitch);
+  if (!source)
     f.fail("parafoil_pitch", "expected true_parafoil_pitch, vehicle_pitch or line_axis_pitch, got '" + pitch + "'");
+  c.parafoil_pitch = *source;
   if (root["generated_by"]) c.generated_by = f.text(root, "generated_by", "");
   c.largest_held_out_pct = f.numbers(root, "largest_held_out_pct", "");
   if (c.largest_held_out_pct.size() < 3)

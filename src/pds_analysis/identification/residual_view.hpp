@@ -33,7 +33,6 @@ class ResidualView {
  public:
   virtual ~ResidualView() = default;
   virtual std::size_t flightCount() const = 0;
-  virtual const std::string& flightName(std::size_t k) const = 0;
   virtual const ResidualLayout& layout(std::size_t k) const = 0;
   // The model's table (every flight's).
   virtual const aero::AeroTable& table() const = 0;
@@ -67,15 +66,12 @@ class TrajectoryView : public ResidualView {
  public:
   TrajectoryView(std::vector<OutputErrorFlight> flights, const CompareOptions& o);
   std::size_t flightCount() const override { return flights_.size(); }
-  const std::string& flightName(std::size_t k) const override { return flights_[k].target->name; }
   const ResidualLayout& layout(std::size_t k) const override { return *flights_[k].layout; }
   const aero::AeroTable& table() const override { return flights_.front().scenario->aero; }
   bool residuals(std::size_t k, const std::vector<dynamics::EffectSpec>& extra, const aero::AeroTable* table,
                  std::vector<double>& r) const override;
   long simulationsPerEvaluation() const override { return 1; }
   double effectStepOfSpan() const override { return 1e-3; }
-  const OutputErrorFlight& flight(std::size_t k) const { return flights_[k]; }
-  const CompareOptions& compare() const { return o_; }
 
  private:
   std::vector<OutputErrorFlight> flights_;
@@ -87,7 +83,6 @@ class EquationErrorView : public ResidualView {
  public:
   EquationErrorView(const std::vector<EquationErrorFlight>& flights, const aero::AeroTable& table);
   std::size_t flightCount() const override { return flights_->size(); }
-  const std::string& flightName(std::size_t k) const override { return (*flights_)[k].name; }
   const ResidualLayout& layout(std::size_t k) const override { return layouts_[k]; }
   const aero::AeroTable& table() const override { return table_; }
   bool residuals(std::size_t k, const std::vector<dynamics::EffectSpec>& extra, const aero::AeroTable* table,
@@ -95,7 +90,6 @@ class EquationErrorView : public ResidualView {
   long simulationsPerEvaluation() const override { return 0; }
   // A window edge must cross samples to change anything.
   double effectStepOfSpan() const override { return 1e-2; }
-  const EquationErrorFlight& flight(std::size_t k) const { return (*flights_)[k]; }
 
  private:
   const std::vector<EquationErrorFlight>* flights_;

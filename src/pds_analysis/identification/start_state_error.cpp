@@ -22,7 +22,7 @@ std::vector<Direction> directions() {
 // The run that scores each residual entry (the segment's window, or the one free run), and how many
 // runs there are.
 std::vector<std::size_t> runOfEntries(const DiagnosisFlight& f, std::size_t& runs) {
-  std::vector<std::size_t> run(f.layout.t_rel_s.size(), 0);
+  std::vector<std::size_t> run(f.layout.size(), 0);
   runs = 1;
   if (!(f.segment_window_s > 0.0)) return run;
   const SegmentWindows w{f.segment_window_s, {}};
@@ -36,7 +36,7 @@ std::vector<double> startStateVariance(const std::vector<DiagnosisFlight>& fligh
                                        const std::vector<dynamics::EffectSpec>& with, const Eigen::MatrixXd& J,
                                        const std::vector<double>& r0, const CompareOptions& o, long& simulations) {
   std::size_t rows = 0;
-  for (const DiagnosisFlight& f : flights) rows += f.layout.t_rel_s.size();
+  for (const DiagnosisFlight& f : flights) rows += f.layout.size();
   if (rows != r0.size() || static_cast<Eigen::Index>(rows) != J.rows() || J.cols() == 0) return {};
   const Eigen::MatrixXd normal_pinv = (J.transpose() * J).completeOrthogonalDecomposition().pseudoInverse();
   Eigen::VectorXd variance = Eigen::VectorXd::Zero(J.cols());
@@ -53,7 +53,7 @@ std::vector<double> startStateVariance(const std::vector<DiagnosisFlight>& fligh
       e.pitch_rad *= sigma;
       e.vel_ned_mps *= sigma;
       ++simulations;
-      if (!flightResiduals(f, with, o, r, nullptr, &e) || r.size() != f.layout.t_rel_s.size()) return {};
+      if (!flightResiduals(f, with, o, r, nullptr, &e) || r.size() != f.layout.size()) return {};
       // J^T S e, run by run: each run's start carries an error of its own.
       std::vector<Eigen::VectorXd> moved(runs, Eigen::VectorXd::Zero(J.cols()));
       for (std::size_t i = 0; i < r.size(); ++i) {
@@ -62,7 +62,7 @@ std::vector<double> startStateVariance(const std::vector<DiagnosisFlight>& fligh
       }
       for (const Eigen::VectorXd& jt_dr : moved) variance += (normal_pinv * jt_dr).cwiseAbs2();
     }
-    first_row += static_cast<Eigen::Index>(f.layout.t_rel_s.size());
+    first_row += static_cast<Eigen::Index>(f.layout.size());
   }
   return std::vector<double>(variance.data(), variance.data() + variance.size());
 }
