@@ -31,3 +31,17 @@ catkin_add_gtest(test_foreign_trim_refit ${PROJECT_SOURCE_DIR}/test/foreign/test
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_foreign_trim_refit pds_foreign pds_analysis ${GTEST_MAIN_LIBRARIES})
 target_compile_definitions(test_foreign_trim_refit PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# How far each case's effect moves its records against the model-form error (the instrument:
+# pds_analysis' cost; the records: the foreign model).
+add_library(pds_foreign_footprint STATIC EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/foreign/bench_footprint.cpp)
+target_link_libraries(pds_foreign_footprint PUBLIC pds_foreign pds_analysis)
+add_executable(pds_bench_footprint EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/foreign/pds_bench_footprint.cpp)
+target_link_libraries(pds_bench_footprint PRIVATE pds_foreign_footprint)
+set_target_properties(pds_bench_footprint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+add_dependencies(tests pds_bench_footprint)
+
+catkin_add_gtest(test_bench_footprint ${PROJECT_SOURCE_DIR}/test/foreign/test_bench_footprint.cpp
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_bench_footprint pds_foreign_footprint ${GTEST_MAIN_LIBRARIES})
+target_compile_definitions(test_bench_footprint PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,6 +10,7 @@
 #        arguments), FOREIGN_BENCH_REDUCTION_ARGS (reduction choices, e.g. "--parafoil-pitch vehicle_pitch",
 #        given to pds_diagnose and pds_compare alike), FOREIGN_BENCH_NO_COMPARE=1 (no pds_compare per
 #        case, no table).
+# OUT/footprint.tsv: each case's footprint against the model-form error (test/foreign/bench_footprint.hpp).
 # Per case: OUT/DOMAIN/CASE/ (pds_diagnose), CASE.leader_overlay.yaml and CASE.compare/ (pds_compare of
 # the pair without and with the leader, for the cost per flight), logs beside them.
 set -euo pipefail
@@ -18,7 +19,7 @@ build=${PDS_BUILD_DIR:-$root/build}
 bin=$build/devel/lib/pds
 out=${1:-$build/foreign_bench}
 domains=${FOREIGN_BENCH_DOMAINS:-trajectory}
-for tool in pds_foreign_drop pds_diagnose; do
+for tool in pds_foreign_drop pds_bench_footprint pds_diagnose; do
   [ -x "$bin/$tool" ] || { echo "run_foreign_bench: $bin/$tool not built (build with PDS_BUILD_TESTS=1)" >&2; exit 1; }
 done
 mkdir -p "$out"
@@ -26,6 +27,10 @@ manifest=${FOREIGN_BENCH_MANIFEST:-$root/test/foreign/bench.yaml}
 read -r -a extra_args <<< "${FOREIGN_BENCH_ARGS:-}"
 read -r -a reduction_args <<< "${FOREIGN_BENCH_REDUCTION_ARGS:-}"
 "$bin/pds_foreign_drop" --bench "$manifest" --out "$out/records"
+# How far each case's effect moves its records against the model-form error (the table's column).
+"$bin/pds_bench_footprint" --bench "$manifest" --model "$root/config/v132.yaml" --work "$out/footprint_records" \
+  > "$out/footprint.tsv.tmp" 2> "$out/footprint.log" && mv "$out/footprint.tsv.tmp" "$out/footprint.tsv" \
+  || { echo "run_foreign_bench: pds_bench_footprint failed, see $out/footprint.log" >&2; exit 1; }
 for domain in $domains; do
   mkdir -p "$out/$domain"
   while IFS=$'\t' read -r id expect low high low_alpha high_alpha comparable; do

@@ -93,7 +93,8 @@ std::vector<DiagnosisFlight> refitTable(const std::vector<DiagnosisFlight>& flig
   return refitted;
 }
 
-// The flights scored in the segmented view: their cost_before anew, in that view.
+}  // namespace
+
 std::vector<DiagnosisFlight> inSegmentedView(const std::vector<DiagnosisFlight>& given, const DiagnosisOptions& opt) {
   std::vector<DiagnosisFlight> out = given;
   for (DiagnosisFlight& f : out) {
@@ -107,8 +108,6 @@ std::vector<DiagnosisFlight> inSegmentedView(const std::vector<DiagnosisFlight>&
   }
   return out;
 }
-
-}  // namespace
 
 std::vector<FitFlight> fitFlightsOf(const std::vector<DiagnosisFlight>& flights) {
   std::vector<FitFlight> out;

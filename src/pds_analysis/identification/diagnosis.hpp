@@ -196,6 +196,10 @@ struct SignatureTally {
 // verdict and explanation from the ranking, costs and noise floor.
 void concludeDiagnosis(DiagnosisResult& result, const DiagnosisOptions& options);
 
+// The flights scored in the segmented view (opt.segment_window_s): their hidden restart pitches
+// estimated and their cost_before anew, in that view. Throws when the base model diverges in a window.
+std::vector<DiagnosisFlight> inSegmentedView(const std::vector<DiagnosisFlight>& given, const DiagnosisOptions& opt);
+
 // The residual vector of one flight with extra effects (false when the simulation diverged), its
 // runs started from the record's state plus `offset` (if given).
 bool flightResiduals(const DiagnosisFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,
