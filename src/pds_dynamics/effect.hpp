@@ -82,6 +82,12 @@ class Effect {
   // Times where the effect switches abruptly (the integrator is restarted there), given the
   // realised schedule; default none.
   virtual std::vector<double> switchTimes(const staging::StageSchedule& /*realised*/) const { return {}; }
+  // False only when the effect changes nothing at all (not a force, not a sensor, not a switch
+  // time) over the run [t0_s, t1_s] of a scenario with schedule `planned`: a run there is the run
+  // without it, to the bit. Default true (it may act anywhere).
+  virtual bool mayActWithin(const staging::StageSchedule& /*planned*/, double /*t0_s*/, double /*t1_s*/) const {
+    return true;
+  }
 
  protected:
   void declare(EffectParameter p) { params_.push_back(std::move(p)); }

@@ -24,6 +24,14 @@ class StageDragSpike final : public Effect {
     if (stage_index_ < 0 || static_cast<std::size_t>(stage_index_) >= realised.stages.size()) return {};
     return {realised.stages[static_cast<std::size_t>(stage_index_)].start_s + duration_s_};
   }
+  bool mayActWithin(const staging::StageSchedule& planned, double t0_s, double t1_s) const override {
+    if (!staging::allTimeTriggered(planned)) return true;
+    if (stage_index_ < 0 || static_cast<std::size_t>(stage_index_) >= planned.stages.size()) return false;
+    const staging::StageSpan s = staging::stageSpan(planned, static_cast<std::size_t>(stage_index_));
+    // Active from the stage's start for duration_s (or until the next stage); its switch time is
+    // the end of that, inside the same closed interval.
+    return t1_s >= s.start_s && t0_s <= s.start_s + duration_s_;
+  }
 
  private:
   void parametersChanged() override {

@@ -17,6 +17,12 @@ class StageLiftLoss final : public Effect {
   void modifyCanopyAero(const EffectContext& ctx, aero::AeroCoefficients& c) const override {
     if (ctx.stage == stage_index_) c.CL *= factor_;
   }
+  bool mayActWithin(const staging::StageSchedule& planned, double t0_s, double t1_s) const override {
+    if (!staging::allTimeTriggered(planned)) return true;
+    if (stage_index_ < 0 || static_cast<std::size_t>(stage_index_) >= planned.stages.size()) return false;
+    const staging::StageSpan s = staging::stageSpan(planned, static_cast<std::size_t>(stage_index_));
+    return t1_s >= s.start_s && t0_s <= s.end_s;
+  }
 
  private:
   void parametersChanged() override {

@@ -77,6 +77,18 @@ AreaNow areaNow(const StageSchedule& s, double t_s) {
   return {areaAt(s, t_s), ramping ? (st.area_m2 - prev) / st.inflate_s : 0.0, k, st.start_s};
 }
 
+bool allTimeTriggered(const StageSchedule& schedule) {
+  for (const Trigger& t : schedule.triggers)
+    if (t.kind != TriggerKind::kTime) return false;
+  return true;
+}
+
+StageSpan stageSpan(const StageSchedule& schedule, std::size_t index) {
+  const double start = schedule.stages.at(index).start_s;
+  const double end = index + 1 < schedule.stages.size() ? schedule.stages[index + 1].start_s : INFINITY;
+  return {start, end};
+}
+
 int stageIndexAt(const StageSchedule& schedule, double t_s) {
   int k = -1;
   for (std::size_t i = 0; i < schedule.stages.size(); ++i)

@@ -60,6 +60,15 @@ struct AreaNow {
 };
 AreaNow areaNow(const StageSchedule& schedule, double t_s);
 
+// Every stage starts at its start_s (time triggers only): the realised schedule is the planned one.
+bool allTimeTriggered(const StageSchedule& schedule);
+// When stage `index` (0-based) is in progress under such a schedule: [start, next start), the
+// last stage to +infinity.
+struct StageSpan {
+  double start_s, end_s;
+};
+StageSpan stageSpan(const StageSchedule& schedule, std::size_t index);
+
 // Index of the stage whose start is the latest one <= t_s, or -1 before stage 1.
 int stageIndexAt(const StageSchedule& schedule, double t_s);
 

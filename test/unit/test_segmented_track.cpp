@@ -1,6 +1,7 @@
 // The segmented view (segmented_track.hpp): its windows score every sample once, a window as long
-// as the flight is the free flight, and the restarts' hidden relative pitch is recovered from the
-// record of a drop whose states are known.
+// as the flight is the free flight, the restarts' hidden relative pitch is recovered from the
+// record of a drop whose states are known, and the windows a stage's effect cannot act in, taken
+// from the track without it, are that track's to the bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "pds_analysis/comparison/record_scenario.hpp"
 #include "pds_analysis/comparison/segmented_track.hpp"
 #include "pds_common/angles.hpp"
+#include "pds_dynamics/effect_registry.hpp"
 
 namespace pds {
 namespace {
@@ -78,6 +80,51 @@ TEST(SegmentedTrack, RecoversTheHiddenRelativePitchAtEachRestart) {
     EXPECT_NEAR(est[k] * kRadToDeg, at->rel_pitch_rad * kRadToDeg, 0.5) << "restart at " << starts[k] << " s";
   }
   EXPECT_GT(max_true * kRadToDeg, 0.5) << "the drop never swings: the test would not see a wrong estimate";
+}
+
+TEST(StageEffects, SayWhenTheyCannotAct) {
+  staging::StageSchedule sch;
+  sch.stages = {{10.0, 50.0, 2.0}, {20.0, 100.0, 2.0}, {30.0, 200.0, 2.0}};
+  const auto lift = dynamics::createEffects({{"stage_lift_loss", {{"stage", 2.0}, {"factor", 0.8}}}}, "test").front();
+  EXPECT_FALSE(lift->mayActWithin(sch, 0.0, 19.9));
+  EXPECT_TRUE(lift->mayActWithin(sch, 15.0, 20.0));
+  EXPECT_TRUE(lift->mayActWithin(sch, 29.0, 40.0));
+  EXPECT_FALSE(lift->mayActWithin(sch, 30.1, 40.0));
+  const auto spike =
+      dynamics::createEffects({{"stage_drag_spike", {{"stage", 3.0}, {"delta_CD", 0.2}, {"duration_s", 4.0}}}}, "test").front();
+  EXPECT_TRUE(spike->mayActWithin(sch, 33.0, 40.0));   // its switch time, 34 s
+  EXPECT_FALSE(spike->mayActWithin(sch, 34.1, 60.0));  // the last stage runs on; the spike does not
+  EXPECT_FALSE(spike->mayActWithin(sch, 0.0, 29.9));
+  sch.triggers = {{}, {}, {staging::TriggerKind::kDynamicPressureBelow, 500.0}};
+  EXPECT_TRUE(spike->mayActWithin(sch, 0.0, 29.9)) << "a stage started by dynamic pressure may start anywhere";
+}
+
+TEST(SegmentedTrack, WindowsAStageEffectCannotActInAreTheTrackWithoutItToTheBit) {
+  const dynamics::Scenario base = test::configScenario("p3d5_like.yaml");
+  const analysis::CompareOptions o = analysis::diagnosisCompareOptions();
+  const analysis::FlightTarget target = analysis::prepareFlight(test::syntheticFlight(base, {}, 11), o);
+  const dynamics::Scenario s = analysis::scenarioForRecord(base, target.record, target.reduction);
+  const analysis::SegmentWindows w{8.0, {}};
+  const analysis::ModelTrack without = analysis::segmentedTrack(s, {}, target, o, w);
+  for (const dynamics::EffectSpec& e :
+       {dynamics::EffectSpec{"stage_lift_loss", {{"stage", 3.0}, {"factor", 0.8}}},
+        dynamics::EffectSpec{"stage_drag_spike", {{"stage", 2.0}, {"delta_CD", 0.3}, {"duration_s", 2.0}}}}) {
+    dynamics::Scenario with = s;
+    with.effects.push_back(e);
+    const analysis::ModelTrack full = analysis::segmentedTrack(with, {}, target, o, w);
+    const analysis::SegmentReuse reuse{&without, dynamics::createEffects({e}, "test")};
+    const analysis::ModelTrack reused = analysis::segmentedTrack(with, {}, target, o, w, "reused", {}, &reuse);
+    std::size_t changed = 0, unchanged = 0;
+    for (std::size_t c = 0; c < analysis::kChannelCount; ++c)
+      for (std::size_t i = 0; i < target.t_rel_s.size(); ++i) {
+        const double a = full.values[c][i], b = reused.values[c][i];
+        ASSERT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << e.id << " channel " << c << " sample " << i;
+        if (std::isnan(a)) continue;
+        (a == without.values[c][i] ? unchanged : changed)++;
+      }
+    EXPECT_GT(changed, 0u) << e.id << " changes nothing: the test would not see a wrong reuse";
+    EXPECT_GT(unchanged, changed) << e.id << ": most windows hold no stage of it";
+  }
 }
 
 }  // namespace

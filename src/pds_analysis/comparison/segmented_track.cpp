@@ -113,7 +113,7 @@ std::vector<double> estimateRestartRelPitch(const dynamics::Scenario& scenario, 
 
 ModelTrack segmentedTrack(const dynamics::Scenario& scenario, const dynamics::EffectList& effects,
                           const FlightTarget& target, const CompareOptions& o, const SegmentWindows& w,
-                          std::string label, const StartStateOffset& offset) {
+                          std::string label, const StartStateOffset& offset, const SegmentReuse* reuse) {
   validateSegmentWindows(w, scenario);
   const std::vector<double> starts = segmentStarts(w, scenario.duration_s);
   ModelTrack out;
@@ -125,13 +125,19 @@ ModelTrack segmentedTrack(const dynamics::Scenario& scenario, const dynamics::Ef
     const double rel_pitch = k < w.restart_rel_pitch_rad.size() ? w.restart_rel_pitch_rad[k] : 0.0;
     const dynamics::Scenario s = restartedScenario(scenario, target, starts[k], run_s, rel_pitch, offset);
     if (!(s.duration_s * s.output_rate_hz >= 2.0)) break;
-    const ModelTrack run = windowRun(s, effects, target, o, scenario.release_time_s);
+    const double t0 = s.release_time_s, t1 = s.release_time_s + s.duration_s;
+    const bool from_base = reuse && reuse->base &&
+                           std::none_of(reuse->changed.begin(), reuse->changed.end(),
+                                        [&](const auto& e) { return e->mayActWithin(s.schedule, t0, t1); });
+    ModelTrack run;
+    if (!from_base) run = windowRun(s, effects, target, o, scenario.release_time_s);
+    const ChannelSeries& values = from_base ? reuse->base->values : run.values;
     for (std::size_t i = first; i < target.t_rel_s.size(); ++i) {
       const std::size_t seg = segmentOf(w, target.t_rel_s[i], starts.size());
       if (seg > k) break;
       first = i + 1;
       if (seg < k) continue;
-      for (std::size_t c = 0; c < kChannelCount; ++c) out.values[c][i] = run.values[c][i];
+      for (std::size_t c = 0; c < kChannelCount; ++c) out.values[c][i] = values[c][i];
     }
   }
   return out;

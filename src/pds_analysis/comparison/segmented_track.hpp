@@ -55,11 +55,21 @@ inline constexpr double kMaxRestartRelPitch_rad = 0.5;
 std::vector<double> estimateRestartRelPitch(const dynamics::Scenario& scenario, const FlightTarget& target,
                                             const CompareOptions& o, double window_s, int threads);
 
+// Windows taken from a track already run: `base` is the segmented track of the same target,
+// options, windows and offset for the scenario without the effects in `changed`. A window in whose
+// run none of them may act (Effect::mayActWithin) takes base's values: its run would give them to
+// the bit. A stage's effect is then simulated only in the windows that hold its stage.
+struct SegmentReuse {
+  const ModelTrack* base = nullptr;
+  dynamics::EffectList changed;
+};
+
 // The stitched model track: every sample from the window that scores it. Throws
 // dynamics::SimulationError when a window's run diverges.
 // Every run starts from the record's state plus `offset`.
 ModelTrack segmentedTrack(const dynamics::Scenario& scenario, const dynamics::EffectList& effects,
                           const FlightTarget& target, const CompareOptions& o, const SegmentWindows& w,
-                          std::string label = "model (segmented)", const StartStateOffset& offset = {});
+                          std::string label = "model (segmented)", const StartStateOffset& offset = {},
+                          const SegmentReuse* reuse = nullptr);
 
 }  // namespace pds::analysis

@@ -1,6 +1,7 @@
 #include "pds_analysis/identification/residual_view.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "pds_common/interruption.hpp"
@@ -28,8 +29,13 @@ ResidualLayout outputErrorLayout(const FlightTarget& t, const CompareOptions& o)
   return l;
 }
 
+SegmentWindows segmentWindowsOf(const OutputErrorFlight& f) {
+  return {f.segment_window_s, f.segment_rel_pitch_rad ? *f.segment_rel_pitch_rad : std::vector<double>{}};
+}
+
 bool outputErrorResiduals(const OutputErrorFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,
-                          std::vector<double>& r, const aero::AeroTable* table, const StartStateOffset* offset) {
+                          std::vector<double>& r, const aero::AeroTable* table, const StartStateOffset* offset,
+                          const ModelTrack* segmented_base) {
   throwIfInterrupted();
   dynamics::Scenario s = *f.scenario;
   s.effects.insert(s.effects.end(), extra.begin(), extra.end());
@@ -37,9 +43,13 @@ bool outputErrorResiduals(const OutputErrorFlight& f, const std::vector<dynamics
   try {
     WeightedResiduals w;
     if (f.segment_window_s > 0.0) {
-      const SegmentWindows windows{f.segment_window_s, f.segment_rel_pitch_rad ? *f.segment_rel_pitch_rad : std::vector<double>{}};
-      w = weightedResiduals(
-          *f.target, segmentedTrack(s, {}, *f.target, o, windows, "model (segmented)", offset ? *offset : StartStateOffset{}), o);
+      std::optional<SegmentReuse> reuse;
+      if (segmented_base && !table && !offset && !extra.empty())
+        reuse = SegmentReuse{segmented_base, dynamics::createEffects(extra, "candidate")};
+      w = weightedResiduals(*f.target,
+                            segmentedTrack(s, {}, *f.target, o, segmentWindowsOf(f), "model (segmented)",
+                                           offset ? *offset : StartStateOffset{}, reuse ? &*reuse : nullptr),
+                            o);
     } else {
       if (offset) offset->applyTo(s.initial);
       w = evaluateModel(s, {}, *f.target, o);
@@ -54,11 +64,22 @@ bool outputErrorResiduals(const OutputErrorFlight& f, const std::vector<dynamics
 TrajectoryView::TrajectoryView(std::vector<OutputErrorFlight> flights, const CompareOptions& o)
     : flights_(std::move(flights)), o_(o) {
   if (flights_.empty()) throw std::invalid_argument("TrajectoryView: no flight");
+  for (const OutputErrorFlight& f : flights_) {
+    std::shared_ptr<const ModelTrack> base;
+    if (f.segment_window_s > 0.0) {
+      try {
+        base = std::make_shared<const ModelTrack>(segmentedTrack(*f.scenario, {}, *f.target, o_, segmentWindowsOf(f)));
+      } catch (const dynamics::SimulationError&) {
+        // Every evaluation then runs every window (and reports the divergence itself).
+      }
+    }
+    segmented_base_.push_back(std::move(base));
+  }
 }
 
 bool TrajectoryView::residuals(std::size_t k, const std::vector<dynamics::EffectSpec>& extra, const aero::AeroTable* table,
                                std::vector<double>& r) const {
-  return outputErrorResiduals(flights_[k], extra, o_, r, table);
+  return outputErrorResiduals(flights_[k], extra, o_, r, table, nullptr, segmented_base_[k].get());
 }
 
 EquationErrorView::EquationErrorView(const std::vector<EquationErrorFlight>& flights, const aero::AeroTable& table)

@@ -5,6 +5,7 @@
 // the candidate judge (candidate_judge.hpp) run on either.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,11 +57,16 @@ struct OutputErrorFlight {
   const std::vector<double>* segment_rel_pitch_rad = nullptr;
 };
 
+// The windows of a segmented flight (with its hidden restart pitches).
+SegmentWindows segmentWindowsOf(const OutputErrorFlight& f);
+
 // The flight's residuals with `extra` effects, `table` (null: the scenario's) and every run started
 // from the record's state plus `offset` (null: none); false when a simulation diverged.
+// `segmented_base` (segmented flights, no table and no offset only): the flight's segmented track
+// without `extra`, whose windows `extra` cannot act in are reused (SegmentReuse).
 bool outputErrorResiduals(const OutputErrorFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,
                           std::vector<double>& r, const aero::AeroTable* table = nullptr,
-                          const StartStateOffset* offset = nullptr);
+                          const StartStateOffset* offset = nullptr, const ModelTrack* segmented_base = nullptr);
 
 class TrajectoryView : public ResidualView {
  public:
@@ -76,6 +82,9 @@ class TrajectoryView : public ResidualView {
  private:
   std::vector<OutputErrorFlight> flights_;
   CompareOptions o_;
+  // Segmented flights: the track of the model as given, whose windows an effect cannot act in are
+  // reused by every evaluation with that effect (null: free flights, or the base diverged).
+  std::vector<std::shared_ptr<const ModelTrack>> segmented_base_;
 };
 
 // The equation-error view (equation_error.hpp) of flights whose base effects are the scenario's.
