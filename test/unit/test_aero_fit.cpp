@@ -163,6 +163,26 @@ TEST(AeroFit, JointTableKeepsBothTrimsAndEachFlightSettlesAtItsOwn) {
   }
 }
 
+// A multi-start fit whose starts stop early (1 % per step) to tell their basins still ends at the
+// fit's tolerance: the start it picks is taken on, so it recovers the table as the one-start fit
+// does, at no higher cost.
+TEST(AeroFit, LooseStartsEndAtTheFitsTolerance) {
+  const Flights& f = flights();
+  std::vector<std::string> names;
+  for (const auto& c : kChanges) names.push_back(c.first);
+  analysis::AeroFitOptions o;
+  o.starts = 3;
+  o.search_relative_cost_tolerance = 1e-2;
+  const analysis::AeroFitResult r = analysis::fitAeroTable(f.flights, f.prior, boundsFor(f.prior, names), o);
+  ASSERT_EQ(r.starts.size(), 3u);
+  EXPECT_LE(r.final_cost, jointFit().final_cost * (1.0 + 1e-3)) << r.stop_reason;
+  for (const auto& [name, factor] : kChanges) {
+    const analysis::CoefficientFit& c = coeff(r, name);
+    const double truth = f.truth.value(entryNamed(f.truth, name));
+    EXPECT_NEAR(c.fitted, truth, std::max(kSigmas * c.std_error, kRelativeFloor * std::abs(truth))) << name;
+  }
+}
+
 TEST(AeroFit, UnvisitedEntriesAreFlaggedAndLeftAtTheirPrior) {
   const Flights& f = flights();
   const std::vector<std::string> names = {"CL@-20deg", "CD@-20deg", "CM@-20deg", "CL@10deg"};

@@ -112,7 +112,10 @@ TEST(SegmentedTrack, WindowsAStageEffectCannotActInAreTheTrackWithoutItToTheBit)
     dynamics::Scenario with = s;
     with.effects.push_back(e);
     const analysis::ModelTrack full = analysis::segmentedTrack(with, {}, target, o, w);
-    const analysis::SegmentReuse reuse{&without, dynamics::createEffects({e}, "test")};
+    analysis::SegmentReuse reuse;
+    reuse.base = &without;
+    reuse.by_effects = true;
+    reuse.changed = dynamics::createEffects({e}, "test");
     const analysis::ModelTrack reused = analysis::segmentedTrack(with, {}, target, o, w, "reused", {}, &reuse);
     std::size_t changed = 0, unchanged = 0;
     for (std::size_t c = 0; c < analysis::kChannelCount; ++c)

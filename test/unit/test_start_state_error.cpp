@@ -1,13 +1,15 @@
 // The start-state part of a parameter's error (start_state_error.hpp). In the trajectory view each
 // flight has one run, so the linearised variance must match the brute-force one: refit with one
 // flight's start moved by one noise level in one direction at a time, and sum the squared shifts.
-// It scales with the noise (variance x4 for noise x2) and is zero for a noiseless record.
+// It scales with the noise (variance x4 for noise x2), is zero for a noiseless record, and in the
+// segmented view the windows an effect does not act in need not be run.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "diagnosis_test_support.hpp"
 #include "pds_analysis/numerics/levenberg_marquardt.hpp"
+#include "pds_analysis/identification/residual_view.hpp"
 #include "pds_analysis/identification/start_state_error.hpp"
 
 using namespace pds;
@@ -89,4 +91,48 @@ TEST(StartStateError, MatchesTheBruteForceRefitsAndScalesWithTheNoise) {
       analysis::startStateVariance(flights, {lag(fit.x[0])}, fit.jacobian, fit.residuals, opt.compare, sims);
   ASSERT_EQ(none.size(), 1u);
   EXPECT_EQ(none[0], 0.0);
+}
+
+// In the segmented view a stage's effect acts in a few windows only: the others' rows of J are zero
+// and their runs add nothing, so taking them from the model as given instead of running them must
+// give the same variance to the bit.
+TEST(StartStateError, WindowsTheEffectDoesNotActInNeedNotRun) {
+  analysis::DiagnosisOptions opt;
+  opt.domain = analysis::DiagnosisDomain::kSegmented;
+  opt.threads = 2;
+  const dynamics::Scenario base = test::configScenario("v132.yaml");
+  auto loss = [](double factor) { return test::effect("stage_lift_loss", {{"stage", 3.0}, {"factor", factor}}); };
+  const std::vector<analysis::DiagnosisFlight> flights =
+      analysis::inSegmentedView(test::hiddenEffectFlights({loss(0.8)}, base, opt.compare), opt);
+  std::vector<analysis::OutputErrorFlight> seen;
+  for (const auto& f : flights) seen.push_back(f.outputError());
+  const analysis::TrajectoryView view(seen, opt.compare);
+  analysis::LmProblem p;
+  p.names = {"factor"};
+  p.x0 = {0.9};
+  p.lower = {0.1};
+  p.upper = {1.5};
+  p.fd_step = {1e-3};
+  p.residuals = [&](const std::vector<double>& x, std::vector<double>& r) {
+    r.clear();
+    std::vector<double> rf;
+    for (std::size_t k = 0; k < flights.size(); ++k) {
+      if (!view.residuals(k, {loss(x[0])}, nullptr, rf)) return false;
+      r.insert(r.end(), rf.begin(), rf.end());
+    }
+    return true;
+  };
+  const analysis::LmResult fit = analysis::levenbergMarquardt(p);
+  std::size_t zero_rows = 0;
+  for (Eigen::Index i = 0; i < fit.jacobian.rows(); ++i) zero_rows += fit.jacobian.row(i).isZero(0.0) ? 1 : 0;
+  EXPECT_GT(zero_rows, static_cast<std::size_t>(fit.jacobian.rows()) / 2) << "stage 3 holds most windows: nothing to skip";
+  long sims = 0;
+  const std::vector<double> run_all =
+      analysis::startStateVariance(flights, {loss(fit.x[0])}, fit.jacobian, fit.residuals, opt.compare, sims);
+  const std::vector<double> skipped = analysis::startStateVariance(
+      flights, {loss(fit.x[0])}, fit.jacobian, fit.residuals, opt.compare, sims, {view.segmentedBase(0), view.segmentedBase(1)});
+  ASSERT_EQ(run_all.size(), 1u);
+  ASSERT_EQ(skipped.size(), 1u);
+  EXPECT_GT(run_all[0], 0.0);
+  EXPECT_EQ(skipped[0], run_all[0]);
 }

@@ -126,9 +126,11 @@ ModelTrack segmentedTrack(const dynamics::Scenario& scenario, const dynamics::Ef
     const dynamics::Scenario s = restartedScenario(scenario, target, starts[k], run_s, rel_pitch, offset);
     if (!(s.duration_s * s.output_rate_hz >= 2.0)) break;
     const double t0 = s.release_time_s, t1 = s.release_time_s + s.duration_s;
-    const bool from_base = reuse && reuse->base &&
-                           std::none_of(reuse->changed.begin(), reuse->changed.end(),
-                                        [&](const auto& e) { return e->mayActWithin(s.schedule, t0, t1); });
+    const bool from_base =
+        reuse && reuse->base &&
+        ((reuse->needed && k < reuse->needed->size() && !(*reuse->needed)[k]) ||
+         (reuse->by_effects && std::none_of(reuse->changed.begin(), reuse->changed.end(),
+                                            [&](const auto& e) { return e->mayActWithin(s.schedule, t0, t1); })));
     ModelTrack run;
     if (!from_base) run = windowRun(s, effects, target, o, scenario.release_time_s);
     const ChannelSeries& values = from_base ? reuse->base->values : run.values;

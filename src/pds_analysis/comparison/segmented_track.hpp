@@ -55,13 +55,18 @@ inline constexpr double kMaxRestartRelPitch_rad = 0.5;
 std::vector<double> estimateRestartRelPitch(const dynamics::Scenario& scenario, const FlightTarget& target,
                                             const CompareOptions& o, double window_s, int threads);
 
-// Windows taken from a track already run: `base` is the segmented track of the same target,
-// options, windows and offset for the scenario without the effects in `changed`. A window in whose
-// run none of them may act (Effect::mayActWithin) takes base's values: its run would give them to
-// the bit. A stage's effect is then simulated only in the windows that hold its stage.
+// Windows taken from a track already run instead of being run.
 struct SegmentReuse {
   const ModelTrack* base = nullptr;
+  // With `by_effects`, base is the segmented track of the same target, options, windows and offset
+  // for the scenario without the effects in `changed`: a window in whose run none of them may act
+  // (Effect::mayActWithin) takes base's values, which its run would give to the bit. A stage's
+  // effect is then simulated only in the windows that hold its stage.
+  bool by_effects = false;
   dynamics::EffectList changed;
+  // Windows marked 0 (index: segmentStarts) take base's values although they are not their run: for
+  // a caller that reads none of them (base keeps which samples each channel's cost counts).
+  const std::vector<char>* needed = nullptr;
 };
 
 // The stitched model track: every sample from the window that scores it. Throws

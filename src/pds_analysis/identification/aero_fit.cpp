@@ -219,12 +219,37 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
   MethodOutcome best;
   long sims = 0;
   std::vector<LmResult> ends;  // each start's end, as best.starts (empty where it diverged)
+  std::vector<char> polished;  // ends run to o.lm's tolerance
+  const bool loose = multi && o.search_relative_cost_tolerance > o.lm.relative_cost_tolerance;
   double lowest = kInf;
+  auto account = [&](const LmResult& r) {
+    sims += r.evaluations * per_eval + r.jacobian_evaluations * per_jacobian;
+    best.sensitivity_simulations += r.jacobian_evaluations * sens_per_jacobian;
+    best.diverged_trials += r.failed_evaluations;
+    best.rejected_steps += r.rejected_steps;
+  };
+  // A start's end taken on to o.lm's tolerance (its basins checked again when they are judged).
+  auto polish = [&](std::size_t k) {
+    if (!loose || polished[k]) return;
+    LmResult more = levenbergMarquardt(lmProblem(tp, ends[k].x, o), o.lm);
+    account(more);
+    more.iterations += ends[k].iterations;
+    ends[k] = std::move(more);
+    polished[k] = 1;
+    FitStart& fs = best.starts[k];
+    fs.cost = ends[k].cost;
+    if (by_basin) {
+      fs.keeps_basins = tp.keepsBasins(ends[k].x, o.lm.threads);
+      sims += per_eval;
+    }
+    if (o.progress) o.progress(label + "start " + std::to_string(fs.start) + " taken on to the fit's tolerance: " + startLine(fs));
+  };
   for (int s = 0; s < n_starts; ++s) {
     std::vector<double> start = x0;
     if (s > 0)
       for (std::size_t k = 0; k < tp.size(); ++k) start[k] = std::uniform_real_distribution<double>(tp.lo[k], tp.hi[k])(rng);
     LmOptions lm = o.lm;
+    if (loose) lm.relative_cost_tolerance = o.search_relative_cost_tolerance;
     const long sims_at_start = sims_before + sims;
     lm.on_iteration = [&](const LmIteration& it) {
       const long n = sims_at_start + it.evaluations * per_eval;
@@ -247,13 +272,11 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
       fs.diverged = true;
       best.starts.push_back(fs);
       ends.emplace_back();
+      polished.push_back(0);
       if (o.progress) o.progress(label + "start " + std::to_string(s + 1) + ": the model diverges there, start skipped");
       continue;  // a random start where the model cannot fly
     }
-    sims += r.evaluations * per_eval + r.jacobian_evaluations * per_jacobian;
-    best.sensitivity_simulations += r.jacobian_evaluations * sens_per_jacobian;
-    best.diverged_trials += r.failed_evaluations;
-    best.rejected_steps += r.rejected_steps;
+    account(r);
     if (history && s > 0 && r.cost < lowest) history->push_back({sims_before + sims, r.cost, secondsSince(t0)});
     lowest = std::min(lowest, r.cost);
     fs.cost = r.cost;
@@ -264,10 +287,19 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
     }
     best.starts.push_back(fs);
     ends.push_back(std::move(r));
-    if (until_kept && fs.keeps_basins) break;
+    polished.push_back(0);
+    if (until_kept && fs.keeps_basins) {
+      polish(ends.size() - 1);
+      if (best.starts.back().keeps_basins) break;
+    }
   }
-  const int pick = chooseStart(best.starts, by_basin);
+  int pick = chooseStart(best.starts, by_basin);
   if (pick < 0) throw std::logic_error("runLm: no start chosen");  // start 1 never diverges here: it throws
+  if (loose && !polished[static_cast<std::size_t>(pick)]) {
+    polish(static_cast<std::size_t>(pick));
+    pick = chooseStart(best.starts, by_basin);
+    polish(static_cast<std::size_t>(pick));  // another start, should the polish have left its basin
+  }
   FitStart& chosen = best.starts[static_cast<std::size_t>(pick)];
   chosen.chosen = true;
   const bool any_kept = chosen.keeps_basins;

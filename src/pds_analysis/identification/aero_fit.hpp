@@ -81,6 +81,11 @@ struct AeroFitOptions {
   // keeps every basin, and the cheapest of all only when none does.
   int starts = 0;
   static constexpr int kAutoStarts = 6;
+  // Multi-start lm: each start stops once a step improves the cost by less than this fraction
+  // (0: lm.relative_cost_tolerance), which is enough to tell the basins its end settles in; the
+  // start that is the fit (and, with auto starts, one that keeps every basin before it ends the
+  // search) then goes on to lm.relative_cost_tolerance from there, and its basins are checked again.
+  double search_relative_cost_tolerance = 0.0;
   bool prefer_basin_keeping = true;  // false: the cheapest end, whatever the basins (and auto is one start)
   long budget = 2000;          // random: simulations (one per flight per trial)
   double random_step = 0.1;    // random: initial half-width, as a fraction of each entry's bounds span

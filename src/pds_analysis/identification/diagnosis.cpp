@@ -405,7 +405,9 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const Diagno
     };
   else
     setup.start_state_variance = [&](const dynamics::EffectSpec& fitted, const LmResult& fit, long& sims) {
-      return startStateVariance(flights, {fitted}, fit.jacobian, fit.residuals, opt.compare, sims);
+      std::vector<const ModelTrack*> as_given;
+      for (std::size_t k = 0; k < flights.size(); ++k) as_given.push_back(view.segmentedBase(k));
+      return startStateVariance(flights, {fitted}, fit.jacobian, fit.residuals, opt.compare, sims, as_given);
     };
   res.ranking = judgeCandidates(candidates, opt, [&](const EffectCandidate& c) { return judgeCandidate(setup, c, opt); });
   res.simulations = res.aero_refit.simulations;

@@ -35,7 +35,7 @@ SegmentWindows segmentWindowsOf(const OutputErrorFlight& f) {
 
 bool outputErrorResiduals(const OutputErrorFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,
                           std::vector<double>& r, const aero::AeroTable* table, const StartStateOffset* offset,
-                          const ModelTrack* segmented_base) {
+                          const ModelTrack* segmented_base, const std::vector<char>* windows_needed) {
   throwIfInterrupted();
   dynamics::Scenario s = *f.scenario;
   s.effects.insert(s.effects.end(), extra.begin(), extra.end());
@@ -44,8 +44,13 @@ bool outputErrorResiduals(const OutputErrorFlight& f, const std::vector<dynamics
     WeightedResiduals w;
     if (f.segment_window_s > 0.0) {
       std::optional<SegmentReuse> reuse;
-      if (segmented_base && !table && !offset && !extra.empty())
-        reuse = SegmentReuse{segmented_base, dynamics::createEffects(extra, "candidate")};
+      if (segmented_base && ((!table && !offset && !extra.empty()) || windows_needed)) {
+        reuse = SegmentReuse{};
+        reuse->base = segmented_base;
+        reuse->by_effects = !table && !offset && !extra.empty();
+        if (reuse->by_effects) reuse->changed = dynamics::createEffects(extra, "candidate");
+        reuse->needed = windows_needed;
+      }
       w = weightedResiduals(*f.target,
                             segmentedTrack(s, {}, *f.target, o, segmentWindowsOf(f), "model (segmented)",
                                            offset ? *offset : StartStateOffset{}, reuse ? &*reuse : nullptr),

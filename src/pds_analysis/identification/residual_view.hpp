@@ -62,11 +62,14 @@ SegmentWindows segmentWindowsOf(const OutputErrorFlight& f);
 
 // The flight's residuals with `extra` effects, `table` (null: the scenario's) and every run started
 // from the record's state plus `offset` (null: none); false when a simulation diverged.
-// `segmented_base` (segmented flights, no table and no offset only): the flight's segmented track
-// without `extra`, whose windows `extra` cannot act in are reused (SegmentReuse).
+// `segmented_base` (segmented flights): the flight's segmented track of the model as given. With
+// no table and no offset, the windows `extra` cannot act in are taken from it (SegmentReuse);
+// `windows_needed` (index: segmentStarts): the windows marked 0 are taken from it as well, although
+// they are not their run, for a caller that reads none of their entries.
 bool outputErrorResiduals(const OutputErrorFlight& f, const std::vector<dynamics::EffectSpec>& extra, const CompareOptions& o,
                           std::vector<double>& r, const aero::AeroTable* table = nullptr,
-                          const StartStateOffset* offset = nullptr, const ModelTrack* segmented_base = nullptr);
+                          const StartStateOffset* offset = nullptr, const ModelTrack* segmented_base = nullptr,
+                          const std::vector<char>* windows_needed = nullptr);
 
 class TrajectoryView : public ResidualView {
  public:
@@ -78,6 +81,8 @@ class TrajectoryView : public ResidualView {
                  std::vector<double>& r) const override;
   long simulationsPerEvaluation() const override { return 1; }
   double effectStepOfSpan() const override { return 1e-3; }
+  // Flight k's segmented track of the model as given (null: a free flight, or it diverged).
+  const ModelTrack* segmentedBase(std::size_t k) const { return segmented_base_[k].get(); }
 
  private:
   std::vector<OutputErrorFlight> flights_;

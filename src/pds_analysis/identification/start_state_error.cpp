@@ -34,7 +34,8 @@ std::vector<std::size_t> runOfEntries(const DiagnosisFlight& f, std::size_t& run
 
 std::vector<double> startStateVariance(const std::vector<DiagnosisFlight>& flights,
                                        const std::vector<dynamics::EffectSpec>& with, const Eigen::MatrixXd& J,
-                                       const std::vector<double>& r0, const CompareOptions& o, long& simulations) {
+                                       const std::vector<double>& r0, const CompareOptions& o, long& simulations,
+                                       const std::vector<const ModelTrack*>& as_given) {
   std::size_t rows = 0;
   for (const DiagnosisFlight& f : flights) rows += f.layout.size();
   if (rows != r0.size() || static_cast<Eigen::Index>(rows) != J.rows() || J.cols() == 0) return {};
@@ -46,6 +47,10 @@ std::vector<double> startStateVariance(const std::vector<DiagnosisFlight>& fligh
     const DiagnosisFlight& f = flights[k];
     std::size_t runs = 0;
     const std::vector<std::size_t> run = runOfEntries(f, runs);
+    const ModelTrack* base = k < as_given.size() ? as_given[k] : nullptr;
+    std::vector<char> needed(runs, 0);
+    for (std::size_t i = 0; i < run.size(); ++i)
+      if (!J.row(first_row + static_cast<Eigen::Index>(i)).isZero(0.0)) needed[run[i]] = 1;
     for (const Direction& d : directions()) {
       const double sigma = f.noise_channel_rms[index(d.noise)];
       if (!(sigma > 0.0)) continue;
@@ -53,7 +58,9 @@ std::vector<double> startStateVariance(const std::vector<DiagnosisFlight>& fligh
       e.pitch_rad *= sigma;
       e.vel_ned_mps *= sigma;
       ++simulations;
-      if (!flightResiduals(f, with, o, r, nullptr, &e) || r.size() != f.layout.size()) return {};
+      if (!outputErrorResiduals(f.outputError(), with, o, r, nullptr, &e, base, base ? &needed : nullptr) ||
+          r.size() != f.layout.size())
+        return {};
       // J^T S e, run by run: each run's start carries an error of its own.
       std::vector<Eigen::VectorXd> moved(runs, Eigen::VectorXd::Zero(J.cols()));
       for (std::size_t i = 0; i < r.size(); ++i) {

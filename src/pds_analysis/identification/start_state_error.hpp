@@ -19,9 +19,12 @@ namespace pds::analysis {
 // with Jacobian `J`, at the estimate. The start-state errors: the vehicle's pitch and its north,
 // east and down velocity, each with the flight's noise level in the matching channel
 // (vehicle_pitch, Vh_nowind, Vz). Empty when a perturbed start does not run or r0 and J do not match
-// the flights.
+// the flights. `as_given` (optional, one per flight, entries may be null): each segmented flight's
+// track of the model as given; a window whose rows of J are all zero (the effect does not act
+// there) adds nothing whatever its start, and is then taken from it instead of being run.
 std::vector<double> startStateVariance(const std::vector<DiagnosisFlight>& flights,
                                        const std::vector<dynamics::EffectSpec>& with, const Eigen::MatrixXd& J,
-                                       const std::vector<double>& r0, const CompareOptions& o, long& simulations);
+                                       const std::vector<double>& r0, const CompareOptions& o, long& simulations,
+                                       const std::vector<const ModelTrack*>& as_given = {});
 
 }  // namespace pds::analysis

@@ -25,6 +25,9 @@ std::optional<TrimRefit> refitForFlippedTrims(const std::vector<DiagnosisFlight>
   const aero::AeroTable& table = with_found.front().scenario.aero;
   AeroFitOptions a = refitOptions(opt, opt.threads);
   a.starts = 0;  // pds_fit's default: up to kAutoStarts, until one keeps every flight's basin
+  // Telling the basins a start ends in needs no 1e-4 convergence: its late steps gain under 0.2 %
+  // each (the bench's two-at-once pair); the start that is the refit is taken on to it.
+  a.search_relative_cost_tolerance = kTrimSearchRelativeCostTolerance;
   if (opt.progress) a.progress = [&opt](const std::string& line) { opt.progress("trim refit: " + line); };
   AeroFitResult r;
   try {

@@ -16,6 +16,10 @@
 
 namespace pds::analysis {
 
+// The refit's multi-start search stops each start once a step gains under this fraction of the
+// cost (AeroFitOptions::search_relative_cost_tolerance); the refit itself converges to the lm default.
+inline constexpr double kTrimSearchRelativeCostTolerance = 1e-2;
+
 struct TrimRefit {
   std::vector<std::size_t> flipped;  // flights in their own trim as given, out of it with everything found
   int starts_tried = 0;              // the fit's lm starts (pds_fit's auto: up to 6)
