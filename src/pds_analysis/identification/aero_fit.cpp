@@ -295,10 +295,13 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
   }
   int pick = chooseStart(best.starts, by_basin);
   if (pick < 0) throw std::logic_error("runLm: no start chosen");  // start 1 never diverges here: it throws
-  if (loose && !polished[static_cast<std::size_t>(pick)]) {
+  // Only an end that is the fit goes on: with the basins judged, one that keeps them all (when none
+  // does, the fit is a finding about the basins and stays where its search stopped).
+  auto isTheFit = [&](int k) { return !by_basin || best.starts[static_cast<std::size_t>(k)].keeps_basins; };
+  if (loose && isTheFit(pick) && !polished[static_cast<std::size_t>(pick)]) {
     polish(static_cast<std::size_t>(pick));
     pick = chooseStart(best.starts, by_basin);
-    polish(static_cast<std::size_t>(pick));  // another start, should the polish have left its basin
+    if (isTheFit(pick)) polish(static_cast<std::size_t>(pick));  // another start, should the polish have left its basin
   }
   FitStart& chosen = best.starts[static_cast<std::size_t>(pick)];
   chosen.chosen = true;
@@ -317,6 +320,10 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
                         (!by_basin   ? ", the cheapest"
                          : any_kept ? ", the cheapest that keeps every flight in its own basin"
                                     : ", the cheapest; no start keeps every flight in its own basin") +
+                        (loose && !polished[static_cast<std::size_t>(pick)]
+                             ? ", left where its search stopped (a step gaining under " +
+                                   fmt(100.0 * o.search_relative_cost_tolerance) + " %)"
+                             : "") +
                         ")";
   if (!multi) best.starts.clear();
   best.simulations = sims;

@@ -82,9 +82,10 @@ struct AeroFitOptions {
   int starts = 0;
   static constexpr int kAutoStarts = 6;
   // Multi-start lm: each start stops once a step improves the cost by less than this fraction
-  // (0: lm.relative_cost_tolerance), which is enough to tell the basins its end settles in; the
-  // start that is the fit (and, with auto starts, one that keeps every basin before it ends the
-  // search) then goes on to lm.relative_cost_tolerance from there, and its basins are checked again.
+  // (0: lm.relative_cost_tolerance), which is enough to tell the basins its end settles in. The
+  // start that is the fit (with the basins judged: one that keeps every flight's) then goes on to
+  // lm.relative_cost_tolerance from there and its basins are checked again; when no start keeps
+  // them, the cheapest end stays where its search stopped (the stop reason says so).
   double search_relative_cost_tolerance = 0.0;
   bool prefer_basin_keeping = true;  // false: the cheapest end, whatever the basins (and auto is one start)
   long budget = 2000;          // random: simulations (one per flight per trial)
