@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <sstream>
 
 #include "pds_common/angles.hpp"
@@ -275,11 +276,17 @@ DiagnosisFlight rebaseDiagnosisFlight(DiagnosisFlight f, const dynamics::Scenari
 }
 
 std::vector<CandidateVerdict> judgeCandidates(const std::vector<EffectCandidate>& candidates, const DiagnosisOptions& opt,
-                                              const std::function<CandidateVerdict(const EffectCandidate&)>& judge_one) {
+                                              const std::function<CandidateVerdict(const EffectCandidate&)>& judge_one,
+                                              const std::vector<double>& work) {
   std::vector<CandidateVerdict> ranking(candidates.size());
+  std::vector<std::size_t> order(candidates.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (work.size() == candidates.size())
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return work[a] > work[b]; });
   std::mutex progress_mutex;
   std::size_t done = 0;
-  parallelFor(candidates.size(), opt.threads, [&](std::size_t i) {
+  parallelFor(candidates.size(), opt.threads, [&](std::size_t j) {
+    const std::size_t i = order[j];
     ranking[i] = judge_one(candidates[i]);
     if (opt.progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
@@ -292,6 +299,26 @@ std::vector<CandidateVerdict> judgeCandidates(const std::vector<EffectCandidate>
   });
   rankCandidates(ranking);
   return ranking;
+}
+
+std::vector<double> segmentedWork(const std::vector<EffectCandidate>& candidates, const std::vector<DiagnosisFlight>& flights,
+                                  const CompareOptions& o) {
+  std::vector<double> work;
+  for (const EffectCandidate& c : candidates) {
+    std::vector<double> start;
+    for (const FittedParameter& p : c.fitted) start.push_back(p.start);
+    const dynamics::EffectList effect = dynamics::createEffects({c.spec(start)}, "candidate");
+    double windows = 0.0;
+    for (const DiagnosisFlight& f : flights) {
+      if (!(f.segment_window_s > 0.0)) continue;
+      for (double t : segmentStarts({f.segment_window_s, {}}, f.scenario.duration_s)) {
+        const double t0 = f.scenario.release_time_s + t, t1 = t0 + f.segment_window_s + o.smoothing_window_s;
+        windows += effect.front()->mayActWithin(f.scenario.schedule, t0, t1) ? 1.0 : 0.0;
+      }
+    }
+    work.push_back(windows);
+  }
+  return work;
 }
 
 void rankCandidates(std::vector<CandidateVerdict>& ranking) {
@@ -409,7 +436,9 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const Diagno
       for (std::size_t k = 0; k < flights.size(); ++k) as_given.push_back(view.segmentedBase(k));
       return startStateVariance(flights, {fitted}, fit.jacobian, fit.residuals, opt.compare, sims, as_given);
     };
-  res.ranking = judgeCandidates(candidates, opt, [&](const EffectCandidate& c) { return judgeCandidate(setup, c, opt); });
+  res.ranking = judgeCandidates(
+      candidates, opt, [&](const EffectCandidate& c) { return judgeCandidate(setup, c, opt); },
+      segmentedWork(candidates, flights, opt.compare));
   res.simulations = res.aero_refit.simulations;
   for (const CandidateVerdict& v : res.ranking) res.simulations += v.simulations;
   concludeDiagnosis(res, opt);

@@ -184,8 +184,15 @@ void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>&
                     const DiagnosisOptions& options);
 void rankCandidates(std::vector<CandidateVerdict>& ranking);  // best first, failed last
 // Every candidate judged (in parallel, opt.threads, with a progress line each), then ranked.
+// `work` (optional, one per candidate): how long each takes, relatively; the longest are started
+// first so no thread waits at the end on a long one (the verdicts do not depend on the order).
 std::vector<CandidateVerdict> judgeCandidates(const std::vector<EffectCandidate>& candidates, const DiagnosisOptions& opt,
-                                              const std::function<CandidateVerdict(const EffectCandidate&)>& judge_one);
+                                              const std::function<CandidateVerdict(const EffectCandidate&)>& judge_one,
+                                              const std::vector<double>& work = {});
+// The segmented windows each candidate may act in over the flights (at its starting values): what
+// judging it costs there, where the others are taken from the model as given.
+std::vector<double> segmentedWork(const std::vector<EffectCandidate>& candidates, const std::vector<DiagnosisFlight>& flights,
+                                  const CompareOptions& o);
 // The residual's signature: cost summed by channel, stage (0-based, -1 before stage 1) and 10 deg
 // alpha bin, into the result's channel_cost, stage_cost and alpha_bin_cost (largest first).
 struct SignatureTally {
