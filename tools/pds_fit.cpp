@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "pds_analysis/identification/fit_judge.hpp"
 #include "pds_analysis/report/aero_fit_output.hpp"
 #include "pds_analysis/comparison/reduction_options_cli.hpp"
 #include "pds_analysis/report/run_summary.hpp"
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
   std::string model, out_dir, bounds_file, method = "lm", jacobian = "sensitivities", weights, python = "/usr/bin/python3";
   std::vector<std::string> flights, coefficients;
   double relative = 0.3, absolute_min = 0.05;
-  bool no_plots = false, quiet = false;
+  bool no_plots = false, quiet = false, judge = false;
   analysis::AeroFitOptions opt;
   app.add_option("--model", model, "scenario YAML (e.g. config/v132.yaml); its table is the prior")->required()->check(CLI::ExistingFile);
   std::string bag_namespace;
@@ -61,6 +62,10 @@ int main(int argc, char** argv) {
       ->check(cli::countIn(1, cli::kMaxIterations));
   cli::addThreadsOption(app, opt.lm.threads, "lm: Jacobian threads");
   analysis::addReductionOptions(app, opt.compare);
+  app.add_flag("--judge", judge,
+               "also judge each effect of the bounds file as pds_diagnose does: fitted with the table on all flights "
+               "but one, scored on the one left out, against the table refitted alone (the verdict's fixed "
+               "thresholds; fit.json `judged`, the report)");
   app.add_option("--weights", weights, "YAML of channel weights (weights: {name: value})")->check(CLI::ExistingFile);
   app.add_option("--python", python, "python with matplotlib for the plots");
   cli::addNoPlotsFlag(app, no_plots, "the before/after comparison");
@@ -81,6 +86,9 @@ int main(int argc, char** argv) {
     analysis::FitBounds bounds = bounds_file.empty() ? analysis::relativeFitBounds(base.aero, relative, absolute_min)
                                                      : analysis::loadFitBounds(bounds_file, base.aero);
     if (!coefficients.empty()) analysis::restrictFitBounds(bounds, base.aero, coefficients);
+    if (judge && bounds.effects.empty())
+      throw InputError(bounds_file.empty() ? "--judge" : bounds_file, bounds_file.empty() ? "" : "key effects",
+                       "--judge judges the bounds file's effects, and it names none (effects: [{id: ..., fit: {...}}])");
     replay::refuseRepeatedRecords(flights, "--flight");
     std::vector<analysis::FitFlight> prepared;
     analysis::AeroFitRun run;
@@ -101,6 +109,7 @@ int main(int argc, char** argv) {
     run.trim_lo_rad = base.trim_search_lo_rad;
     run.trim_hi_rad = base.trim_search_hi_rad;
     run.basins = analysis::fitBasins(prepared, run.result);
+    if (judge) run.judged = analysis::judgeFittedEffects(base, prepared, bounds, opt, say);
     if (!no_plots) {
       std::vector<analysis::BeforeAfterFlight> ba;
       for (const analysis::FitFlight& f : prepared) {
@@ -130,6 +139,13 @@ int main(int argc, char** argv) {
               << run.result.rejected_steps << " steps rejected, " << run.result.diverged_starts << " starts skipped\n"
               << "wrote " << out_dir << "/fitted_table.yaml, overlay.yaml, fit.json, report.html\n";
     for (const analysis::FitStart& st : run.result.starts) std::cout << "  " << analysis::startLine(st) << "\n";
+    if (run.judged) {
+      std::cout << "judged (" << run.judged->explanation << "):\n";
+      for (const analysis::CandidateVerdict& v : run.judged->ranking)
+        std::cout << "  " << v.candidate.label << ": cost " << v.cost_before << " -> " << v.cost_after << ", held out "
+                  << v.held_out_reduction_pct << "% " << (v.failed ? "(failed: " + v.failure + ")" : v.significant ? "significant" : "not significant")
+                  << "\n";
+    }
     for (const analysis::FlightBasin& b : run.basins) std::cout << "  " << analysis::basinLine(b) << "\n";
     std::istringstream warnings(analysis::basinWarnings(run.basins));
     for (std::string line; std::getline(warnings, line);) std::cerr << "pds_fit: warning: " << line << "\n";

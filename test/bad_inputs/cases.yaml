@@ -692,6 +692,13 @@ cases:
     names: "--noise-scale"
     wrong: "--noise-scale nan (it wrote a record of nothing but time_s)"
     message: ["expected a finite number from 0 to 1e+06", "'nan'"]
+  - case: cli_fit_judge_without_effects
+    kind: cli
+    tool: pds_fit
+    args: ["--model", "{model}", "--flight", "{flight}", "--out", "{out}", "--no-plots", "--judge"]
+    names: "--judge"
+    wrong: "--judge with no bounds file: nothing to judge"
+    message: ["judges the bounds file's effects, and it names none"]
   - case: cli_fit_threads_negative
     kind: cli
     tool: pds_fit

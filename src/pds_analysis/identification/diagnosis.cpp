@@ -117,6 +117,11 @@ std::vector<FitFlight> fitFlightsOf(const std::vector<DiagnosisFlight>& flights)
 }
 
 FitBounds refitBounds(const aero::AeroTable& table, const DiagnosisOptions& opt) {
+  if (opt.refit_bounds) {
+    FitBounds b = *opt.refit_bounds;
+    b.effects.clear();
+    return b;
+  }
   FitBounds b = relativeFitBounds(table, opt.refit_relative, opt.refit_absolute_min);
   if (!opt.refit_coefficients.empty()) restrictFitBounds(b, table, opt.refit_coefficients);
   return b;
@@ -415,7 +420,8 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const Diagno
   for (const DiagnosisFlight& f : flights) seen.push_back(f.outputError());
   const TrajectoryView view(seen, opt.compare);
   residualSignature(view, nullptr, res);
-  const std::vector<EffectCandidate> candidates = enumerateCandidates(stages, opt.only_effects, flights[0].scenario.effects);
+  const std::vector<EffectCandidate> candidates =
+      opt.candidates.empty() ? enumerateCandidates(stages, opt.only_effects, flights[0].scenario.effects) : opt.candidates;
   if (opt.progress) {
     std::ostringstream s;
     s << "base model: cost " << res.cost_before << " (noise floor " << res.noise_cost << ") over " << flights.size()

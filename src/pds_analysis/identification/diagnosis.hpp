@@ -38,6 +38,9 @@ struct DiagnosisOptions {
   bool refit_aero = false;
   std::vector<std::string> refit_coefficients;
   double refit_relative = 0.3, refit_absolute_min = 0.05;
+  // The table entries and bounds of the refits instead of the three above (pds_fit's bounds, whose
+  // `effects` are ignored here); unset: those.
+  std::optional<FitBounds> refit_bounds;
   int threads = 0;                       // 0: all cores
   double parameter_penalty_pct = 2.0;    // subtracted from the held-out reduction per fitted parameter
   // The verdict. With a calibration (of this domain): a candidate is significant when a held-out gain
@@ -54,6 +57,7 @@ struct DiagnosisOptions {
   // deciding view's, and a disagreement is said; it decides nothing.
   std::optional<DiagnosisDomain> witness;
   std::vector<std::string> only_effects; // empty: every registered effect
+  std::vector<EffectCandidate> candidates;  // non-empty: judge these instead (pds_fit --judge: its bounds' effects)
   // diagnoseInRounds: when everything found sends a flight out of the trim the model as given
   // reached, refit the table with it held (trim_refit.hpp); false: report the basin change only.
   bool refit_on_trim_flip = true;

@@ -123,7 +123,8 @@ DiagnosisResult diagnoseEquationError(const std::vector<DiagnosisFlight>& given,
   }
   residualSignature(view, &base_table, res);
 
-  const std::vector<EffectCandidate> candidates = enumerateCandidates(stages, opt.only_effects, given[0].scenario.effects);
+  const std::vector<EffectCandidate> candidates =
+      opt.candidates.empty() ? enumerateCandidates(stages, opt.only_effects, given[0].scenario.effects) : opt.candidates;
   if (opt.progress) {
     std::ostringstream s;
     s << "equation error: base cost " << res.cost_before << " (on the model's own drops " << res.view_floor_cost

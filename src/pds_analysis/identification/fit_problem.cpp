@@ -1,5 +1,9 @@
 #include "pds_analysis/identification/fit_problem.hpp"
 
+#include "pds_dynamics/effect_registry.hpp"
+
+#include <sstream>
+
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -126,6 +130,23 @@ FittedEffect fittedEffectOf(const EffectCandidate& c) {
   FittedEffect e{c.effect, c.settings, {}};
   for (const FittedParameter& p : c.fitted) e.fitted.push_back({p.name, p.lower, p.upper, p.start});
   return e;
+}
+
+EffectCandidate candidateOf(const FittedEffect& e) {
+  const std::unique_ptr<dynamics::Effect> proto = dynamics::EffectRegistry::instance().create(e.id);
+  EffectCandidate c;
+  c.effect = e.id;
+  c.description = proto->description();
+  c.settings = e.fixed;
+  std::ostringstream label;
+  label << e.id;
+  for (std::size_t i = 0; i < e.fixed.size(); ++i) label << (i ? ", " : "(") << e.fixed[i].first << "=" << e.fixed[i].second;
+  if (!e.fixed.empty()) label << ")";
+  c.label = label.str();
+  for (const FittedEffectParameter& f : e.fitted)
+    for (const dynamics::EffectParameter& p : proto->parameters())
+      if (p.name == f.name) c.fitted.push_back({f.name, f.start, f.lower, f.upper, p.null_value, p.tests_presence, p.unit});
+  return c;
 }
 
 }  // namespace pds::analysis

@@ -65,5 +65,8 @@ class FitProblem {
 
 // An effect candidate's fitted parameters as pds_fit's effect (the same names, bounds and start).
 FittedEffect fittedEffectOf(const EffectCandidate& c);
+// And back: pds_fit's effect (a bounds file's `effects:` entry) as a candidate for the judge, its
+// held settings in the label (e.g. "stage_lift_loss(stage=1)"), its bounds and start the file's.
+EffectCandidate candidateOf(const FittedEffect& e);
 
 }  // namespace pds::analysis

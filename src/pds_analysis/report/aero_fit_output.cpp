@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "pds_analysis/report/cost_text.hpp"
+#include "pds_analysis/report/diagnosis_output.hpp"
 #include "pds_common/angles.hpp"
 #include "pds_common/readable_number.hpp"
 #include "pds_common/run_index.hpp"
@@ -149,6 +150,13 @@ json aeroFitJson(const AeroFitRun& run) {
     eff.push_back({{"effect", p.effect}, {"name", p.name}, {"start", p.start}, {"fitted", p.fitted},
                    {"std_error", number(p.std_error)}, {"lower", p.lower}, {"upper", p.upper}, {"at_bound", p.at_bound}});
   j["effect_parameters"] = eff;
+  if (run.judged) {
+    json judged = json::array();
+    for (const CandidateVerdict& v : run.judged->ranking) judged.push_back(candidateJson(v));
+    j["judged"] = {{"view", "trajectory, the table refitted with each effect (pds_diagnose's judge)"},
+                   {"explanation", run.judged->explanation},
+                   {"candidates", judged}};
+  }
   j["correlation"] = {{"names", r.fitted_names}, {"matrix", json::array()}};
   for (Eigen::Index i = 0; i < r.correlation.rows(); ++i) {
     json row = json::array();
@@ -267,6 +275,17 @@ std::string aeroFitHtml(const AeroFitRun& run, bool with_plots) {
       h << "<tr><td>" << p.effect << "</td><td>" << p.name << "</td><td>" << num(p.start) << "</td><td>" << num(p.fitted)
         << "</td><td>" << num(p.std_error, 2) << "</td><td>[" << num(p.lower) << ", " << num(p.upper) << "]"
         << (p.at_bound ? " at bound" : "") << "</td></tr>\n";
+    h << "</table>\n";
+  }
+  if (run.judged) {
+    h << "<h2>The effects judged (--judge)</h2><p>Each effect of the bounds file fitted with the table on all "
+         "flights but one and scored on the one left out, as pds_diagnose judges a candidate: "
+      << htmlEscape(run.judged->explanation) << "</p><table><tr><th>effect</th><th>cost before</th><th>after</th>"
+         "<th>held-out gain</th><th>significant</th></tr>\n";
+    for (const CandidateVerdict& v : run.judged->ranking)
+      h << "<tr><td>" << htmlEscape(v.candidate.label) << "</td><td>" << num(v.cost_before) << "</td><td>" << num(v.cost_after)
+        << "</td><td>" << num(v.held_out_reduction_pct, 3) << " %</td><td>"
+        << (v.failed ? "failed: " + htmlEscape(v.failure) : v.significant ? "yes" : "no") << "</td></tr>\n";
     h << "</table>\n";
   }
   h << "<h2>Model against flight, before and after</h2>\n";

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "pds_analysis/identification/aero_fit.hpp"
+#include "pds_analysis/identification/diagnosis.hpp"
 #include "pds_analysis/identification/fit_basins.hpp"
 #include "pds_analysis/report/before_after.hpp"
 #include "pds_aero/confluence_moment.hpp"
@@ -30,6 +31,8 @@ struct AeroFitRun {
   // The flights against the prior and the fitted table (written to comparison/ with the plots).
   std::optional<ComparisonRun> before_after;
   std::vector<FlightBasin> basins;  // each flight's settled trim, the flight's and the model's (fit_basins.hpp)
+  // pds_fit --judge: the bounds' effects judged by the diagnosis' judge (held out, the table refitted).
+  std::optional<DiagnosisResult> judged;
 };
 
 nlohmann::json aeroFitJson(const AeroFitRun& run);

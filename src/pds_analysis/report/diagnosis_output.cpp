@@ -16,6 +16,17 @@ namespace pds::analysis {
 namespace {
 nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+const char* trimName(const dynamics::TrimOutcome& t) {
+  return !std::isfinite(t.settled_alpha_rad) ? "unknown" : t.high_trim ? "high" : "low";
+}
+
+nlohmann::json pairs(const std::vector<std::pair<std::string, double>>& v) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [k, x] : v) j[k] = x;
+  return j;
+}
+}  // namespace
+
 nlohmann::json candidateJson(const CandidateVerdict& v) {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, value] : v.candidate.settings) params[name] = value;
@@ -57,17 +68,6 @@ nlohmann::json candidateJson(const CandidateVerdict& v) {
   }
   return j;
 }
-
-const char* trimName(const dynamics::TrimOutcome& t) {
-  return !std::isfinite(t.settled_alpha_rad) ? "unknown" : t.high_trim ? "high" : "low";
-}
-
-nlohmann::json pairs(const std::vector<std::pair<std::string, double>>& v) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& [k, x] : v) j[k] = x;
-  return j;
-}
-}  // namespace
 
 nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& o) {
   nlohmann::json j;
