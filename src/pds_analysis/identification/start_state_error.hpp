@@ -21,7 +21,8 @@ namespace pds::analysis {
 // (vehicle_pitch, Vh_nowind, Vz). Empty when a perturbed start does not run or r0 and J do not match
 // the flights. `as_given` (optional, one per flight, entries may be null): each segmented flight's
 // track of the model as given; a window whose rows of J are all zero (the effect does not act
-// there) adds nothing whatever its start, and is then taken from it instead of being run.
+// there) adds nothing whatever its start, and is then taken from it instead of being run (its
+// samples then count in the cost's per-channel means as the model as given's do).
 std::vector<double> startStateVariance(const std::vector<DiagnosisFlight>& flights,
                                        const std::vector<dynamics::EffectSpec>& with, const Eigen::MatrixXd& J,
                                        const std::vector<double>& r0, const CompareOptions& o, long& simulations,
