@@ -1,7 +1,7 @@
 // The default diagnosis on the mismatch bench (issue 15, sections 1-2): pds_diagnose (segmented
 // view, verdict calibrated on the separate null set test/foreign/null_calibration.yaml) on every
 // case's LOW/HIGH pair, as a process, round 1 only and without the trajectory witness (a hit is
-// round 1's significant leader; the witness decides nothing): about 10 min on 2 cores;
+// round 1's significant leader; the witness decides nothing): about 4 min on 2 cores;
 // scripts/run_foreign_bench.sh makes the full table in rounds. Asserted: nothing found on the two
 // cases that expect nothing (the null and the effect no candidate models), and at least kHitFloor
 // cases whose first found effect is an expected one: the count measured in doc/foreign_bench.md, a
