@@ -9,10 +9,14 @@ add_library(pds_foreign STATIC EXCLUDE_FROM_ALL
 target_include_directories(pds_foreign PUBLIC ${PROJECT_SOURCE_DIR}/test/foreign)
 target_link_libraries(pds_foreign PUBLIC pds_common yaml-cpp SUNDIALS::cvodes SUNDIALS::nvecserial)
 
-add_executable(pds_foreign_drop EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/foreign/pds_foreign_drop.cpp)
-target_link_libraries(pds_foreign_drop PRIVATE pds_foreign)
-set_target_properties(pds_foreign_drop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-add_dependencies(tests pds_foreign_drop)
+# A bench tool: built with the tests, into the package's bin folder beside the batch tools.
+function(pds_foreign_tool name library)
+  add_executable(${name} EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/foreign/${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${library})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_dependencies(tests ${name})
+endfunction()
+pds_foreign_tool(pds_foreign_drop pds_foreign)
 
 catkin_add_gtest(test_foreign_model ${PROJECT_SOURCE_DIR}/test/foreign/test_foreign_model.cpp
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -36,10 +40,7 @@ target_compile_definitions(test_foreign_trim_refit PRIVATE PDS_SOURCE_DIR="${PRO
 # pds_analysis' cost; the records: the foreign model).
 add_library(pds_foreign_footprint STATIC EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/foreign/bench_footprint.cpp)
 target_link_libraries(pds_foreign_footprint PUBLIC pds_foreign pds_analysis)
-add_executable(pds_bench_footprint EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/foreign/pds_bench_footprint.cpp)
-target_link_libraries(pds_bench_footprint PRIVATE pds_foreign_footprint)
-set_target_properties(pds_bench_footprint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-add_dependencies(tests pds_bench_footprint)
+pds_foreign_tool(pds_bench_footprint pds_foreign_footprint)
 
 catkin_add_gtest(test_bench_footprint ${PROJECT_SOURCE_DIR}/test/foreign/test_bench_footprint.cpp
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -35,26 +35,23 @@ def leader_overlay(diag_path, out_path):
     return 0
 
 
-def read_index(out):
-    rows = []
-    with open(os.path.join(out, "records", "index.tsv")) as f:
+def read_tsv(path):
+    """The rows of a tab-separated file with a header line, each a dict."""
+    with open(path) as f:
         header = f.readline().rstrip("\n").split("\t")
-        for line in f:
-            rows.append(dict(zip(header, line.rstrip("\n").split("\t"))))
-    return rows
+        return [dict(zip(header, line.rstrip("\n").split("\t"))) for line in f]
+
+
+def read_index(out):
+    return read_tsv(os.path.join(out, "records", "index.tsv"))
 
 
 def read_footprint(out):
     """{case: {trim: ratio}} from OUT/footprint.tsv, {} when it is absent."""
     path = os.path.join(out, "footprint.tsv")
-    if not os.path.exists(path):
-        return {}
     ratios = {}
-    with open(path) as f:
-        header = f.readline().rstrip("\n").split("\t")
-        for line in f:
-            r = dict(zip(header, line.rstrip("\n").split("\t")))
-            ratios.setdefault(r["case"], {})[r["drop"]] = float(r["ratio"])
+    for r in read_tsv(path) if os.path.exists(path) else []:
+        ratios.setdefault(r["case"], {})[r["drop"]] = float(r["ratio"])
     return ratios
 
 

@@ -65,12 +65,15 @@ ModelTrack windowRun(const dynamics::Scenario& restarted, const dynamics::Effect
   return modelTrackFromRecord(rec, target, o);
 }
 
-double runSpan_s(const SegmentWindows& w, const CompareOptions& o) {
-  // Each run reaches past the samples it scores by the smoothing window, so the reduction of the
-  // run's record is not one-sided where it is scored.
-  return w.window_s + o.smoothing_window_s;
-}
 }  // namespace
+
+double segmentRunSpan_s(const SegmentWindows& w, const CompareOptions& o) { return w.window_s + o.smoothing_window_s; }
+
+bool mayActInRun(const dynamics::EffectList& effects, const dynamics::Scenario& run) {
+  const double t0 = run.release_time_s, t1 = run.release_time_s + run.duration_s;
+  return std::any_of(effects.begin(), effects.end(),
+                     [&](const auto& e) { return e->mayActWithin(run.schedule, t0, t1); });
+}
 
 std::vector<double> estimateRestartRelPitch(const dynamics::Scenario& scenario, const FlightTarget& target,
                                             const CompareOptions& o, double window_s, int threads) {
@@ -90,7 +93,7 @@ std::vector<double> estimateRestartRelPitch(const dynamics::Scenario& scenario, 
     p.upper = {kMaxRestartRelPitch_rad};
     p.fd_step = {1e-3};
     p.residuals = [&](const std::vector<double>& x, std::vector<double>& r) {
-      const dynamics::Scenario s = restartedScenario(scenario, target, starts[k], runSpan_s(w, o), x[0]);
+      const dynamics::Scenario s = restartedScenario(scenario, target, starts[k], segmentRunSpan_s(w, o), x[0]);
       if (!(s.duration_s * s.output_rate_hz >= 2.0)) {
         r.assign(1, 0.0);
         return true;
@@ -119,18 +122,15 @@ ModelTrack segmentedTrack(const dynamics::Scenario& scenario, const dynamics::Ef
   ModelTrack out;
   out.label = std::move(label);
   for (auto& c : out.values) c.assign(target.t_rel_s.size(), std::numeric_limits<double>::quiet_NaN());
-  const double run_s = runSpan_s(w, o);
+  const double run_s = segmentRunSpan_s(w, o);
   std::size_t first = 0;  // first target sample not yet scored
   for (std::size_t k = 0; k < starts.size(); ++k) {
     const double rel_pitch = k < w.restart_rel_pitch_rad.size() ? w.restart_rel_pitch_rad[k] : 0.0;
     const dynamics::Scenario s = restartedScenario(scenario, target, starts[k], run_s, rel_pitch, offset);
     if (!(s.duration_s * s.output_rate_hz >= 2.0)) break;
-    const double t0 = s.release_time_s, t1 = s.release_time_s + s.duration_s;
-    const bool from_base =
-        reuse && reuse->base &&
-        ((reuse->needed && k < reuse->needed->size() && !(*reuse->needed)[k]) ||
-         (reuse->by_effects && std::none_of(reuse->changed.begin(), reuse->changed.end(),
-                                            [&](const auto& e) { return e->mayActWithin(s.schedule, t0, t1); })));
+    const bool from_base = reuse && reuse->base &&
+                           ((reuse->needed && k < reuse->needed->size() && !(*reuse->needed)[k]) ||
+                            (reuse->by_effects && !mayActInRun(reuse->changed, s)));
     ModelTrack run;
     if (!from_base) run = windowRun(s, effects, target, o, scenario.release_time_s);
     const ChannelSeries& values = from_base ? reuse->base->values : run.values;

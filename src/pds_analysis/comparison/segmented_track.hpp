@@ -55,6 +55,13 @@ inline constexpr double kMaxRestartRelPitch_rad = 0.5;
 std::vector<double> estimateRestartRelPitch(const dynamics::Scenario& scenario, const FlightTarget& target,
                                             const CompareOptions& o, double window_s, int threads);
 
+// How long each window's run is: the window plus the reduction's smoothing window, so the
+// reduction of the run's record is not one-sided where it is scored.
+double segmentRunSpan_s(const SegmentWindows& w, const CompareOptions& o);
+// Whether any of `effects` may act in the run `run` (a restartedScenario): Effect::mayActWithin
+// over the run's time.
+bool mayActInRun(const dynamics::EffectList& effects, const dynamics::Scenario& run);
+
 // Windows taken from a track already run instead of being run.
 struct SegmentReuse {
   const ModelTrack* base = nullptr;

@@ -298,7 +298,7 @@ MethodOutcome runLm(const TableProblem& tp, const AeroFitOptions& o, Clock::time
   // Only an end that is the fit goes on: with the basins judged, one that keeps them all (when none
   // does, the fit is a finding about the basins and stays where its search stopped).
   auto isTheFit = [&](int k) { return !by_basin || best.starts[static_cast<std::size_t>(k)].keeps_basins; };
-  if (loose && isTheFit(pick) && !polished[static_cast<std::size_t>(pick)]) {
+  if (isTheFit(pick)) {  // polish() does nothing to an end already polished, or without a loose search
     polish(static_cast<std::size_t>(pick));
     pick = chooseStart(best.starts, by_basin);
     if (isTheFit(pick)) polish(static_cast<std::size_t>(pick));  // another start, should the polish have left its basin

@@ -308,20 +308,20 @@ std::vector<CandidateVerdict> judgeCandidates(const std::vector<EffectCandidate>
 
 std::vector<double> segmentedWork(const std::vector<EffectCandidate>& candidates, const std::vector<DiagnosisFlight>& flights,
                                   const CompareOptions& o) {
-  std::vector<double> work;
+  std::vector<dynamics::EffectList> effects;
   for (const EffectCandidate& c : candidates) {
     std::vector<double> start;
     for (const FittedParameter& p : c.fitted) start.push_back(p.start);
-    const dynamics::EffectList effect = dynamics::createEffects({c.spec(start)}, "candidate");
-    double windows = 0.0;
-    for (const DiagnosisFlight& f : flights) {
-      if (!(f.segment_window_s > 0.0)) continue;
-      for (double t : segmentStarts({f.segment_window_s, {}}, f.scenario.duration_s)) {
-        const double t0 = f.scenario.release_time_s + t, t1 = t0 + f.segment_window_s + o.smoothing_window_s;
-        windows += effect.front()->mayActWithin(f.scenario.schedule, t0, t1) ? 1.0 : 0.0;
-      }
+    effects.push_back(dynamics::createEffects({c.spec(start)}, "candidate"));
+  }
+  std::vector<double> work(candidates.size(), 0.0);
+  for (const DiagnosisFlight& f : flights) {
+    if (!(f.segment_window_s > 0.0)) continue;
+    const SegmentWindows w{f.segment_window_s, {}};
+    for (double t : segmentStarts(w, f.scenario.duration_s)) {
+      const dynamics::Scenario run = restartedScenario(f.scenario, f.target, t, segmentRunSpan_s(w, o));
+      for (std::size_t i = 0; i < candidates.size(); ++i) work[i] += mayActInRun(effects[i], run) ? 1.0 : 0.0;
     }
-    work.push_back(windows);
   }
   return work;
 }

@@ -14,6 +14,14 @@ dynamics::EffectSpec EffectCandidate::spec(const std::vector<double>& values) co
   return s;
 }
 
+std::string candidateLabel(const std::string& effect, const std::vector<std::pair<std::string, double>>& shown) {
+  std::ostringstream label;
+  label << effect;
+  for (std::size_t i = 0; i < shown.size(); ++i) label << (i ? ", " : "(") << shown[i].first << "=" << shown[i].second;
+  if (!shown.empty()) label << ")";
+  return label.str();
+}
+
 namespace {
 bool sameSettings(const dynamics::EffectSpec& have, const EffectCandidate& c) {
   if (have.id != c.effect) return false;
@@ -61,16 +69,10 @@ std::vector<EffectCandidate> enumerateCandidates(std::size_t stage_count, const 
       expanded = std::move(next);
     }
     for (EffectCandidate& c : expanded) {
-      std::ostringstream label;
-      label << c.effect;
-      bool first = true;
-      for (const auto& [name, value] : c.settings) {
-        if (std::find(discrete.begin(), discrete.end(), name) == discrete.end()) continue;
-        label << (first ? "(" : ", ") << name << "=" << value;
-        first = false;
-      }
-      if (!first) label << ")";
-      c.label = label.str();
+      std::vector<std::pair<std::string, double>> shown;
+      for (const auto& setting : c.settings)
+        if (std::find(discrete.begin(), discrete.end(), setting.first) != discrete.end()) shown.push_back(setting);
+      c.label = candidateLabel(c.effect, shown);
       const bool already = std::any_of(exclude.begin(), exclude.end(), [&](const auto& e) { return sameSettings(e, c); });
       if (!already && !c.fitted.empty()) out.push_back(std::move(c));
     }

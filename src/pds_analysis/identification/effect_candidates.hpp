@@ -28,6 +28,9 @@ struct EffectCandidate {
   dynamics::EffectSpec spec(const std::vector<double>& values) const;
 };
 
+// "id(name=value, ...)" of the settings shown (e.g. "stage_lift_loss(stage=1)"); "id" with none.
+std::string candidateLabel(const std::string& effect, const std::vector<std::pair<std::string, double>>& shown);
+
 // `only`: restrict to these effect ids (empty = all registered). `exclude`: effects the scenario
 // already has (an id with the same settings is not tried again).
 std::vector<EffectCandidate> enumerateCandidates(std::size_t stage_count, const std::vector<std::string>& only,

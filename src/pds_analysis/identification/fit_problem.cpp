@@ -1,12 +1,10 @@
 #include "pds_analysis/identification/fit_problem.hpp"
 
-#include "pds_dynamics/effect_registry.hpp"
-
-#include <sstream>
-
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+
+#include "pds_dynamics/effect_registry.hpp"
 
 namespace pds::analysis {
 
@@ -138,11 +136,7 @@ EffectCandidate candidateOf(const FittedEffect& e) {
   c.effect = e.id;
   c.description = proto->description();
   c.settings = e.fixed;
-  std::ostringstream label;
-  label << e.id;
-  for (std::size_t i = 0; i < e.fixed.size(); ++i) label << (i ? ", " : "(") << e.fixed[i].first << "=" << e.fixed[i].second;
-  if (!e.fixed.empty()) label << ")";
-  c.label = label.str();
+  c.label = candidateLabel(e.id, e.fixed);
   for (const FittedEffectParameter& f : e.fitted)
     for (const dynamics::EffectParameter& p : proto->parameters())
       if (p.name == f.name) c.fitted.push_back({f.name, f.start, f.lower, f.upper, p.null_value, p.tests_presence, p.unit});

@@ -1,7 +1,6 @@
 #include "pds_analysis/identification/residual_view.hpp"
 
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 
 #include "pds_common/interruption.hpp"
@@ -43,17 +42,14 @@ bool outputErrorResiduals(const OutputErrorFlight& f, const std::vector<dynamics
   try {
     WeightedResiduals w;
     if (f.segment_window_s > 0.0) {
-      std::optional<SegmentReuse> reuse;
-      if (segmented_base && ((!table && !offset && !extra.empty()) || windows_needed)) {
-        reuse = SegmentReuse{};
-        reuse->base = segmented_base;
-        reuse->by_effects = !table && !offset && !extra.empty();
-        if (reuse->by_effects) reuse->changed = dynamics::createEffects(extra, "candidate");
-        reuse->needed = windows_needed;
-      }
+      SegmentReuse reuse;
+      reuse.base = segmented_base;
+      reuse.by_effects = !table && !offset && !extra.empty();
+      if (segmented_base && reuse.by_effects) reuse.changed = dynamics::createEffects(extra, "candidate");
+      reuse.needed = windows_needed;
       w = weightedResiduals(*f.target,
                             segmentedTrack(s, {}, *f.target, o, segmentWindowsOf(f), "model (segmented)",
-                                           offset ? *offset : StartStateOffset{}, reuse ? &*reuse : nullptr),
+                                           offset ? *offset : StartStateOffset{}, &reuse),
                             o);
     } else {
       if (offset) offset->applyTo(s.initial);
