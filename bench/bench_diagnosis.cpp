@@ -1,8 +1,8 @@
 // Benchmark (not a test) of the default diagnosis of one low/high pair of the mismatch bench (issue
 // 15, "Speed": within 60 s on 2 cores): the foreign model's case (default inflation_lag, whose
 // effect is found in round 1), then pds_diagnose's defaults through the library: segmented view,
-// verdict calibrated with the shipped config/diagnosis_null_calibration.yaml, the trajectory witness
-// of round 1, rounds until nothing significant remains.
+// every round's verdict combined with the trajectory view's and calibrated with the shipped
+// config/diagnosis_null_calibration.yaml, rounds until nothing significant remains.
 // Usage: bench_diagnosis [case=inflation_lag] [threads=2]
 #include <chrono>
 #include <cstdio>

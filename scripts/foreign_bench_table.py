@@ -81,7 +81,7 @@ def table(out, domains):
     for domain in domains:
         print(f"### pds_diagnose, domain `{domain}`{' with --refit-aero' if domain == 'equation_error' else ''}\n")
         print("| case | expected | footprint / model error: low / high | found (rounds) | round 1: verdict | round 1: leader (largest z) | hit | cost before: low / high | "
-              "leader: cost before -> after (held out) | trim refit | pds_compare low: before -> after | pds_compare high: before -> after |")
+              "leader: cost before -> after (held out; combined with the trajectory view) | trim refit | pds_compare low: before -> after | pds_compare high: before -> after |")
         print("|---|---|---|---|---|---|---|---|---|---|---|---|")
         by_visibility = {True: [0, 0], False: [0, 0]}  # footprint >= 1 on a flight: [hits, effect cases]
         hits = effect_cases = alarms = null_cases = 0
@@ -131,7 +131,7 @@ def table(out, domains):
             fp_cell = f"{ratio(fp.get('low'))} / {ratio(fp.get('high'))}" if fp else "-"
             print(f"| {cid} | {', '.join(expect)} | {fp_cell} | {found_cell} | {d['verdict']} | {lead['label'] if lead else '-'} ({z:.1f}) | {hit} | "
                   f"{fmt(fl.get(row['low']))} / {fmt(fl.get(row['high']))} | "
-                  f"{(fmt(lead['cost_before']) + ' -> ' + fmt(lead['cost_after']) + ' (' + format(lead['held_out_reduction_pct'], '.3g') + ' %)') if lead else '-'} | "
+                  f"{(fmt(lead['cost_before']) + ' -> ' + fmt(lead['cost_after']) + ' (' + held_out_text(lead) + ')') if lead else '-'} | "
                   f"{refit_cell} | {cmp_cells[0]} | {cmp_cells[1]} |")
             if row["comparable"] != "-":
                 for item in row["comparable"].split(";"):
@@ -162,6 +162,14 @@ def table(out, domains):
             print(f"- {n}")
         print()
     return 0
+
+
+def held_out_text(lead):
+    """The leader's held-out gain, and the combined one its verdict read when the views were combined."""
+    text = format(lead["held_out_reduction_pct"], ".3g") + " %"
+    if lead.get("combined_held_out_reduction_pct") is not None:
+        text += "; " + format(lead["combined_held_out_reduction_pct"], ".3g") + " %"
+    return text
 
 
 def main(argv):

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The diagnosis' null calibration (issue 15, section 2) from pds_diagnose runs on null pairs.
 
-  make_null_calibration.py OUT_YAML DIAGNOSIS_JSON...
+  make_null_calibration.py OUT_YAML DIAGNOSIS_JSON... [--second-view DIAGNOSIS_JSON...]
 
 Each DIAGNOSIS_JSON is one null pair's diagnosis (round 1: the model as given, nothing hidden). The
 file records, per pair, every candidate's held-out reduction and the largest of any candidate, in
@@ -9,12 +9,38 @@ the format src/pds_analysis/identification/null_calibration.hpp reads (pds-null-
 candidate's presence parameters' offsets from their null values (how far model-form error alone
 moves an estimate). Made by
 scripts/run_null_calibration.sh on the foreign model's null pairs (test/foreign/null_calibration.yaml).
+With --second-view, the same null pairs (in the same order, the same directory names) diagnosed in a
+second domain: its per-candidate gains too (`second_view`, `second_view_held_out_pct`), from which
+pds_diagnose computes the combined statistic of a verdict that combines the two views.
 """
 import json
+import os
 import sys
 
 
-def main(out_path, paths):
+def gains_of(p):
+    r = json.load(open(p))["rounds"][0]
+    gains = {c["label"]: c["held_out_reduction_pct"] for c in r["ranking"] if "failure" not in c}
+    if not gains:
+        sys.exit(f"make_null_calibration: {p}: no candidate judged")
+    return gains
+
+
+def second_view(paths, second_paths):
+    """The second domain's name and per-candidate gains (labels every pair judged), pair by pair."""
+    if [os.path.basename(os.path.dirname(p)) for p in paths] != [os.path.basename(os.path.dirname(p)) for p in second_paths]:
+        sys.exit("make_null_calibration: --second-view must name the same null pairs in the same order")
+    domains = {json.load(open(p))["domain"] for p in second_paths}
+    if len(domains) != 1:
+        sys.exit(f"make_null_calibration: --second-view diagnoses of several domains: {sorted(domains)}")
+    per = {}
+    for k, p in enumerate(second_paths):
+        for label, g in gains_of(p).items():
+            per.setdefault(label, [None] * len(second_paths))[k] = g
+    return domains.pop(), {l: v for l, v in per.items() if None not in v}
+
+
+def main(out_path, paths, second_paths):
     domain, window, pitch, per, largest, offsets = None, None, None, {}, [], {}
     for k, p in enumerate(paths):
         d = json.load(open(p))
@@ -26,9 +52,7 @@ def main(out_path, paths):
             sys.exit(f"make_null_calibration: {p}: domain {dom}, the others' {domain}")
         elif opts["parafoil_pitch"] != pitch:
             sys.exit(f"make_null_calibration: {p}: reduced with parafoil_pitch {opts['parafoil_pitch']}, the others with {pitch}")
-        gains = {c["label"]: c["held_out_reduction_pct"] for c in r["ranking"] if "failure" not in c}
-        if not gains:
-            sys.exit(f"make_null_calibration: {p}: no candidate judged")
+        gains = gains_of(p)
         for label, g in gains.items():
             per.setdefault(label, [None] * len(paths))[k] = g
         for c in r["ranking"]:
@@ -39,6 +63,9 @@ def main(out_path, paths):
                     offsets.setdefault(c["label"], {}).setdefault(e["name"], [None] * len(paths))[k] = e["value"] - e["null_value"]
         largest.append(max(gains.values()))
     labels = sorted(l for l, v in per.items() if None not in v)
+    second = second_view(paths, second_paths) if second_paths else None
+    if second and second[0] == domain:
+        sys.exit(f"make_null_calibration: the second view's domain is the first's ({domain})")
     with open(out_path, "w") as f:
         f.write("# The diagnosis' null calibration: held-out gains [%] on flight pairs with no missing effect from a\n"
                 "# model that differs from pds_model in form. Made by scripts/run_null_calibration.sh; read by\n"
@@ -58,9 +85,16 @@ def main(out_path, paths):
             params = {n: v for n, v in offsets[l].items() if None not in v}
             if params:
                 f.write(f"  \"{l}\": {{" + ", ".join(f"{n}: [" + ", ".join(f"{o:.4g}" for o in v) + "]" for n, v in sorted(params.items())) + "}\n")
+        if second:
+            f.write(f"second_view: {second[0]}\n")
+            f.write("second_view_held_out_pct:\n")
+            for l in sorted(second[1]):
+                f.write(f"  \"{l}\": [" + ", ".join(f"{g:.4g}" for g in second[1][l]) + "]\n")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 3:
+    args = sys.argv[2:]
+    first, second = (args[:args.index("--second-view")], args[args.index("--second-view") + 1:]) if "--second-view" in args else (args, [])
+    if len(sys.argv) < 3 or not first or ("--second-view" in args and not second):
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2:])
+    main(sys.argv[1], first, second)

@@ -29,7 +29,10 @@ def candidate_chart(round_, need, need_label, out):
     ranking = round_["ranking"]
     labels = [c["label"] + (" (failed)" if "failure" in c else " (not fitted: inert)" if "inert" in c else "")
               for c in ranking]
-    values = [c["held_out_reduction_pct"] if c["held_out_reduction_pct"] is not None else math.nan for c in ranking]
+    # With the views combined the verdict reads the combined gain: it is the bar, each view's gain a mark.
+    combined = any(c.get("combined_held_out_reduction_pct") is not None for c in ranking)
+    key = "combined_held_out_reduction_pct" if combined else "held_out_reduction_pct"
+    values = [c[key] if c.get(key) is not None else math.nan for c in ranking]
     colours = ["tab:green" if c["significant"] else ("tab:gray" if "failure" in c else "tab:blue") for c in ranking]
     fig, ax = plt.subplots(figsize=(9.5, 0.45 * max(len(ranking), 1) + 1.6))
     drawn = [max(v, FLOOR_PCT) if math.isfinite(v) else 0.0 for v in values]
@@ -38,6 +41,12 @@ def candidate_chart(round_, need, need_label, out):
     for k, (v, d) in enumerate(zip(values, drawn)):
         text = percent_text(v) + " %" if math.isfinite(v) else "n/a"
         ax.text(d + (1.5 if d >= 0 else -1.5), k, text, va="center", ha="left" if d >= 0 else "right", fontsize=8)
+    if combined:
+        views = round_.get("calibration", {}).get("views", [round_["domain"], "second"])
+        for name, field, marker in ((views[0], "held_out_reduction_pct", "o"),
+                                    (views[1], "second_view_held_out_reduction_pct", "x")):
+            view = [max(c[field], FLOOR_PCT) if c.get(field) is not None else math.nan for c in ranking]
+            ax.plot(view, y, marker, color="k", ms=4, ls="none", label="%s view alone" % name)
     ax.axvline(0.0, color="k", lw=0.8)
     ax.axvline(need, color="tab:green", lw=1.0, ls="--", label=need_label)
     ax.set_yticks(y)
@@ -45,9 +54,11 @@ def candidate_chart(round_, need, need_label, out):
     ax.invert_yaxis()  # the leader on top
     ax.set_xlim(FLOOR_PCT - 45.0, 135.0)
     cost = COST_NAMES.get(round_["domain"], "trajectory cost")
-    ax.set_xlabel("held-out reduction of the %s [%%] (bars end at %g %%)" % (cost, FLOOR_PCT))
+    what = "combined held-out reduction (the mean of the views', each clamped to 0-100 %)" if combined else \
+        "held-out reduction of the %s" % cost
+    ax.set_xlabel("%s [%%] (bars end at %g %%)" % (what, FLOOR_PCT))
     ax.set_title("Round %d: %s" % (round_["round"], round_["verdict"].replace("_", " ")), fontsize=10)
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=8, loc="lower left")
     ax.grid(axis="x", alpha=0.3)
     save(fig, out, 80)
 

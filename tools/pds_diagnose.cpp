@@ -20,6 +20,7 @@
 #include "pds_common/staged_output.hpp"
 #include "pds_common/heap_retention.hpp"
 #include "pds_common/interruption.hpp"
+#include "pds_common/readable_number.hpp"
 #include "pds_common/tool_main.hpp"
 #include "pds_replay/flight_loader_ros.hpp"
 
@@ -71,8 +72,9 @@ int main(int argc, char** argv) {
       ->check(cli::finiteIn(1e-6, 0.5));
   std::string witness = "default";
   app.add_option("--witness", witness,
-                 "a second view of round 1 reported beside the deciding one (trajectory, segmented, equation_error or none; "
-                 "default: trajectory when the domain is segmented, else none)")
+                 "a second view (trajectory, segmented, equation_error or none; default: trajectory when the domain is "
+                 "segmented, else none). With a calibration that measured it (the shipped one: trajectory) every round's "
+                 "verdict combines the two views' held-out gains; otherwise it sees round 1 only and decides nothing")
       ->check(CLI::IsMember({"default", "none", "trajectory", "segmented", "equation_error"}));
   app.add_flag("--refit-aero", opt.refit_aero,
                "refit the aero table first (the base the candidates are judged against), then each candidate jointly "
@@ -154,8 +156,12 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < result.ranking.size() && i < 5; ++i) {
         const auto& v = result.ranking[i];
         std::cout << "  " << i + 1 << ". " << v.candidate.label << ": cost " << v.cost_before << " -> " << v.cost_after << " ("
-                  << v.cost_reduction_pct << "%, held out " << v.held_out_reduction_pct << "%)"
-                  << (v.significant ? " significant" : "")
+                  << v.cost_reduction_pct << "%, held out " << v.held_out_reduction_pct << "%"
+                  << (result.combined_with ? std::string(", ") + analysis::domainName(*result.combined_with) + " view " +
+                                                 pds::percentText(v.second_view_held_out_pct) + "%, combined " +
+                                                 pds::percentText(v.combined_held_out_pct) + "%"
+                                           : std::string())
+                  << ")" << (v.significant ? " significant" : "")
                   << (v.diverged_evaluations ? " (" + std::to_string(v.diverged_evaluations) + " diverged trials)" : "")
                   << (v.failed ? " FAILED: " + v.failure : "") << "\n";
       }

@@ -1,14 +1,11 @@
-// The default diagnosis on the mismatch bench (issue 15, sections 1-2): pds_diagnose (segmented
-// view, verdict calibrated on the separate null set test/foreign/null_calibration.yaml) on every
-// case's LOW/HIGH pair, as a process, round 1 only and without the trajectory witness (a hit is
-// round 1's significant leader; the witness decides nothing): about 4 min on 2 cores;
-// scripts/run_foreign_bench.sh makes the full table in rounds. Asserted: nothing found on the two
-// cases that expect nothing (the null and the effect no candidate models), and at least kHitFloor
-// cases whose first found effect is an expected one: the count measured in doc/foreign_bench.md, a
-// floor to raise as the diagnosis improves (issue 15 asks for 8 of 8). The count depends on the
-// machine at the last bit: 4 on the machine of doc/foreign_bench.md's table, 3 on an AMD EPYC
-// (avx512) machine with the same code and compiler, where stage_drag_spike(stage=2) gains 13.8 %
-// held out instead of 41.9 % (doc/foreign_bench.md, "Machine dependence"); the floor is the lower.
+// The default diagnosis on the mismatch bench (issue 15, sections 1-3): pds_diagnose (segmented
+// view, its verdict combined with the trajectory view's and calibrated on the separate null set
+// test/foreign/null_calibration.yaml) on every case's LOW/HIGH pair, as a process, round 1 only (a
+// hit is round 1's significant leader): about 6 min on 2 cores; scripts/run_foreign_bench.sh makes
+// the full table in rounds. Asserted: nothing found on the two cases that expect nothing (the null
+// and the effect no candidate models), and at least kHitFloor cases whose first found effect is an
+// expected one: the count measured in doc/foreign_bench.md, a floor to raise as the diagnosis
+// improves (issue 15 asks for 8 of 8).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,7 +19,7 @@
 #include "foreign_bench.hpp"
 
 namespace {
-constexpr int kHitFloor = 3;
+constexpr int kHitFloor = 4;
 
 TEST(ForeignBenchDiagnosis, DefaultDiagnosisHitsAndNamesNothingOnTheNull) {
   const std::filesystem::path src(PDS_SOURCE_DIR);
@@ -36,7 +33,7 @@ TEST(ForeignBenchDiagnosis, DefaultDiagnosisHitsAndNamesNothingOnTheNull) {
                                         {"--model", (src / "config/v132.yaml").string(), "--flight",
                                          (dir.path() / drops[0].name).string(), "--flight",
                                          (dir.path() / drops[1].name).string(), "--out", out.string(), "--no-plots",
-                                         "--max-rounds", "1", "--witness", "none"},
+                                         "--max-rounds", "1"},
                                         dir.path() / (c.id + ".log"));
     ASSERT_EQ(run.status, 0) << c.id << ": " << run.output;
     std::ifstream in(out / "diagnosis.json");

@@ -16,6 +16,7 @@
 #include "pds_analysis/comparison/record_scenario.hpp"
 #include "pds_analysis/comparison/segmented_track.hpp"
 #include "pds_analysis/identification/start_state_error.hpp"
+#include "pds_analysis/identification/view_combination.hpp"
 #include "pds_common/error_text.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
@@ -363,12 +364,19 @@ void concludeDiagnosis(DiagnosisResult& res, const DiagnosisOptions& opt) {
         << (res.stage_cost.empty() ? std::string("?") : res.stage_cost.front().first);
   }
   if (opt.calibration) {
+    const bool both = res.combined_with.has_value();
+    const std::string gain = both ? std::string("combined held-out gain (") + domainName(res.domain) + " and " +
+                                        domainName(*res.combined_with) + " views)"
+                                  : "held-out gain";
     why << "; calibrated on " << opt.calibration->largest_held_out_pct.size() << " null pairs (" << opt.calibration->source
-        << "): a held-out gain above " << predictiveBound(opt.calibration->largest_held_out_pct, opt.false_alarm_rate)
+        << "): a " << gain << " above " << predictiveBound(verdictNull(*opt.calibration, both), opt.false_alarm_rate)
         << "% appears with no effect present with probability " << opt.false_alarm_rate;
-    if (!res.ranking.empty() && std::isfinite(res.ranking.front().null_probability_any))
-      why << ", the leader's " << res.ranking.front().held_out_reduction_pct << "% with probability "
-          << res.ranking.front().null_probability_any;
+    if (!res.ranking.empty() && std::isfinite(res.ranking.front().null_probability_any)) {
+      const CandidateVerdict& lead = res.ranking.front();
+      why << ", the leader's " << (both ? lead.combined_held_out_pct : lead.held_out_reduction_pct) << "%";
+      if (both) why << " (" << lead.held_out_reduction_pct << "% and " << lead.second_view_held_out_pct << "%)";
+      why << " with probability " << lead.null_probability_any;
+    }
   } else {
     why << "; uncalibrated: fixed thresholds (z >= " << opt.significance_z << ", held out >= "
         << opt.min_held_out_reduction_pct << "%) set on pds_sim's own flights";
@@ -396,7 +404,7 @@ void requireCalibrationFits(const DiagnosisOptions& opt) {
                          replay::name(opt.compare.parafoil_pitch) + " (give a calibration made with it or --calibration none)");
 }
 
-DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const DiagnosisOptions& opt) {
+DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const DiagnosisOptions& opt, DiagnosisResult* second_view) {
   if (opt.domain == DiagnosisDomain::kEquationError) return diagnoseEquationError(given, opt);
   const auto t0 = std::chrono::steady_clock::now();
   if (given.empty()) throw std::invalid_argument("diagnose: no flight given");
@@ -447,8 +455,14 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const Diagno
       segmentedWork(candidates, flights, opt.compare));
   res.simulations = res.aero_refit.simulations;
   for (const CandidateVerdict& v : res.ranking) res.simulations += v.simulations;
+  if (combinesViews(opt)) {
+    if (opt.progress) opt.progress(std::string("the same candidates in the ") + domainName(*opt.witness) + " view (the verdict combines both)");
+    DiagnosisResult second = diagnose(given, secondViewOptions(opt));
+    combineViews(res, second, opt);
+    if (second_view) *second_view = std::move(second);
+  }
   concludeDiagnosis(res, opt);
-  if (res.verdict == Verdict::kEffectFound) {
+  if (res.verdict == Verdict::kEffectFound && opt.locate_leader) {
     CandidateVerdict& lead = res.ranking.front();
     if (opt.progress) opt.progress("leader " + lead.candidate.label + ": locating it and its confounding with the table");
     lead.acts = whereItActs(view, lead, lead.aero_refitted ? &lead.table : nullptr);

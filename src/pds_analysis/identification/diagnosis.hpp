@@ -53,9 +53,14 @@ struct DiagnosisOptions {
   double noise_factor = 2.0;             // cost below noise_factor x the noise floor: nothing to explain
   double window_s = 10.0;                // held-out windows for a single flight
   double segment_window_s = 8.0;         // kSegmented: each restart runs this long
-  // A second view of round 1 (diagnoseInRounds), uncalibrated: its leader is reported beside the
-  // deciding view's, and a disagreement is said; it decides nothing.
+  // A second view. With a calibration that measured it (NullCalibration::second_view) it is part
+  // of every verdict (combinesViews): each candidate is judged by the two views' combined held-out
+  // gain. Otherwise it sees round 1 only (diagnoseInRounds), uncalibrated: its leader is reported
+  // beside the deciding view's, and a disagreement is said; it decides nothing.
   std::optional<DiagnosisDomain> witness;
+  // Locate a found leader and measure its confounding with the table (off for the second view of a
+  // combined verdict, whose leader is not reported).
+  bool locate_leader = true;
   std::vector<std::string> only_effects; // empty: every registered effect
   std::vector<EffectCandidate> candidates;  // non-empty: judge these instead (pds_fit --judge: its bounds' effects)
   // diagnoseInRounds: when everything found sends a flight out of the trim the model as given
@@ -130,6 +135,9 @@ struct CandidateVerdict {
   // With a calibration: the probability of a held-out gain this large with no effect present, for
   // this candidate and for the largest of any candidate on a null pair (what the verdict uses).
   double null_probability = NAN, null_probability_any = NAN;
+  // With views combined (combinesViews): the second view's held-out gain for the same candidate
+  // and the combined gain (combinedHeldOut) that score, probabilities and verdict then read.
+  double second_view_held_out_pct = NAN, combined_held_out_pct = NAN;
   bool failed = false;
   std::string failure;
   bool inert = false;  // the candidate does not change the cost anywhere in its range: not fitted
@@ -163,6 +171,9 @@ struct DiagnosisResult {
   double view_floor_cost = 0.0;
   std::vector<double> flight_cost_before;
   std::vector<CandidateVerdict> ranking;  // best first
+  // The second view this verdict combined with (combinesViews), and its cost before.
+  std::optional<DiagnosisDomain> combined_with;
+  double second_view_cost_before = NAN;
   // The residual's signature (always filled): cost per channel, per stage, per alpha bin.
   std::vector<std::pair<std::string, double>> channel_cost, stage_cost, alpha_bin_cost;
   long simulations = 0;
@@ -173,7 +184,10 @@ struct DiagnosisResult {
 // measured in the options' domain (and, segmented, with their window).
 void requireCalibrationFits(const DiagnosisOptions& options);
 
-DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& options);
+// With views combined (combinesViews): the second view is judged too (on `flights`, its own
+// uncalibrated result into *second_view when given) and the verdict is the combined one.
+DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& options,
+                         DiagnosisResult* second_view = nullptr);
 // The equation-error diagnosis (diagnose() with domain kEquationError); equation_error_diagnosis.cpp.
 DiagnosisResult diagnoseEquationError(const std::vector<DiagnosisFlight>& flights, const DiagnosisOptions& options);
 

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "pds_analysis/identification/view_combination.hpp"
+
 namespace pds::analysis {
 
 const char* roundsStopName(RoundsStop s) {
@@ -52,10 +54,15 @@ DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<Dia
   if (max_rounds < 1) throw std::invalid_argument("diagnoseInRounds: max_rounds must be at least 1");
   const auto t0 = std::chrono::steady_clock::now();
   DiagnosisRounds out;
+  const bool combined = combinesViews(opt);
   for (int k = 1;; ++k) {
     if (opt.progress) opt.progress("round " + std::to_string(k) + (k == 1 ? " (the model as given)" : " (with what earlier rounds found)"));
     DiagnosisRound round;
-    round.result = diagnose(flights, opt);
+    // Views combined: every round's verdict is both views'; round 1's second view is also the witness.
+    std::optional<DiagnosisResult> second;
+    if (k == 1 && combined) second.emplace();
+    round.result = diagnose(flights, opt, second ? &*second : nullptr);
+    if (second) out.witness = std::move(second);
     round.flights = flights;  // a copy: the next round rebases `flights`
     out.simulations += round.result.simulations + static_cast<long>(flights.size());
     const bool found = round.result.verdict == Verdict::kEffectFound;
@@ -64,14 +71,15 @@ DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<Dia
       if (out.found.back().aero_refitted) out.table = out.found.back().table;
     }
     out.rounds.push_back(std::move(round));
-    if (k == 1 && opt.witness) {
+    if (k == 1 && opt.witness && !combined) {
       if (opt.progress) opt.progress(std::string("round 1 seen by the ") + domainName(*opt.witness) + " view (a witness: it decides nothing)");
-      DiagnosisOptions w = opt;
-      w.domain = *opt.witness;
-      w.witness.reset();
-      w.calibration.reset();
+      DiagnosisOptions w = secondViewOptions(opt);
+      w.progress = opt.progress;
+      w.locate_leader = true;
       out.witness = diagnose(out.rounds.front().flights, w);
       out.simulations += out.witness->simulations;
+    }
+    if (k == 1 && out.witness) {
       if (opt.progress && !out.witness->ranking.empty())
         opt.progress(std::string(out.witnessAgrees() ? "the views agree: " : "the views DISAGREE: ") + domainName(*opt.witness) +
                      " leads with " + out.witness->ranking.front().candidate.label + ", " + domainName(opt.domain) + " with " +

@@ -89,6 +89,11 @@ double clippedHeldOut(double pct) {
   return std::clamp(pct, -kHeldOutClip_pct, kHeldOutClip_pct);
 }
 
+double combinedHeldOut(double first_pct, double second_pct) {
+  const auto gain = [](double pct) { return std::isnan(pct) ? 0.0 : std::clamp(pct, 0.0, kHeldOutClip_pct); };
+  return 0.5 * (gain(first_pct) + gain(second_pct));
+}
+
 double predictiveExceedance(const std::vector<double>& null, double x) {
   const Moments m = moments(null);
   if (m.n < 3) return kNaN;
@@ -118,12 +123,44 @@ double modelFormVariance(const NullCalibration& c, const std::string& label, con
   return s / static_cast<double>(p->second.size());
 }
 
+namespace {
+// The second view's gains, and the combined gains of every candidate both views judged on each pair.
+void readSecondView(const YamlFields& f, const YAML::Node& root, NullCalibration& c) {
+  const std::string name = f.text(root, "second_view", "");
+  const std::optional<DiagnosisDomain> d = domainByName(name);
+  if (!d) f.fail("second_view", "expected trajectory, segmented or equation_error, got '" + name + "'");
+  if (*d == c.domain) f.fail("second_view", "is the calibration's own domain (" + name + "): a second view must differ");
+  c.second_view = *d;
+  const std::size_t pairs = c.largest_held_out_pct.size();
+  const YAML::Node per = f.requireMap(root, "second_view_held_out_pct", "");
+  for (const auto& kv : per) {
+    const std::string label = f.key(kv.first, "second_view_held_out_pct");
+    std::vector<double>& v = c.second_view_held_out_pct[label] = f.numbers(per, label, "second_view_held_out_pct");
+    if (v.size() != pairs)
+      f.fail(YamlFields::join("second_view_held_out_pct", label), "expected one value per null pair (" + std::to_string(pairs) + ")");
+    std::transform(v.begin(), v.end(), v.begin(), clippedHeldOut);
+  }
+  c.largest_combined_held_out_pct.assign(pairs, 0.0);
+  for (const auto& [label, first] : c.held_out_pct) {
+    const auto second = c.second_view_held_out_pct.find(label);
+    if (second == c.second_view_held_out_pct.end()) continue;
+    std::vector<double>& both = c.combined_held_out_pct[label];
+    for (std::size_t i = 0; i < pairs; ++i) {
+      both.push_back(combinedHeldOut(first[i], second->second[i]));
+      c.largest_combined_held_out_pct[i] = std::max(c.largest_combined_held_out_pct[i], both.back());
+    }
+  }
+  if (c.combined_held_out_pct.empty())
+    f.fail("second_view_held_out_pct", "names no candidate of held_out_pct: nothing to combine");
+}
+}  // namespace
+
 NullCalibration loadNullCalibration(const std::string& path) {
   const YamlFields f(path);
   const YAML::Node root = f.loadFile(path);
   if (!root.IsMap()) f.fail("", "expected a map (format: pds-null-calibration/1)");
   f.onlyKeys(root, {"format", "domain", "segment_window_s", "parafoil_pitch", "generated_by", "largest_held_out_pct", "held_out_pct",
-                    "presence_offsets"}, "");
+                    "presence_offsets", "second_view", "second_view_held_out_pct"}, "");
   if (f.text(root, "format", "") != "pds-null-calibration/1")
     f.fail("format", "expected pds-null-calibration/1, got '" + f.text(root, "format", "") + "'");
   NullCalibration c;
@@ -167,6 +204,7 @@ NullCalibration loadNullCalibration(const std::string& path) {
   }
   std::transform(c.largest_held_out_pct.begin(), c.largest_held_out_pct.end(), c.largest_held_out_pct.begin(), clippedHeldOut);
   for (auto& [label, v] : c.held_out_pct) std::transform(v.begin(), v.end(), v.begin(), clippedHeldOut);
+  if (root["second_view"] || root["second_view_held_out_pct"]) readSecondView(f, root, c);
   return c;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,20 @@ struct NullCalibration {
   // Optional: per candidate label and presence parameter, its fitted value less its null value on
   // each null pair: how far model-form error alone moves the estimate (modelFormVariance).
   std::map<std::string, std::map<std::string, std::vector<double>>> presence_offsets;
+  // Optional: a second view of the same null pairs (diagnosis.hpp, DiagnosisOptions::witness). With
+  // it a run whose witness is this view judges each candidate by the two views' combined gain
+  // (combinedHeldOut), against the same statistic on the null pairs: per candidate, and the largest
+  // of any candidate on each pair (computed at load from the two per-candidate tables).
+  std::optional<DiagnosisDomain> second_view;
+  std::map<std::string, std::vector<double>> second_view_held_out_pct;
+  std::map<std::string, std::vector<double>> combined_held_out_pct;
+  std::vector<double> largest_combined_held_out_pct;
 };
+
+// Two views' held-out gains of one candidate combined: their mean, each clamped to [0, 100] %. A
+// view's loss is not counted against the candidate: the free-flight view loses wherever a candidate
+// moves a flight across the trim boundary (issue 15), whatever the effect's presence.
+double combinedHeldOut(double first_pct, double second_pct);
 
 // The mean square of a presence parameter's offsets on the null pairs (bias and spread together: the
 // truth there is the null value); NaN when the calibration has none for this candidate and parameter.

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "pds_analysis/identification/view_combination.hpp"
 #include "pds_analysis/report/cost_text.hpp"
 #include "pds_common/angles.hpp"
 #include "pds_common/physical_bounds.hpp"
@@ -54,6 +55,10 @@ nlohmann::json candidateJson(const CandidateVerdict& v) {
                       {"simulations", v.simulations},
                       {"diverged_evaluations", v.diverged_evaluations},
                       {"lm_cost_history", v.lm_cost_history}};
+  if (std::isfinite(v.combined_held_out_pct)) {
+    j["second_view_held_out_reduction_pct"] = finiteOrNull(v.second_view_held_out_pct);
+    j["combined_held_out_reduction_pct"] = v.combined_held_out_pct;
+  }
   if (v.failed) j["failure"] = v.failure;
   if (v.inert) j["inert"] = "the cost does not change anywhere in the candidate's range: not fitted";
   if (!v.acts.stages.empty())
@@ -115,15 +120,23 @@ nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<Diagnos
                   {"parafoil_pitch", replay::name(o.compare.parafoil_pitch)},
                   {"held_out", flights.size() >= 2 ? "leave one flight out" : "alternate time windows"}};
   if (o.domain == DiagnosisDomain::kSegmented) j["options"]["segment_window_s"] = o.segment_window_s;
-  if (o.calibration)
+  if (o.calibration) {
+    const bool both = r.combined_with.has_value();
     j["calibration"] = {{"source", o.calibration->source},
                         {"generated_by", o.calibration->generated_by},
                         {"null_pairs", o.calibration->largest_held_out_pct.size()},
                         {"false_alarm_rate", o.false_alarm_rate},
-                        {"held_out_bound_pct", predictiveBound(o.calibration->largest_held_out_pct, o.false_alarm_rate)},
-                        {"rule", "significant: a held-out gain whose probability on a null pair (the largest of any "
-                                 "candidate, Student-t predictive) is at most false_alarm_rate"}};
-  else
+                        {"held_out_bound_pct", predictiveBound(verdictNull(*o.calibration, both), o.false_alarm_rate)},
+                        {"rule", both ? "significant: a combined held-out gain (the mean of the two views' gains, each "
+                                        "clamped to 0-100 %) whose probability on a null pair (the largest of any "
+                                        "candidate, Student-t predictive) is at most false_alarm_rate"
+                                      : "significant: a held-out gain whose probability on a null pair (the largest of any "
+                                        "candidate, Student-t predictive) is at most false_alarm_rate"}};
+    if (both) {
+      j["calibration"]["views"] = {domainName(r.domain), domainName(*r.combined_with)};
+      j["second_view_cost_before"] = r.second_view_cost_before;
+    }
+  } else
     j["calibration"] = {{"source", nullptr}, {"rule", "uncalibrated: z >= significance_z and held out >= min_held_out_reduction_pct"}};
   j["simulations"] = r.simulations;  // no wall time (pds_diagnose prints it): same inputs, same bytes
   return j;
@@ -217,7 +230,10 @@ nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptio
                     {"cost_before", w.cost_before},
                     {"leaders", top},
                     {"agrees_with_round_1", rounds.witnessAgrees()},
-                    {"note", "round 1 (the model as given) seen by a second view, uncalibrated; it decides nothing"}};
+                    {"note", rounds.last().combined_with
+                                 ? "round 1 (the model as given) in the second view, whose held-out gains every round's "
+                                   "verdict combines (ranking: combined_held_out_reduction_pct); its own ranking here"
+                                 : "round 1 (the model as given) seen by a second view, uncalibrated; it decides nothing"}};
   }
   j["simulations"] = rounds.simulations;
   return j;
@@ -332,9 +348,16 @@ void costDefinitions(std::ostream& h, const DiagnosisRounds& rounds, const Diagn
        "(before &minus; after) / before. <b>Held-out reduction</b>: the same on data the candidate was not fitted to ("
     << (rounds.rounds.front().flights.size() >= 2 ? "fitted without a flight, scored on it"
                                                    : "fitted on alternate 10 s windows, scored on the others")
-    << "). <b>Score</b>: the held-out reduction less " << fixedText(o.parameter_penalty_pct, 1)
-    << " points per fitted parameter. <b>Significant</b>: "
-    << (o.calibration ? "a held-out gain this large appears with no effect present (the null probability, the "
+    << ")."
+    << (rounds.last().combined_with
+            ? std::string(" <b>Combined</b>: the mean of the two views' held-out reductions, each clamped to 0-100 % (a "
+                          "view's loss does not count against a candidate: the free flight loses wherever a candidate "
+                          "moves a flight across the trim boundary); the score and the verdict read it.")
+            : std::string())
+    << " <b>Score</b>: the " << (rounds.last().combined_with ? "combined" : "held-out") << " reduction less "
+    << fixedText(o.parameter_penalty_pct, 1) << " points per fitted parameter. <b>Significant</b>: "
+    << (o.calibration ? std::string(rounds.last().combined_with ? "a combined" : "a held-out") +
+                            " gain this large appears with no effect present (the null probability, the "
                         "largest of any candidate on a null pair of " + esc(o.calibration->source) + ") at most " +
                             fixedText(100.0 * o.false_alarm_rate, 1) + " % of the time"
                       : "its presence parameter is at least " + shortNumber(o.significance_z) +
@@ -367,9 +390,11 @@ void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<Diag
     h << "<img src=\"" << chart << "\" width=\"760\" alt=\"held-out reduction of each candidate\"><br>";
   const bool calibrated = std::any_of(r.ranking.begin(), r.ranking.end(),
                                       [](const CandidateVerdict& v) { return std::isfinite(v.null_probability_any); });
+  const bool both = r.combined_with.has_value();
   h << "<table><tr><th>#</th><th>candidate</th><th>fitted parameters</th><th>cost before</th>"
-       "<th>cost after</th><th>reduction %</th><th>held-out reduction %</th><th>score</th>"
-    << (calibrated ? "<th>null probability</th>" : "") << "<th>significant</th></tr>";
+       "<th>cost after</th><th>reduction %</th><th>held-out reduction %</th>"
+    << (both ? std::string("<th>held out, ") + domainName(*r.combined_with) + " view %</th><th>combined %</th>" : std::string())
+    << "<th>score</th>" << (calibrated ? "<th>null probability</th>" : "") << "<th>significant</th></tr>";
   for (std::size_t i = 0; i < r.ranking.size(); ++i) {
     const CandidateVerdict& v = r.ranking[i];
     h << "<tr" << (v.significant ? " class=\"sig\"" : "") << "><td>" << i + 1 << "</td><td class=\"l\">" << esc(v.candidate.label)
@@ -385,7 +410,9 @@ void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<Diag
     if (v.failed) h << "failed: " << esc(v.failure);
     if (v.inert) h << "not fitted: the cost does not change anywhere in its range";
     h << "</td><td>" << cost(v.cost_before) << "</td><td>" << significantText(v.cost_after, 4, v.cost_before) << "</td><td>"
-      << pct(v.cost_reduction_pct) << "</td><td>" << pct(v.held_out_reduction_pct) << "</td><td>" << pct(v.score) << "</td>";
+      << pct(v.cost_reduction_pct) << "</td><td>" << pct(v.held_out_reduction_pct) << "</td><td>";
+    if (both) h << pct(v.second_view_held_out_pct) << "</td><td>" << pct(v.combined_held_out_pct) << "</td><td>";
+    h << pct(v.score) << "</td>";
     if (calibrated) h << "<td>" << significantText(v.null_probability_any, 2) << "</td>";
     h << "<td>" << (v.significant ? "yes" : "no") << "</td></tr>";
   }
@@ -442,7 +469,10 @@ std::string diagnosisHtml(const DiagnosisRounds& rounds, const DiagnosisOptions&
   h << "<a href=\"index.html\">Every page of this run</a>; every number is in <code>diagnosis.json</code>.</p>";
   if (rounds.witness) {
     const DiagnosisResult& w = *rounds.witness;
-    h << "<p>A second view of round 1 (the " << w.domain << " domain, uncalibrated; it decides nothing) ranks first:";
+    h << "<p>A second view of round 1 (the " << w.domain << " domain"
+      << (rounds.last().combined_with ? "; every round's verdict combines its held-out gains with this one's"
+                                      : ", uncalibrated; it decides nothing")
+      << ") ranks first:";
     for (std::size_t i = 0; i < w.ranking.size() && i < 3; ++i)
       h << (i ? ", " : " ") << esc(w.ranking[i].candidate.label) << " (held out " << pct(w.ranking[i].held_out_reduction_pct)
         << " %)";
