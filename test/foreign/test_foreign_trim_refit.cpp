@@ -10,6 +10,7 @@
 
 #include "../unit/temp_dir_support.hpp"
 #include "foreign_bench.hpp"
+#include "pds_analysis/identification/fit_basins.hpp"
 #include "pds_analysis/identification/trim_refit.hpp"
 #include "pds_replay/drop_record.hpp"
 
@@ -80,6 +81,7 @@ TEST_F(TrimRefitOnTheLiftLossPair, BringsEveryFlightToItsOwnTrimAndTheErrorFalls
   for (std::size_t i = 0; i < 2; ++i) {
     const analysis::DiagnosisFlight& f = refit->flights[i];
     EXPECT_TRUE(f.inOwnTrim()) << f.target.name;
+    EXPECT_TRUE(analysis::inFlightBasin(f.scenario, f.model_trim, f.flight_trim)) << f.target.name << ": pds_fit's basin rule";
     EXPECT_LT(f.cost_before, (*as_given_)[i].cost_before) << f.target.name << ": the model as given did better";
   }
   // The flipped flight is where the refit gains; the pair as a whole is better than with the effect alone.

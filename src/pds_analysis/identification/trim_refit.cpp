@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "pds_analysis/identification/fit_basins.hpp"
 #include "pds_common/input_error.hpp"
 
 namespace pds::analysis {
@@ -50,7 +51,10 @@ std::optional<TrimRefit> refitForFlippedTrims(const std::vector<DiagnosisFlight>
   for (const DiagnosisFlight& f : with_found) {
     out.flights.push_back(rebaseDiagnosisFlight(f, refitted, opt.compare));
     out.simulations += 1;
-    out.keeps_trims = out.keeps_trims && out.flights.back().inOwnTrim();
+    // pds_fit's own basin rule (fit_basins.hpp): the right side of the split, and the refitted
+    // table's stable trim nearest the model's settling the one nearest the flight's.
+    const DiagnosisFlight& g = out.flights.back();
+    out.keeps_trims = out.keeps_trims && inFlightBasin(g.scenario, g.model_trim, g.flight_trim);
   }
   return out;
 }

@@ -25,7 +25,7 @@ struct TrimRefit {
   int starts_tried = 0;              // the fit's lm starts (pds_fit's auto: up to 6)
   double fit_cost_before = 0.0, fit_cost_after = 0.0;  // pds_fit's trajectory cost, all flights
   long simulations = 0;
-  bool keeps_trims = false;  // with the refitted table every flight settles in its own trim
+  bool keeps_trims = false;  // with the refitted table every flight settles in its own basin (inFlightBasin)
   std::string failure;       // why no refit could run (no table entry the flights visit); "" when it ran
   aero::AeroTable table;     // the refitted table (used only when keeps_trims)
   // Against base + everything found + the refitted table: cost_before and model_trim anew.
