@@ -473,6 +473,31 @@ cases:
     input: fit_bounds/effect_bounds_beyond_its_own.yaml
     wrong: "tau_s lower 0 below the effect's 0.02"
     message: ["key effects[0].fit.tau_s", "beyond the effect's own [0.02, 6]"]
+  - case: calibration_second_view_same_domain
+    kind: calibration
+    input: calibration/second_view_same_domain.yaml
+    wrong: "second_view: segmented in a segmented calibration"
+    message: ["key second_view", "is the calibration's own domain (segmented)", "a second view must differ"]
+  - case: calibration_second_view_wrong_length
+    kind: calibration
+    input: calibration/second_view_wrong_length.yaml
+    wrong: "two second-view gains for three null pairs"
+    message: ["key second_view_held_out_pct.inflation_lag", "expected one value per null pair (3)"]
+  - case: calibration_second_view_no_shared_candidate
+    kind: calibration
+    input: calibration/second_view_no_shared_candidate.yaml
+    wrong: "the second view judged no candidate the first did"
+    message: ["key second_view_held_out_pct", "names no candidate of held_out_pct", "nothing to combine"]
+  - case: calibration_unknown_key
+    kind: calibration
+    input: calibration/unknown_key.yaml
+    wrong: "second_views: for second_view:"
+    message: ["key second_views", "unknown key", "second_view, second_view_held_out_pct"]
+  - case: calibration_too_few_null_pairs
+    kind: calibration
+    input: calibration/too_few_null_pairs.yaml
+    wrong: "two null pairs"
+    message: ["key largest_held_out_pct", "needs at least 3 null pairs, got 2"]
   - case: weights_unknown_channel
     kind: weights
     input: weights/unknown_channel.yaml

@@ -16,6 +16,7 @@ TOOLS = {  # the tools test_bad_input_corpus.cpp runs on each kind
     "study": "pds_sweep (`--study`)",
     "fit_bounds": "pds_fit (`--bounds`)",
     "weights": "pds_compare, pds_fit, pds_diagnose (`--weights`)",
+    "calibration": "pds_diagnose (`--calibration`)",
     "cli": "the case's own tool and arguments (`tool`, `args`); `names` is the option",
 }
 

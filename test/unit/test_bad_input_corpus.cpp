@@ -133,6 +133,10 @@ const std::map<std::string, std::vector<Reader>>& readers() {
        {{"pds_fit", [](const std::string& in, const std::string& out) {
           return V{"--model", kModel, "--flight", kFlight, "--bounds", in, "--out", out, "--no-plots"};
         }}}},
+      {"calibration",
+       {{"pds_diagnose", [](const std::string& in, const std::string& out) {
+          return V{"--model", kModel, "--flight", kFlight, "--calibration", in, "--out", out};
+        }}}},
       {"weights",
        {{"pds_compare", [](const std::string& in, const std::string& out) {
           return V{"--model", kModel, "--flight", kFlight, "--weights", in, "--out", out};
