@@ -180,6 +180,14 @@ int main(int argc, char** argv) {
                 << " moves flight " << rounds.rounds.front().flights[c.flight].target.name << "'s simulated drop to the "
                 << (c.after.high_trim ? "high" : "low") << " trim; the flight settles "
                 << (c.flight_trim.high_trim ? "high" : "low") << "\n";
+    for (std::size_t i : rounds.outsideOwnTrim()) {
+      const analysis::DiagnosisFlight &given = rounds.rounds.front().flights[i], &last = rounds.finalFlights()[i];
+      if (!given.inOwnTrim())
+        std::cout << "  finding (the model's trim boundary): flight " << given.target.name << " settles "
+                  << (given.flight_trim.high_trim ? "high" : "low") << "; its simulated drop settles "
+                  << (last.model_trim.high_trim ? "high" : "low")
+                  << " with the model as given and with everything found (nothing found moves it back)\n";
+    }
     if (rounds.trim_refit) {
       const analysis::TrimRefit& t = *rounds.trim_refit;
       if (!t.failure.empty())

@@ -87,3 +87,30 @@ TEST(DiagnosisSharedRecords, AnEffectThatFlipsAFlightsTrimIsReportedAsABasinChan
   EXPECT_DOUBLE_EQ(lifted.flight_trim.settled_alpha_rad, as_given.flight_trim.settled_alpha_rad);
   EXPECT_TRUE(analysis::basinChanges({as_given}, {analysis::rebaseDiagnosisFlight(as_given, base, o)}, 1, "none").empty());
 }
+
+// What a diagnosis ends with: every flight whose simulated drop, with everything found, settles
+// outside the flight's trim, whether a found effect moved it there or the model as given already
+// flew it there.
+TEST(DiagnosisSharedRecords, FlightsLeftOutsideTheirTrimAreListed) {
+  const dynamics::Scenario base = dynamics::loadScenario(std::string(PDS_SOURCE_DIR) + "/config/v132.yaml");
+  const analysis::CompareOptions o = analysis::diagnosisCompareOptions();
+  const analysis::DiagnosisFlight as_given =
+      analysis::prepareDiagnosisFlight(base, replay::readDropRecord(fs::path(PDS_SHARED_RECORDS_DIR) / "p3d5_like"), o);
+  dynamics::Scenario with = base;
+  with.effects.push_back({"stage_lift_loss", {{"stage", 1}, {"factor", kTrueLiftFactor}}});
+  const analysis::DiagnosisFlight lifted = analysis::rebaseDiagnosisFlight(as_given, with, o);
+  ASSERT_TRUE(as_given.inOwnTrim());
+  ASSERT_FALSE(lifted.inOwnTrim());
+
+  analysis::DiagnosisRounds found_flips_it;
+  found_flips_it.rounds = {{{}, {as_given}}, {{}, {lifted}}};
+  EXPECT_EQ(found_flips_it.outsideOwnTrim(), std::vector<std::size_t>{0});
+
+  analysis::DiagnosisRounds nothing_found;
+  nothing_found.rounds = {{{}, {as_given}}};
+  EXPECT_TRUE(nothing_found.outsideOwnTrim().empty());
+
+  analysis::DiagnosisRounds already_outside;  // a model that flies the drop high from the start
+  already_outside.rounds = {{{}, {lifted}}};
+  EXPECT_EQ(already_outside.outsideOwnTrim(), std::vector<std::size_t>{0});
+}

@@ -39,6 +39,15 @@ std::vector<const std::vector<DiagnosisFlight>*> DiagnosisRounds::flightsByModel
   return m;
 }
 
+std::vector<std::size_t> DiagnosisRounds::outsideOwnTrim() const {
+  std::vector<std::size_t> out;
+  if (rounds.empty()) return out;
+  const std::vector<DiagnosisFlight>& last = finalFlights();
+  for (std::size_t i = 0; i < last.size(); ++i)
+    if (!last[i].inOwnTrim()) out.push_back(i);
+  return out;
+}
+
 std::vector<BasinChange> basinChanges(const std::vector<DiagnosisFlight>& before, const std::vector<DiagnosisFlight>& after,
                                       int round, const std::string& leader) {
   if (before.size() != after.size()) throw std::invalid_argument("basinChanges: the same flights needed before and after");

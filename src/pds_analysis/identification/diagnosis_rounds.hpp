@@ -68,6 +68,10 @@ struct DiagnosisRounds {
   std::vector<const std::vector<DiagnosisFlight>*> flightsByModel() const;
   // base + every effect found (and the refitted table): the scenario overlay.yaml describes.
   dynamics::Scenario withFound(dynamics::Scenario base) const;
+  // The flights whose simulated drop, with everything found (finalFlights), settles outside the
+  // flight's own trim: a finding about the model's trim boundary whether a found effect moved it
+  // there (basin_changes) or the model as given already flew it there and nothing found moves it.
+  std::vector<std::size_t> outsideOwnTrim() const;
 };
 
 // `flights` are prepared against `base` (prepareDiagnosisFlight); each later round takes them

@@ -197,6 +197,19 @@ nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptio
                                                    : "a finding about the model's trim boundary: with this effect the "
                                                      "simulated drop leaves the flight's trim for the other basin"}});
   j["basin_changes"] = changes;
+  nlohmann::json outside = nlohmann::json::array();
+  for (std::size_t i : rounds.outsideOwnTrim()) {
+    const DiagnosisFlight &given = (*models.front())[i], &last = (*models.back())[i];
+    outside.push_back({{"flight", given.target.name},
+                       {"flight_trim", trimName(given.flight_trim)},
+                       {"model_trim_as_given", trimName(given.model_trim)},
+                       {"model_trim_with_found", trimName(last.model_trim)},
+                       {"note", given.inOwnTrim() ? "a found effect moved the simulated drop out of the flight's trim "
+                                                    "(basin_changes): the model's trim boundary"
+                                                  : "the model as given already flies this drop to the other trim and "
+                                                    "nothing found moves it back: the model's trim boundary"}});
+  }
+  j["outside_own_trim"] = outside;
   if (rounds.trim_refit) {
     const TrimRefit& t = *rounds.trim_refit;
     nlohmann::json flipped = nlohmann::json::array(), after = nlohmann::json::array();
@@ -517,6 +530,20 @@ std::string diagnosisHtml(const DiagnosisRounds& rounds, const DiagnosisOptions&
                                : ": <b>the model's trim boundary is in the way</b> (the effect mends other flights and "
                                  "sends this one to the other basin).")
         << "</li>";
+    h << "</ul>";
+  }
+  const std::vector<std::size_t> outside = rounds.outsideOwnTrim();
+  if (!outside.empty()) {
+    h << "<h3>Still outside their own trim</h3><ul>";
+    for (std::size_t i : outside) {
+      const DiagnosisFlight &given = (*models.front())[i], &last = (*models.back())[i];
+      h << "<li>" << esc(given.target.name) << ": the flight settles at the " << trimText(given.flight_trim)
+        << "; its simulated drop with everything found at the " << trimText(last.model_trim)
+        << (given.inOwnTrim() ? " (a found effect moved it there: see the changes of trim basin)"
+                              : " (the model as given already flew it there, at the " + trimText(given.model_trim) +
+                                    ", and nothing found moves it back)")
+        << ": <b>a finding about the model's trim boundary</b>.</li>";
+    }
     h << "</ul>";
   }
   if (rounds.trim_refit) trimRefitHtml(h, *rounds.trim_refit, *models.front());
