@@ -114,7 +114,6 @@ TEST(SegmentedTrack, WindowsAStageEffectCannotActInAreTheTrackWithoutItToTheBit)
     const analysis::ModelTrack full = analysis::segmentedTrack(with, {}, target, o, w);
     analysis::SegmentReuse reuse;
     reuse.base = &without;
-    reuse.by_effects = true;
     reuse.changed = dynamics::createEffects({e}, "test");
     const analysis::ModelTrack reused = analysis::segmentedTrack(with, {}, target, o, w, "reused", {}, &reuse);
     std::size_t changed = 0, unchanged = 0;

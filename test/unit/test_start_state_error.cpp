@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <string>
 
 #include "diagnosis_test_support.hpp"
 #include "pds_analysis/numerics/levenberg_marquardt.hpp"
@@ -21,25 +23,35 @@ constexpr double kLinearisation = 0.25;
 
 dynamics::EffectSpec lag(double tau_s) { return test::effect("inflation_lag", {{"tau_s", tau_s}}); }
 
-// tau of inflation_lag fitted to the flights, the start of `moved` (if any) offset by `offset`.
-analysis::LmResult fitTau(const std::vector<analysis::DiagnosisFlight>& flights, const analysis::CompareOptions& o,
-                          int moved = -1, const analysis::StartStateOffset& offset = {}) {
+// A one-parameter lm problem over `flights` flights: flight k's residuals at x from `flight`.
+analysis::LmProblem oneParameter(const std::string& name, double x0, double lower, double upper, std::size_t flights,
+                                 std::function<bool(std::size_t, double, std::vector<double>&)> flight) {
   analysis::LmProblem p;
-  p.names = {"tau_s"};
-  p.x0 = {0.8};
-  p.lower = {0.0};
-  p.upper = {3.0};
+  p.names = {name};
+  p.x0 = {x0};
+  p.lower = {lower};
+  p.upper = {upper};
   p.fd_step = {1e-3};
-  p.residuals = [&](const std::vector<double>& x, std::vector<double>& r) {
+  p.residuals = [flights, flight](const std::vector<double>& x, std::vector<double>& r) {
     r.clear();
     std::vector<double> rf;
-    for (std::size_t k = 0; k < flights.size(); ++k) {
-      const bool shifted = static_cast<int>(k) == moved;
-      if (!analysis::flightResiduals(flights[k], {lag(x[0])}, o, rf, nullptr, shifted ? &offset : nullptr)) return false;
+    for (std::size_t k = 0; k < flights; ++k) {
+      if (!flight(k, x[0], rf)) return false;
       r.insert(r.end(), rf.begin(), rf.end());
     }
     return true;
   };
+  return p;
+}
+
+// tau of inflation_lag fitted to the flights, the start of `moved` (if any) offset by `offset`.
+analysis::LmResult fitTau(const std::vector<analysis::DiagnosisFlight>& flights, const analysis::CompareOptions& o,
+                          int moved = -1, const analysis::StartStateOffset& offset = {}) {
+  const analysis::LmProblem p =
+      oneParameter("tau_s", 0.8, 0.0, 3.0, flights.size(), [&](std::size_t k, double tau_s, std::vector<double>& rf) {
+        const bool shifted = static_cast<int>(k) == moved;
+        return analysis::flightResiduals(flights[k], {lag(tau_s)}, o, rf, nullptr, shifted ? &offset : nullptr);
+      });
   analysis::LmOptions lm;
   lm.relative_cost_tolerance = 1e-10;
   lm.step_tolerance = 1e-10;
@@ -107,21 +119,10 @@ TEST(StartStateError, WindowsTheEffectDoesNotActInNeedNotRun) {
   std::vector<analysis::OutputErrorFlight> seen;
   for (const auto& f : flights) seen.push_back(f.outputError());
   const analysis::TrajectoryView view(seen, opt.compare);
-  analysis::LmProblem p;
-  p.names = {"factor"};
-  p.x0 = {0.9};
-  p.lower = {0.1};
-  p.upper = {1.5};
-  p.fd_step = {1e-3};
-  p.residuals = [&](const std::vector<double>& x, std::vector<double>& r) {
-    r.clear();
-    std::vector<double> rf;
-    for (std::size_t k = 0; k < flights.size(); ++k) {
-      if (!view.residuals(k, {loss(x[0])}, nullptr, rf)) return false;
-      r.insert(r.end(), rf.begin(), rf.end());
-    }
-    return true;
-  };
+  const analysis::LmProblem p =
+      oneParameter("factor", 0.9, 0.1, 1.5, flights.size(), [&](std::size_t k, double factor, std::vector<double>& rf) {
+        return view.residuals(k, {loss(factor)}, nullptr, rf);
+      });
   const analysis::LmResult fit = analysis::levenbergMarquardt(p);
   std::size_t zero_rows = 0;
   for (Eigen::Index i = 0; i < fit.jacobian.rows(); ++i) zero_rows += fit.jacobian.row(i).isZero(0.0) ? 1 : 0;

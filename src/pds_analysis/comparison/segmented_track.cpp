@@ -130,7 +130,7 @@ ModelTrack segmentedTrack(const dynamics::Scenario& scenario, const dynamics::Ef
     if (!(s.duration_s * s.output_rate_hz >= 2.0)) break;
     const bool from_base = reuse && reuse->base &&
                            ((reuse->needed && k < reuse->needed->size() && !(*reuse->needed)[k]) ||
-                            (reuse->by_effects && !mayActInRun(reuse->changed, s)));
+                            (!reuse->changed.empty() && !mayActInRun(reuse->changed, s)));
     ModelTrack run;
     if (!from_base) run = windowRun(s, effects, target, o, scenario.release_time_s);
     const ChannelSeries& values = from_base ? reuse->base->values : run.values;

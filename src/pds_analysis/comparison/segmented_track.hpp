@@ -65,11 +65,10 @@ bool mayActInRun(const dynamics::EffectList& effects, const dynamics::Scenario& 
 // Windows taken from a track already run instead of being run.
 struct SegmentReuse {
   const ModelTrack* base = nullptr;
-  // With `by_effects`, base is the segmented track of the same target, options, windows and offset
-  // for the scenario without the effects in `changed`: a window in whose run none of them may act
+  // With `changed` non-empty, base is the segmented track of the same target, options, windows and
+  // offset for the scenario without those effects: a window in whose run none of them may act
   // (Effect::mayActWithin) takes base's values, which its run would give to the bit. A stage's
   // effect is then simulated only in the windows that hold its stage.
-  bool by_effects = false;
   dynamics::EffectList changed;
   // Windows marked 0 (index: segmentStarts) take base's values although they are not their run: for
   // a caller that reads none of them (base keeps which samples each channel's cost counts).

@@ -45,24 +45,18 @@ std::vector<double> withNuisance(const std::vector<TableParameter>& table, const
   return x;
 }
 
-std::vector<double> defaults(const EffectCandidate& c) {
-  std::vector<double> x;
-  for (const FittedParameter& p : c.fitted) x.push_back(p.start);
-  return x;
-}
-
 std::vector<std::vector<double>> scanStarts(const EffectCandidate& cand, bool simulated) {
-  std::vector<std::vector<double>> starts{defaults(cand)};
+  std::vector<std::vector<double>> starts{cand.startValues()};
   if (simulated) {
     for (std::size_t i = 0; i < cand.fitted.size(); ++i) {
       const FittedParameter& fp = cand.fitted[i];
       if (!fp.tests_presence) continue;
       for (int k = 0; k <= kSimulatedScanPoints; ++k) {
-        std::vector<double> x = defaults(cand);
+        std::vector<double> x = cand.startValues();
         x[i] = fp.lower + (fp.upper - fp.lower) * k / kSimulatedScanPoints;
         starts.push_back(x);
       }
-      std::vector<double> x = defaults(cand);
+      std::vector<double> x = cand.startValues();
       x[i] = std::clamp(fp.null_value, fp.lower, fp.upper);
       starts.push_back(x);
       break;

@@ -310,11 +310,7 @@ std::vector<CandidateVerdict> judgeCandidates(const std::vector<EffectCandidate>
 std::vector<double> segmentedWork(const std::vector<EffectCandidate>& candidates, const std::vector<DiagnosisFlight>& flights,
                                   const CompareOptions& o) {
   std::vector<dynamics::EffectList> effects;
-  for (const EffectCandidate& c : candidates) {
-    std::vector<double> start;
-    for (const FittedParameter& p : c.fitted) start.push_back(p.start);
-    effects.push_back(dynamics::createEffects({c.spec(start)}, "candidate"));
-  }
+  for (const EffectCandidate& c : candidates) effects.push_back(dynamics::createEffects({c.spec(c.startValues())}, "candidate"));
   std::vector<double> work(candidates.size(), 0.0);
   for (const DiagnosisFlight& f : flights) {
     if (!(f.segment_window_s > 0.0)) continue;

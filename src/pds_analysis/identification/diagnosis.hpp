@@ -58,8 +58,8 @@ struct DiagnosisOptions {
   // gain. Otherwise it sees round 1 only (diagnoseInRounds), uncalibrated: its leader is reported
   // beside the deciding view's, and a disagreement is said; it decides nothing.
   std::optional<DiagnosisDomain> witness;
-  // Locate a found leader and measure its confounding with the table (off for the second view of a
-  // combined verdict, whose leader is not reported).
+  // Locate a found leader and measure its confounding with the table (off for a second view, whose
+  // leader is not reported).
   bool locate_leader = true;
   std::vector<std::string> only_effects; // empty: every registered effect
   std::vector<EffectCandidate> candidates;  // non-empty: judge these instead (pds_fit --judge: its bounds' effects)

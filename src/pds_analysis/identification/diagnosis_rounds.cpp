@@ -82,10 +82,7 @@ DiagnosisRounds diagnoseInRounds(const dynamics::Scenario& base, std::vector<Dia
     out.rounds.push_back(std::move(round));
     if (k == 1 && opt.witness && !combined) {
       if (opt.progress) opt.progress(std::string("round 1 seen by the ") + domainName(*opt.witness) + " view (a witness: it decides nothing)");
-      DiagnosisOptions w = secondViewOptions(opt);
-      w.progress = opt.progress;
-      w.locate_leader = true;
-      out.witness = diagnose(out.rounds.front().flights, w);
+      out.witness = diagnose(out.rounds.front().flights, secondViewOptions(opt));
       out.simulations += out.witness->simulations;
     }
     if (k == 1 && out.witness) {

@@ -14,6 +14,12 @@ dynamics::EffectSpec EffectCandidate::spec(const std::vector<double>& values) co
   return s;
 }
 
+std::vector<double> EffectCandidate::startValues() const {
+  std::vector<double> x;
+  for (const FittedParameter& p : fitted) x.push_back(p.start);
+  return x;
+}
+
 std::string candidateLabel(const std::string& effect, const std::vector<std::pair<std::string, double>>& shown) {
   std::ostringstream label;
   label << effect;

@@ -26,6 +26,7 @@ struct EffectCandidate {
 
   // The scenario entry for given fitted values.
   dynamics::EffectSpec spec(const std::vector<double>& values) const;
+  std::vector<double> startValues() const;  // each fitted parameter's start, in order
 };
 
 // "id(name=value, ...)" of the settings shown (e.g. "stage_lift_loss(stage=1)"); "id" with none.

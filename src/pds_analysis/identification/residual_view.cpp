@@ -44,8 +44,7 @@ bool outputErrorResiduals(const OutputErrorFlight& f, const std::vector<dynamics
     if (f.segment_window_s > 0.0) {
       SegmentReuse reuse;
       reuse.base = segmented_base;
-      reuse.by_effects = !table && !offset && !extra.empty();
-      if (segmented_base && reuse.by_effects) reuse.changed = dynamics::createEffects(extra, "candidate");
+      if (segmented_base && !table && !offset && !extra.empty()) reuse.changed = dynamics::createEffects(extra, "candidate");
       reuse.needed = windows_needed;
       w = weightedResiduals(*f.target,
                             segmentedTrack(s, {}, *f.target, o, segmentWindowsOf(f), "model (segmented)",

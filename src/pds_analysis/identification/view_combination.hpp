@@ -19,8 +19,9 @@ bool combinesViews(const DiagnosisOptions& options);
 // combined statistic when `combined`, else of the calibration's own domain.
 const std::vector<double>& verdictNull(const NullCalibration& calibration, bool combined);
 
-// The second view's options for a combined verdict: its domain, uncalibrated, no witness, its
-// leader not located (the deciding view's is), progress lines prefixed with the view's name.
+// The second view's options (a combined verdict's, or the uncalibrated witness of round 1): its
+// domain, uncalibrated, no witness, its leader not located (only the deciding view's is reported),
+// progress lines prefixed with the view's name.
 DiagnosisOptions secondViewOptions(const DiagnosisOptions& options);
 
 // `first` re-scored with `second`'s held-out gains (matched by candidate label; a candidate the
