@@ -337,8 +337,11 @@ StateVector PdsModel::initialState() const {
   const Matrix3d R_nh = R_nv * R_hv_.transpose();
   const Matrix3d R_ph = R_pl_ * rotZ(ic.rel_yaw_rad) * rotY(ic.rel_pitch_rad);
   const Matrix3d R_np = R_nh * R_ph.transpose();
-  const Vector3d w_h = R_hv_ * ic.body_rates_radps;  // the two bodies start turning together
-  const Vector3d w_p = R_ph * w_h;
+  const Vector3d w_h = R_hv_ * ic.body_rates_radps;
+  // The parafoil turns with the vehicle but for the twist's rate about the line axis (w_h = R_hp w_p
+  // + c_th psi_dot, as in the right-hand side).
+  const Vector3d c_th(-std::sin(ic.rel_pitch_rad), 0.0, std::cos(ic.rel_pitch_rad));
+  const Vector3d w_p = R_ph * (w_h - c_th * ic.rel_yaw_rate_radps);
   const Vector3d r_v(0.0, 0.0, -ic.alt_m);
   const Vector3d r_c = r_v - R_nh * d_h_;
   const Vector3d v_c = ic.vel_ned_mps - R_nh * w_h.cross(d_h_);
@@ -353,6 +356,7 @@ StateVector PdsModel::initialState() const {
   x.segment<3>(State::kOmega) = w_p;
   x(State::kRelYaw) = ic.rel_yaw_rad;
   x(State::kRelPitch) = ic.rel_pitch_rad;
+  x(State::kRelYawRate) = ic.rel_yaw_rate_radps;
   return x;
 }
 

@@ -93,8 +93,11 @@ struct InitialConditions {
   Eigen::Vector3d vel_ned_mps{0.0, 0.0, 45.0};
   double roll_rad = 0.0, pitch_rad = 0.0, yaw_rad = 0.0;  // vehicle Z-Y-X Euler angles
   Eigen::Vector3d body_rates_radps = Eigen::Vector3d::Zero();  // vehicle p, q, r
-  double rel_yaw_rad = 0.0;    // vehicle relative to the parafoil
-  double rel_pitch_rad = 0.0;  // vehicle CG off the line axis
+  // The lines' state at release, vehicle relative to the parafoil: a record cannot tell it (its
+  // relative yaw needs a horizontal air velocity), so a flight's scenario keeps the model's.
+  double rel_yaw_rad = 0.0;         // line twist
+  double rel_yaw_rate_radps = 0.0;  // the twist unwinding
+  double rel_pitch_rad = 0.0;       // vehicle CG off the line axis
 };
 
 struct IntegratorSettings {

@@ -264,7 +264,7 @@ void parseStaging(const YamlFields& f, const YAML::Node& n, staging::StageSchedu
 void parseInitial(const YamlFields& f, const YAML::Node& n, InitialConditions& ic) {
   const std::string p = "initial";
   f.onlyKeys(n, {"alt_m", "vel_ned_mps", "roll_deg", "pitch_deg", "yaw_deg", "body_rates_dps", "rel_yaw_deg",
-                 "rel_pitch_deg"}, p);
+                 "rel_yaw_rate_dps", "rel_pitch_deg"}, p);
   readBounded(f, n, "alt_m", p, bounds::kAltitude_m, ic.alt_m, true);
   if (n["vel_ned_mps"]) {
     ic.vel_ned_mps = vec3(f, n, "vel_ned_mps", p);
@@ -279,6 +279,7 @@ void parseInitial(const YamlFields& f, const YAML::Node& n, InitialConditions& i
     ic.body_rates_radps = rates_dps * kDegToRad;
   }
   readBoundedDeg(f, n, "rel_yaw_deg", p, bounds::kEulerAngle_deg, ic.rel_yaw_rad);
+  readBoundedDeg(f, n, "rel_yaw_rate_dps", p, bounds::kBodyRate_dps, ic.rel_yaw_rate_radps);
   readBoundedDeg(f, n, "rel_pitch_deg", p, bounds::kEulerAngle_deg, ic.rel_pitch_rad);
 }
 

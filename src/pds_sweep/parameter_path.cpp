@@ -33,6 +33,7 @@ const ScalarField kScalars[] = {
     PDS_FIELD("initial.yaw_deg", s.initial.yaw_rad, kDegToRad, false, &bounds::kEulerAngle_deg),
     PDS_FIELD("initial.rel_pitch_deg", s.initial.rel_pitch_rad, kDegToRad, false, &bounds::kEulerAngle_deg),
     PDS_FIELD("initial.rel_yaw_deg", s.initial.rel_yaw_rad, kDegToRad, false, &bounds::kEulerAngle_deg),
+    PDS_FIELD("initial.rel_yaw_rate_dps", s.initial.rel_yaw_rate_radps, kDegToRad, false, &bounds::kBodyRate_dps),
     PDS_FIELD("initial.alt_m", s.initial.alt_m, 1.0, true, &bounds::kAltitude_m),
     PDS_FIELD("initial.vertical_speed_mps", s.initial.vel_ned_mps.z(), 1.0, false, &bounds::kSpeed_mps),
     PDS_FIELD("vehicle.mass_kg", s.vehicle.mass_kg, 1.0, true, &bounds::kVehicleMass_kg),

@@ -58,6 +58,22 @@ TEST(RecordScenario, MetadataOverridesTheBase) {
   EXPECT_NEAR(s.parafoil.rigging_angle_rad, 8.0 * kDegToRad, 1e-9);
 }
 
+// A record cannot tell the lines' twist at release: the base scenario's stays, not zero.
+TEST(RecordScenario, KeepsTheBasesLineStateAtRelease) {
+  test::TempDir dir("rs_lines");
+  dynamics::Scenario truth = dynamics::loadScenario(test::configPath("v132.yaml"));
+  truth.duration_s = 2.0;
+  const replay::DropRecord rec = test::simulatedRecord(truth, dir.path(), "lines");
+  dynamics::Scenario base = dynamics::loadScenario(test::configPath("v132.yaml"));
+  base.initial.rel_yaw_rad = 25.0 * kDegToRad;
+  base.initial.rel_yaw_rate_radps = 10.0 * kDegToRad;
+  base.initial.rel_pitch_rad = 3.0 * kDegToRad;
+  const dynamics::Scenario s = scenarioForRecord(base, rec);
+  EXPECT_DOUBLE_EQ(s.initial.rel_yaw_rad, base.initial.rel_yaw_rad);
+  EXPECT_DOUBLE_EQ(s.initial.rel_yaw_rate_radps, base.initial.rel_yaw_rate_radps);
+  EXPECT_DOUBLE_EQ(s.initial.rel_pitch_rad, base.initial.rel_pitch_rad);
+}
+
 replay::DropRecord twoSampleRecord(double yaw0_deg, double yaw1_deg) {
   replay::DropRecord r;
   r.time_s = {10.0, 10.2};

@@ -115,6 +115,29 @@ TEST(Dynamics, EnergyIsConservedWithoutAeroOrDamping) {
   EXPECT_GT(swing, 5 * kDeg);  // something moved, so the check has teeth
 }
 
+// initial.rel_yaw_rate_dps: the vehicle starts with the record's body rates and the parafoil
+// turns against it about the line axis at that rate; energy is then kept as with a static twist.
+TEST(Dynamics, AReleaseTwistRateTurnsTheParafoilAgainstTheVehicleAboutTheLines) {
+  Scenario sc = aeroOff();
+  sc.joint.pitch_damping_nms_per_rad = 0.0;
+  sc.joint.yaw_damping_nms_per_rad = 0.0;
+  sc.initial.rel_pitch_rad = 10 * kDeg;
+  sc.initial.rel_yaw_rad = 30 * kDeg;
+  sc.initial.rel_yaw_rate_radps = 20 * kDeg;
+  sc.initial.body_rates_radps = Eigen::Vector3d(0.1, -0.2, 0.3);
+  const SimulationResult r = Simulator(sc).run();
+  const ModelSnapshot& s0 = r.samples.front();
+  EXPECT_NEAR((s0.vehicle_rates_body_radps - sc.initial.body_rates_radps).norm(), 0.0, 1e-12);
+  // The vehicle relative to the parafoil, in NED: the twist's rate along the line axis (FRD: the
+  // yaw axis points from the canopy down the lines).
+  const Eigen::Vector3d rel = s0.R_nv * s0.vehicle_rates_body_radps - s0.R_np * s0.omega_p_radps;
+  const Eigen::Vector3d down_the_lines = (s0.confluence_pos_ned - s0.canopy_pos_ned).normalized();
+  EXPECT_NEAR(rel.dot(down_the_lines), sc.initial.rel_yaw_rate_radps, 1e-12);
+  EXPECT_NEAR(rel.cross(down_the_lines).norm(), 0.0, 1e-12);
+  const double e0 = totalEnergy(sc, s0);
+  for (const ModelSnapshot& s : r.samples) EXPECT_NEAR(totalEnergy(sc, s), e0, 1e-10 * std::abs(e0)) << "t = " << s.t_s;
+}
+
 TEST(Dynamics, MomentumIsKeptWhileTheCanopyTakesInAir) {
   const Scenario sc = inflatingWithNoLoads(true);
   const SimulationResult r = Simulator(sc).run();

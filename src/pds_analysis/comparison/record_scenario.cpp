@@ -131,6 +131,9 @@ dynamics::Scenario scenarioForRecord(const dynamics::Scenario& base, const repla
   s.source = "record " + rec.yaml_path.string() + " over scenario " + base.source;
   s.release_time_s = m.release_time_s;
   s.initial = initialConditionsAt(rec, m.release_time_s);
+  s.initial.rel_yaw_rad = base.initial.rel_yaw_rad;  // the lines' state is the model's (scenario.hpp)
+  s.initial.rel_yaw_rate_radps = base.initial.rel_yaw_rate_radps;
+  s.initial.rel_pitch_rad = base.initial.rel_pitch_rad;
   if (!rec.has(rec.p_dps) || !rec.has(rec.q_dps) || !rec.has(rec.r_dps))
     note("the record has no body-rate columns: the drop starts with zero body rates");
   s.duration_s = rec.time_s.back() - m.release_time_s;
