@@ -103,7 +103,7 @@ endforeach()
 
 include(cmake/pds_nodes.cmake OPTIONAL)
 # .bag flights (src/pds_replay/flight_loader_ros.cpp reads them with rosbag); pds_sim stays ROS-free.
-foreach(tool pds_compare pds_fit pds_diagnose)
+foreach(tool pds_compare pds_fit pds_diagnose pds_yaw_fit)
   target_link_libraries(${tool} PRIVATE pds_ros)
 endforeach()
 

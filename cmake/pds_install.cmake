@@ -6,7 +6,8 @@
 # src/pds_common/script_path.hpp): install() copies them to lib/pds/, and in the devel space they
 # are links to scripts/ beside the tools (an edit of a script takes effect without a rebuild).
 # pds_diagnose's shipped null calibration travels with them the same way.
-set(pds_helper_scripts plot_comparison.py plot_fit.py plot_sweep.py plot_diagnosis.py plot_common.py print_error_fall.py
+set(pds_helper_scripts plot_comparison.py plot_fit.py plot_sweep.py plot_diagnosis.py plot_vehicle_yaw.py plot_common.py
+  print_error_fall.py
   diagnose_flights.sh)
 file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 foreach(script ${pds_helper_scripts})

@@ -153,7 +153,8 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   // side skips its atan2.
   const std::optional<VehicleAero>& vehicle_aero = sc.vehicle.aero;
   Vector3d u_v = Vector3d::Zero();  // the vehicle's air velocity, body axes (when needed)
-  if (!effects_.empty() || snap || vehicle_aero) {
+  const bool vehicle_yaw_aero = sc.vehicle.yaw_moment_m3_per_rad > 0.0 || sc.vehicle.yaw_damping_m4 > 0.0;
+  if (!effects_.empty() || snap || vehicle_aero || vehicle_yaw_aero) {
     u_v = R_nv.transpose() * va;
     ctx.vehicle_alpha_rad = std::atan2(u_v.z(), u_v.x());
   }
@@ -191,6 +192,13 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
     const double q_v = 0.5 * rho * va.squaredNorm();
     F_aero_v += q_v * vehicle_aero->lift_area_m2.at(ctx.vehicle_alpha_rad, held) * (R_nv * liftDirection(u_v));
     T_aero_v_h = R_hv_ * Vector3d(0.0, q_v * vehicle_aero->pitch_moment_m3.at(ctx.vehicle_alpha_rad, held), 0.0);
+  }
+  if (vehicle_yaw_aero) {  // N = q (C_n_beta S l) beta - q (-C_n_r S l^2/2) r / V (scenario.hpp)
+    const double V_v = u_v.norm();
+    const double beta_v = V_v > 0.0 ? std::asin(std::clamp(u_v.y() / V_v, -1.0, 1.0)) : 0.0;
+    const double r_v = (R_hv_.transpose() * w_h).z();
+    const double n_v = 0.5 * rho * V_v * (V_v * sc.vehicle.yaw_moment_m3_per_rad * beta_v - sc.vehicle.yaw_damping_m4 * r_v);
+    T_aero_v_h += R_hv_ * Vector3d(0.0, 0.0, n_v);
   }
 
   // Kane's method on u = (v_C, omega_P, rel yaw rate, rel pitch rate). Partial velocities:

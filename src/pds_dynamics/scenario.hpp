@@ -28,6 +28,12 @@ struct VehicleParams {
   double confluence_to_cg_m = 3.2;
   double hanging_angle_rad = 5.0 * M_PI / 180.0;  // vehicle body pitched up from the line axis
   std::optional<VehicleAero> aero;  // when given, its drag area replaces drag_area_m2
+  // The vehicle's weathercock in yaw (scenario keys vehicle.yaw_moment_m3_per_rad, C_n_beta S l, and
+  // vehicle.yaw_damping_m4, -C_n_r S l^2 / 2), the body-axis yawing moment of Etkin & Reid (Dynamics
+  // of Flight, ch. 4): N = q (C_n_beta S l) beta - q (-C_n_r S l^2 / 2) r / V, beta = asin(v / V) of
+  // the vehicle's air velocity in its body axes, r its yaw rate. 0: none.
+  double yaw_moment_m3_per_rad = 0.0;
+  double yaw_damping_m4 = 0.0;
 };
 
 struct ParafoilParams {

@@ -110,7 +110,8 @@ VehicleAero parseVehicleAero(const YamlFields& f, const YAML::Node& n) {
 }
 
 void parseVehicle(const YamlFields& f, const YAML::Node& n, VehicleParams& v) {
-  f.onlyKeys(n, {"mass_kg", "inertia_kgm2", "drag_area_m2", "confluence_to_cg_m", "hanging_angle_deg", "aero"}, "vehicle");
+  f.onlyKeys(n, {"mass_kg", "inertia_kgm2", "drag_area_m2", "confluence_to_cg_m", "hanging_angle_deg", "aero",
+                 "yaw_moment_m3_per_rad", "yaw_damping_m4"}, "vehicle");
   readBounded(f, n, "mass_kg", "vehicle", bounds::kVehicleMass_kg, v.mass_kg, true);
   if (n["inertia_kgm2"]) {
     v.inertia_kgm2 = vec3(f, n, "inertia_kgm2", "vehicle");
@@ -121,6 +122,8 @@ void parseVehicle(const YamlFields& f, const YAML::Node& n, VehicleParams& v) {
   readBounded(f, n, "confluence_to_cg_m", "vehicle", bounds::kLength_m, v.confluence_to_cg_m);
   readBoundedDeg(f, n, "hanging_angle_deg", "vehicle", bounds::kMountingAngle_deg, v.hanging_angle_rad);
   if (n["aero"]) v.aero = parseVehicleAero(f, f.requireMap(n, "aero", "vehicle"));
+  if (n["yaw_moment_m3_per_rad"]) v.yaw_moment_m3_per_rad = f.nonNegative(n, "yaw_moment_m3_per_rad", "vehicle");
+  if (n["yaw_damping_m4"]) v.yaw_damping_m4 = f.nonNegative(n, "yaw_damping_m4", "vehicle");
 }
 
 void parseParafoil(const YamlFields& f, const YAML::Node& n, ParafoilParams& p) {

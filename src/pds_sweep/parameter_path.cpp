@@ -38,6 +38,8 @@ const ScalarField kScalars[] = {
     PDS_FIELD("initial.vertical_speed_mps", s.initial.vel_ned_mps.z(), 1.0, false, &bounds::kSpeed_mps),
     PDS_FIELD("vehicle.mass_kg", s.vehicle.mass_kg, 1.0, true, &bounds::kVehicleMass_kg),
     PDS_FIELD("vehicle.drag_area_m2", s.vehicle.drag_area_m2, 1.0, false, &bounds::kDragArea_m2),
+    PDS_FIELD("vehicle.yaw_moment_m3_per_rad", s.vehicle.yaw_moment_m3_per_rad, 1.0, false, nullptr),
+    PDS_FIELD("vehicle.yaw_damping_m4", s.vehicle.yaw_damping_m4, 1.0, false, nullptr),
     PDS_FIELD("vehicle.confluence_to_cg_m", s.vehicle.confluence_to_cg_m, 1.0, true, &bounds::kLength_m),
     PDS_FIELD("vehicle.hanging_angle_deg", s.vehicle.hanging_angle_rad, kDegToRad, false, &bounds::kMountingAngle_deg),
     PDS_FIELD("parafoil.mass_kg", s.parafoil.structural_mass_kg, 1.0, true, &bounds::kParafoilMass_kg),

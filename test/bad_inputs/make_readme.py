@@ -7,10 +7,10 @@ import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOOLS = {  # the tools test_bad_input_corpus.cpp runs on each kind
-    "record_csv": "pds_compare, pds_fit, pds_diagnose (`--flight`), pds_record_to_bag",
-    "record_yaml": "pds_compare, pds_fit, pds_diagnose (`--flight`), pds_record_to_bag",
+    "record_csv": "pds_compare, pds_fit, pds_diagnose, pds_yaw_fit (`--flight`), pds_record_to_bag",
+    "record_yaml": "pds_compare, pds_fit, pds_diagnose, pds_yaw_fit (`--flight`), pds_record_to_bag",
     "record_flight": "pds_compare, pds_fit, pds_diagnose (`--flight`): faults seen when the flight is simulated",
-    "scenario": "pds_sim, pds_compare, pds_fit, pds_diagnose, pds_sweep (`--model`)",
+    "scenario": "pds_sim, pds_compare, pds_fit, pds_diagnose, pds_yaw_fit, pds_sweep (`--model`)",
     "aero_table": "as scenario, through a scenario whose `aero.table` is the file",
     "overlay": "pds_sim, pds_compare, pds_diagnose (`--overlay`)",
     "study": "pds_sweep (`--study`)",

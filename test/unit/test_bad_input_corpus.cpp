@@ -96,6 +96,9 @@ const std::map<std::string, std::vector<Reader>>& readers() {
          return V{"--model", kModel, "--flight", in, "--out", out, "--no-plots"};
        }},
       {"pds_diagnose", [](const std::string& in, const std::string& out) { return V{"--model", kModel, "--flight", in, "--out", out}; }},
+      {"pds_yaw_fit", [](const std::string& in, const std::string& out) {
+         return V{"--model", kModel, "--flight", in, "--out", out, "--no-plots"};
+       }},
       {"pds_record_to_bag", [](const std::string& in, const std::string& out) { return V{in, out + ".bag"}; }},
   };
   static const std::vector<Reader> scenario{
@@ -105,6 +108,9 @@ const std::map<std::string, std::vector<Reader>>& readers() {
          return V{"--model", in, "--flight", kFlight, "--out", out, "--no-plots"};
        }},
       {"pds_diagnose", [](const std::string& in, const std::string& out) { return V{"--model", in, "--flight", kFlight, "--out", out}; }},
+      {"pds_yaw_fit", [](const std::string& in, const std::string& out) {
+         return V{"--model", in, "--flight", kFlight, "--out", out, "--no-plots"};
+       }},
       {"pds_sweep", [](const std::string& in, const std::string& out) {
          return V{"--model", in, "--study", kStudy, "--out", out, "--no-plots", "--quiet"};
        }},

@@ -26,7 +26,7 @@ const std::string kShortDrop = (kSource / "test" / "determinism" / "short_drop.y
 const std::string kStudy = (kSource / "test" / "sweep" / "mc_small.yaml").string();
 
 // Every user-facing tool: the batch tools in tools/, pds_sweep and the two bag converters.
-const std::vector<std::string> kTools{"pds_sim",   "pds_compare",       "pds_fit",          "pds_diagnose",
+const std::vector<std::string> kTools{"pds_sim",   "pds_compare",       "pds_fit",           "pds_diagnose", "pds_yaw_fit",
                                       "pds_sweep", "pds_record_to_bag", "pds_bag_to_record"};
 
 std::string packageVersion() {
@@ -63,6 +63,7 @@ TEST(ToolCommandLines, HelpShowsTheDefaults) {
       {"pds_compare", {{"--python", "/usr/bin/python3"}, {"--top-windows", ""}}},
       {"pds_fit", {{"--threads", "0"}, {"--method", "lm"}, {"--python", "/usr/bin/python3"}}},
       {"pds_diagnose", {{"--threads", "0"}, {"--max-rounds", "4"}, {"--domain", "segmented"}, {"--witness", "default"}}},
+      {"pds_yaw_fit", {{"--threads", "0"}, {"--window-end-s", "16"}, {"--relative-yaw-weight", "1"}}},
       {"pds_sweep", {{"--threads", "0"}, {"--python", "/usr/bin/python3"}}},
       {"pds_record_to_bag", {{"--namespace", "/flight"}, {"--world-frame", "world"}}},
       {"pds_bag_to_record", {}},
@@ -160,6 +161,13 @@ TEST_F(ThreadsZero, PdsDiagnose) {
   const std::string all = withoutCommandLine(resultWithThreads("pds_diagnose", args, 0, "diagnosis.json"));
   EXPECT_NE(all.find("\"ranking\""), std::string::npos);
   EXPECT_EQ(all, withoutCommandLine(resultWithThreads("pds_diagnose", args, 1, "diagnosis.json")));
+}
+
+TEST_F(ThreadsZero, PdsYawFit) {
+  const std::vector<std::string> args{"--model", kModel, "--flight", flight(), "--max-iterations", "2", "--no-plots"};
+  const std::string all = withoutCommandLine(resultWithThreads("pds_yaw_fit", args, 0, "vehicle_yaw.json"));
+  EXPECT_NE(all.find("\"yaw_moment_m3_per_rad\""), std::string::npos);
+  EXPECT_EQ(all, withoutCommandLine(resultWithThreads("pds_yaw_fit", args, 1, "vehicle_yaw.json")));
 }
 
 // pds_compare --no-plots: the numbers without the pictures, the same numbers.
