@@ -12,6 +12,7 @@
 #include "pds_common/cli_checks.hpp"
 #include "pds_common/input_error.hpp"
 #include "pds_common/interruption.hpp"
+#include "pds_common/physical_bounds.hpp"
 #include "pds_common/script_path.hpp"
 #include "pds_common/staged_output.hpp"
 #include "pds_common/tool_main.hpp"
@@ -67,7 +68,7 @@ int main(int argc, char** argv) {
                                           std::to_string(flights.size()) + "), got " + std::to_string(models.size()));
     if (!(opt.window_end_s > opt.window_start_s))
       throw InputError("--window-end-s", "", "expected a window end after --window-start-s (" +
-                                                 std::to_string(opt.window_start_s) + " s)");
+                                                 shortNumber(opt.window_start_s) + " s)");
     replay::refuseRepeatedRecords(flights, "--flight");
     std::vector<analysis::FlightTarget> targets;
     std::vector<dynamics::Scenario> bases;
