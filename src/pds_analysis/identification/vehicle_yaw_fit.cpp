@@ -209,6 +209,8 @@ VehicleYawFit fitVehicleYaw(const std::vector<VehicleYawFlight>& flights, const 
         shortNumber(k0) + " m^3/rad), fitting " + std::to_string(p.x0.size()) + " parameters");
     LmResult r = levenbergMarquardt(start, o.lm);
     ++fit.starts;
+    fit.start_costs.push_back(r.cost);
+    fit.start_yaw_moments.push_back(r.x[kYawMoment]);
     fit.simulations += r.evaluations * static_cast<long>(nf);
     say("vehicle yaw: start " + std::to_string(fit.starts) + "/" + std::to_string(n_starts) + " ends at cost " +
         shortNumber(r.cost) + " (" + r.stop_reason + ")");

@@ -59,6 +59,7 @@ struct VehicleYawFit {
   std::vector<VehicleYawFlightFit> flights;
   double cost_before = 0.0, cost_after = 0.0;  // the fit's cost, mean over the flights
   int starts = 0;
+  std::vector<double> start_costs, start_yaw_moments;  // where each start ended (cost, weathercock)
   long simulations = 0;
   std::string stop_reason;
 };

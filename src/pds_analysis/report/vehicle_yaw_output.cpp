@@ -33,7 +33,11 @@ json vehicleYawJson(const VehicleYawRun& run, const std::vector<std::string>& id
   j["relative_yaw_weight"] = run.options.relative_yaw_weight;
   j["cost_before"] = f.cost_before;
   j["cost_after"] = f.cost_after;
-  j["starts"] = f.starts;
+  j["starts"] = json::array();
+  for (std::size_t i = 0; i < f.start_costs.size(); ++i)
+    j["starts"].push_back({{"yaw_moment_m3_per_rad_start", run.options.start_yaw_moment_m3_per_rad[i]},
+                           {"yaw_moment_m3_per_rad_end", f.start_yaw_moments[i]},
+                           {"cost_end", f.start_costs[i]}});
   j["simulations"] = f.simulations;
   j["stop_reason"] = f.stop_reason;
   j["flights"] = json::array();
