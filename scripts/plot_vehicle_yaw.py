@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The plot of a pds_yaw_fit output directory: each flight's relative yaw over the fitted window,
+"""The plot of a pds_yaw_fit output directory: each flight's relative yaw over the swing's window,
 the flight against the model as given and the model with the fitted weathercock and twist.
 Usage: plot_vehicle_yaw.py DIR (reads DIR/vehicle_yaw.json and DIR/vehicle_yaw.csv, writes
 DIR/plots/relative_yaw.png)."""

@@ -64,7 +64,7 @@ json vehicleYawJson(const VehicleYawRun& run, const std::vector<std::string>& id
 
 void writeCsv(const VehicleYawFit& fit, const std::vector<std::string>& ids, const fs::path& path) {
   writeFileAtomically(path, [&](std::ostream& o) {
-    o << "# relative yaw (deg) over the fitted window: flight, model as given, model fitted; t_rel_s = time since "
+    o << "# relative yaw (deg) over the swing's window: flight, model as given, model fitted; t_rel_s = time since "
          "deployment start\nflight,t_rel_s,flight_deg,before_deg,after_deg\n"
       << std::setprecision(7);
     for (std::size_t k = 0; k < fit.flights.size(); ++k) {
