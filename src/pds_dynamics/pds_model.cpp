@@ -268,17 +268,43 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   // M u_dot = f through the Schur complement of the m I3 block: S = C - B^T B / m is 5x5 and SPD
   // (as M is), a quarter of the work of the 8x8 Cholesky. With the apparent mass the block is
   // m I3 + M_a (NED), still SPD.
+  // Riser torsion -kappa T sin(psi) (scenario.hpp), T = n . (m_v a_v - F_v) the line tension with
+  // a_v = v_C-dot + DG (omega_P, psi, th)-dot + a_v0: linear in u_dot, T = w . u_dot + T0, so the
+  // torque joins the solve as a rank-one update of M, (M + e w^T) u_dot = f - e T0 with
+  // e = kappa sin(psi) at psi's row (Sherman & Morrison). Slack lines (T <= 0 without it) give none.
+  const auto withTorsion = [&](const auto& solve) -> Vec8 {
+    const Vec8 u = solve(f);
+    if (!(j.yaw_torsion_m > 0.0)) return u;
+    const Vector3d n = (R_np * s_p_).normalized();  // confluence point -> canopy
+    Vec8 w;
+    w.head<3>() = m_v * n;
+    w.tail<5>() = m_v * DG.transpose() * n;
+    const double T0 = n.dot(m_v * a_v0 - F_v);
+    if (!(w.dot(u) + T0 > 0.0)) return u;
+    Vec8 e = Vec8::Zero();
+    e(Speed::kRelYawRate) = j.yaw_torsion_m * std::sin(psi);
+    const Vec8 a = solve(f - e * T0), b = solve(e);
+    return a - b * (w.dot(a) / (1.0 + w.dot(b)));
+  };
   Vec8 u_dot;
   if (!tensor) {
     const Eigen::Matrix<double, 5, 5> S = C - B.transpose() * B / m_tot;
-    u_dot.tail<5>() = solveSpd5(S, f.tail<5>() - B.transpose() * f.head<3>() / m_tot);
-    u_dot.head<3>() = (f.head<3>() - B * u_dot.tail<5>()) / m_tot;
+    u_dot = withTorsion([&](const Vec8& rhs) {
+      Vec8 u;
+      u.tail<5>() = solveSpd5(S, rhs.tail<5>() - B.transpose() * rhs.head<3>() / m_tot);
+      u.head<3>() = (rhs.head<3>() - B * u.tail<5>()) / m_tot;
+      return u;
+    });
   } else {
     const Eigen::LLT<Matrix3d> top(m_tot * Matrix3d::Identity() + M_an);
     const Eigen::Matrix<double, 3, 5> top_B = top.solve(B);
     const Eigen::Matrix<double, 5, 5> S = C - B.transpose() * top_B;
-    u_dot.tail<5>() = solveSpd5(S, f.tail<5>() - B.transpose() * top.solve(f.head<3>()));
-    u_dot.head<3>() = top.solve(f.head<3>() - B * u_dot.tail<5>());
+    u_dot = withTorsion([&](const Vec8& rhs) {
+      Vec8 u;
+      u.tail<5>() = solveSpd5(S, rhs.tail<5>() - B.transpose() * top.solve(rhs.head<3>()));
+      u.head<3>() = top.solve(rhs.head<3>() - B * u.tail<5>());
+      return u;
+    });
   }
 
   for (int i = 0; i < 3; ++i) {

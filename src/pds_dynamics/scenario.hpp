@@ -79,6 +79,10 @@ struct JointParams {
   double pitch_damping_nms_per_rad = 4.0e4;
   double yaw_stiffness_nm_per_rad = 2.0e3;
   double yaw_damping_nms_per_rad = 4.0e3;
+  // Riser torsion (joint.yaw_torsion_m): twisted lines restore as a bifilar suspension does,
+  // -T (r1 r2 / L) sin(psi) for lines of length L spread r1 and r2 at their two ends (L >> r), T the
+  // line tension; nothing while the lines are slack. The value is r1 r2 / L [m]; 0: none.
+  double yaw_torsion_m = 0.0;
 };
 
 struct WindProfile {

@@ -158,11 +158,12 @@ void parseDerivatives(const YamlFields& f, const YAML::Node& n, CanopyDerivative
 
 void parseJoint(const YamlFields& f, const YAML::Node& n, JointParams& j) {
   f.onlyKeys(n, {"pitch_stiffness_nm_per_rad", "pitch_damping_nms_per_rad", "yaw_stiffness_nm_per_rad",
-                 "yaw_damping_nms_per_rad"}, "joint");
+                 "yaw_damping_nms_per_rad", "yaw_torsion_m"}, "joint");
   if (n["pitch_stiffness_nm_per_rad"]) j.pitch_stiffness_nm_per_rad = f.nonNegative(n, "pitch_stiffness_nm_per_rad", "joint");
   if (n["pitch_damping_nms_per_rad"]) j.pitch_damping_nms_per_rad = f.nonNegative(n, "pitch_damping_nms_per_rad", "joint");
   if (n["yaw_stiffness_nm_per_rad"]) j.yaw_stiffness_nm_per_rad = f.nonNegative(n, "yaw_stiffness_nm_per_rad", "joint");
   if (n["yaw_damping_nms_per_rad"]) j.yaw_damping_nms_per_rad = f.nonNegative(n, "yaw_damping_nms_per_rad", "joint");
+  if (n["yaw_torsion_m"]) j.yaw_torsion_m = f.nonNegative(n, "yaw_torsion_m", "joint");
 }
 
 void checkProfile(const YamlFields& f, const std::string& path, const std::vector<double>& x,

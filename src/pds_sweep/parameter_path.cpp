@@ -58,6 +58,7 @@ const ScalarField kScalars[] = {
     PDS_FIELD("joint.pitch_stiffness_nm_per_rad", s.joint.pitch_stiffness_nm_per_rad, 1.0, false, nullptr),
     PDS_FIELD("joint.pitch_damping_nms_per_rad", s.joint.pitch_damping_nms_per_rad, 1.0, false, nullptr),
     PDS_FIELD("joint.yaw_stiffness_nm_per_rad", s.joint.yaw_stiffness_nm_per_rad, 1.0, false, nullptr),
+    PDS_FIELD("joint.yaw_torsion_m", s.joint.yaw_torsion_m, 1.0, false, nullptr),
     PDS_FIELD("joint.yaw_damping_nms_per_rad", s.joint.yaw_damping_nms_per_rad, 1.0, false, nullptr),
     PDS_FIELD("wind.steady_n_mps", s.wind.steady_n_mps, 1.0, false, &bounds::kSpeed_mps),
     PDS_FIELD("wind.steady_e_mps", s.wind.steady_e_mps, 1.0, false, &bounds::kSpeed_mps),

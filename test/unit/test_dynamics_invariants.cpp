@@ -310,3 +310,55 @@ TEST(Dynamics, OutputsComeAtTheConfiguredRate) {
   ASSERT_EQ(r.samples.size(), 121u);
   for (std::size_t i = 0; i < r.samples.size(); ++i) EXPECT_NEAR(r.samples[i].t_s, i / 40.0, 1e-12);
 }
+
+// joint.yaw_torsion_m: the risers' bifilar torque -kappa T sin(psi) is solved with the accelerations
+// it changes (T depends on them), so at any state the model must move exactly as with a plain yaw
+// spring k + kappa T sin(psi) / psi at the tension it reports; and lines in compression (slack)
+// carry no torsion.
+namespace {
+StateVector derivativesAt(const Scenario& sc, double t_s, const StateVector& x, ModelSnapshot* snap = nullptr) {
+  const PdsModel model(sc);
+  const StagingInputs st{&sc.schedule};
+  StateVector xdot;
+  model.derivatives(t_s, x.data(), st, xdot.data());
+  if (snap) *snap = model.snapshot(t_s, x.data(), st);
+  return xdot;
+}
+}  // namespace
+
+TEST(Dynamics, RiserTorsionIsTheYawSpringOfTheLineTension) {
+  Scenario sc = loadConfig("v132.yaml");
+  sc.schedule.stages = {{sc.release_time_s, sc.parafoil.final_area_m2, 0.5}};  // open, loaded lines
+  sc.initial.rel_yaw_rad = 40 * kDeg;
+  sc.initial.rel_yaw_rate_radps = 10 * kDeg;
+  Scenario torsion = sc;
+  torsion.joint.yaw_torsion_m = 0.4;
+  const StateVector x = PdsModel(torsion).initialState();
+  const double t = sc.release_time_s + 1.0, psi = x(State::kRelYaw);
+  ModelSnapshot s;
+  const StateVector with = derivativesAt(torsion, t, x, &s);
+  const double T = lineTension_n(s);
+  ASSERT_GT(T, 1e4);  // the open canopy loads the lines
+  Scenario spring = sc;
+  spring.joint.yaw_stiffness_nm_per_rad += torsion.joint.yaw_torsion_m * T * std::sin(psi) / psi;
+  const StateVector as_spring = derivativesAt(spring, t, x);
+  for (int i = 0; i < State::kSize; ++i)
+    EXPECT_NEAR(with(i), as_spring(i), 1e-9 * (1.0 + std::abs(as_spring(i)))) << stateName(i);
+  // It restores: the twist's acceleration is lower than without it.
+  EXPECT_LT(with(State::kRelYawRate), derivativesAt(sc, t, x)(State::kRelYawRate) - 1e-3);
+
+  // Slack lines: before the canopy opens, a braked vehicle pushes the canopy (RigidLinesPush...).
+  Scenario slack = aeroOff();
+  slack.vehicle.drag_area_m2 = 2.0;
+  slack.initial.vel_ned_mps = Eigen::Vector3d(0.0, 0.0, 45.0);
+  slack.initial.pitch_rad = slack.vehicle.hanging_angle_rad;
+  slack.initial.rel_yaw_rad = 40 * kDeg;
+  Scenario slack_torsion = slack;
+  slack_torsion.joint.yaw_torsion_m = 0.4;
+  const StateVector xs = PdsModel(slack).initialState();
+  ModelSnapshot ss;
+  const StateVector ws = derivativesAt(slack_torsion, slack.release_time_s, xs, &ss);
+  ASSERT_LT(lineTension_n(ss), 0.0);
+  const StateVector ns = derivativesAt(slack, slack.release_time_s, xs);
+  for (int i = 0; i < State::kSize; ++i) EXPECT_EQ(ws(i), ns(i)) << stateName(i);
+}
