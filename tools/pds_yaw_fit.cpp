@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
     checkOutputFolder(out_dir);  // before the fit's simulations, after every input's own check
     const auto t0 = std::chrono::steady_clock::now();
     run.fit = analysis::fitVehicleYaw(yaw_flights, opt, compare);
-    run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();  // printed only
     run.options = opt;
     for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
     throwIfInterrupted();
@@ -97,8 +97,8 @@ int main(int argc, char** argv) {
     const analysis::VehicleYawFit& f = run.fit;
     std::cout << "weathercock " << f.yaw_moment_m3_per_rad << " +- " << f.yaw_moment_se << " m^3/rad, yaw damping "
               << f.yaw_damping_m4 << " +- " << f.yaw_damping_se << " m^4; cost " << f.cost_before << " -> "
-              << f.cost_after << " (" << f.starts << " starts, "
-              << f.simulations << " simulations, " << run.wall_s << " s)\n";
+              << f.cost_after << " (" << f.start_costs.size() << " starts, "
+              << f.simulations << " simulations, " << wall_s << " s)\n";
     const std::vector<std::string> ids = analysis::vehicleYawFlightIds(f);
     for (std::size_t k = 0; k < f.flights.size(); ++k) {
       const analysis::VehicleYawFlightFit& ff = f.flights[k];

@@ -32,6 +32,9 @@ Matrix3d skew(const Vector3d& v) {
   return S;
 }
 
+// The vehicle's yaw axis relative to the parafoil (the line axis) in hang axes, at relative pitch th.
+Vector3d yawAxisInHang(double th) { return {-std::sin(th), 0.0, std::cos(th)}; }
+
 // Solves S x = b for a symmetric positive definite 5x5 S by Cholesky (Golub & Van Loan, Alg.
 // 4.2.1), written out: Eigen's LLT costs several times more at this size.
 Eigen::Matrix<double, 5, 1> solveSpd5(const Eigen::Matrix<double, 5, 5>& S, const Eigen::Matrix<double, 5, 1>& b) {
@@ -136,7 +139,7 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const Matrix3d R_ph = R_pl_ * R_lh;
   const Matrix3d R_hp = R_ph.transpose();
   const Matrix3d R_nh = R_np * R_ph;
-  const Vector3d c_th(-std::sin(th), 0.0, std::cos(th));      // yaw axis (line axis) in hang axes
+  const Vector3d c_th = yawAxisInHang(th);
   const Vector3d c_th_d(-std::cos(th), 0.0, -std::sin(th));   // d c_th / d th
   const Vector3d w_rel = c_th * psi_d + e_y * th_d;
   const Vector3d w_h = R_hp * w_p + w_rel;
@@ -271,7 +274,8 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   // Riser torsion -kappa T sin(psi) (scenario.hpp), T = n . (m_v a_v - F_v) the line tension with
   // a_v = v_C-dot + DG (omega_P, psi, th)-dot + a_v0: linear in u_dot, T = w . u_dot + T0, so the
   // torque joins the solve as a rank-one update of M, (M + e w^T) u_dot = f - e T0 with
-  // e = kappa sin(psi) at psi's row (Sherman & Morrison). Slack lines (T <= 0 without it) give none.
+  // e = kappa sin(psi) at psi's row (Sherman & Morrison): with b = M^-1 e and u = M^-1 f,
+  // M^-1 (f - e T0) = u - T0 b, so one more solve. Slack lines (T <= 0 without it) give none.
   const auto withTorsion = [&](const auto& solve) -> Vec8 {
     const Vec8 u = solve(f);
     if (!(j.yaw_torsion_m > 0.0)) return u;
@@ -283,7 +287,7 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
     if (!(w.dot(u) + T0 > 0.0)) return u;
     Vec8 e = Vec8::Zero();
     e(Speed::kRelYawRate) = j.yaw_torsion_m * std::sin(psi);
-    const Vec8 a = solve(f - e * T0), b = solve(e);
+    const Vec8 b = solve(e), a = u - T0 * b;
     return a - b * (w.dot(a) / (1.0 + w.dot(b)));
   };
   Vec8 u_dot;
@@ -374,8 +378,7 @@ StateVector PdsModel::initialState() const {
   const Vector3d w_h = R_hv_ * ic.body_rates_radps;
   // The parafoil turns with the vehicle but for the twist's rate about the line axis (w_h = R_hp w_p
   // + c_th psi_dot, as in the right-hand side).
-  const Vector3d c_th(-std::sin(ic.rel_pitch_rad), 0.0, std::cos(ic.rel_pitch_rad));
-  const Vector3d w_p = R_ph * (w_h - c_th * ic.rel_yaw_rate_radps);
+  const Vector3d w_p = R_ph * (w_h - yawAxisInHang(ic.rel_pitch_rad) * ic.rel_yaw_rate_radps);
   const Vector3d r_v(0.0, 0.0, -ic.alt_m);
   const Vector3d r_c = r_v - R_nh * d_h_;
   const Vector3d v_c = ic.vel_ned_mps - R_nh * w_h.cross(d_h_);

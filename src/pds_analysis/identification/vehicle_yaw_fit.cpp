@@ -205,14 +205,14 @@ VehicleYawFit fitVehicleYaw(const std::vector<VehicleYawFlight>& flights, const 
             start.x0[kPerFlight + 2 * k + 1] = rate;
           }
     }
-    say("vehicle yaw: start " + std::to_string(fit.starts + 1) + "/" + std::to_string(n_starts) + " (weathercock " +
+    const std::string of = std::to_string(fit.start_costs.size() + 1) + "/" + std::to_string(n_starts);
+    say("vehicle yaw: start " + of + " (weathercock " +
         shortNumber(k0) + " m^3/rad), fitting " + std::to_string(p.x0.size()) + " parameters");
     LmResult r = levenbergMarquardt(start, o.lm);
-    ++fit.starts;
     fit.start_costs.push_back(r.cost);
     fit.start_yaw_moments.push_back(r.x[kYawMoment]);
     fit.simulations += r.evaluations * static_cast<long>(nf);
-    say("vehicle yaw: start " + std::to_string(fit.starts) + "/" + std::to_string(n_starts) + " ends at cost " +
+    say("vehicle yaw: start " + of + " ends at cost " +
         shortNumber(r.cost) + " (" + r.stop_reason + ")");
     if (r.cost < best.cost) best = std::move(r);
   }

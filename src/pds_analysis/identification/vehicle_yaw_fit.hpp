@@ -58,7 +58,6 @@ struct VehicleYawFit {
   double yaw_moment_before = 0.0, yaw_damping_before = 0.0;  // the scenario's
   std::vector<VehicleYawFlightFit> flights;
   double cost_before = 0.0, cost_after = 0.0;  // the fit's cost, mean over the flights
-  int starts = 0;
   std::vector<double> start_costs, start_yaw_moments;  // where each start ended (cost, weathercock)
   long simulations = 0;
   std::string stop_reason;

@@ -18,7 +18,6 @@ struct VehicleYawRun {
   VehicleYawFitOptions options;
   std::vector<std::string> model_sources;  // one per flight
   std::string command_line;
-  double wall_s = 0.0;  // printed, not written (the files are the same bytes on every run)
 };
 
 // File name stems of the flights' outputs: f1_NAME, f2_NAME, ...
