@@ -1,6 +1,7 @@
 """What the pds plot scripts share (imported from beside them): reading the output directory they
 draw into, axis labels that fit (the labels come from the JSON the tools write, made from the C++
 tables), and saving a figure."""
+import csv
 import json
 import os
 import sys
@@ -29,6 +30,17 @@ def output_dir(script, tool, json_name):
         data = json.load(f)
     os.makedirs(os.path.join(root, "plots"), exist_ok=True)
     return root, data
+
+
+def read_columns(path, names):
+    """Named columns of a pds CSV (its '#' comment lines skipped), each as a list of floats."""
+    with open(path) as f:
+        rows = csv.DictReader(line for line in f if not line.startswith("#"))
+        out = {n: [] for n in names}
+        for r in rows:
+            for n in names:
+                out[n].append(float(r[n]))
+    return out
 
 
 def save(fig, out, dpi):

@@ -4,12 +4,11 @@ shipped, with the enclosed air's momentum and with the apparent-mass tensor, fro
 NAME_parafoil.csv and NAME_summary.json files scripts/make_physics_figure.sh has pds_sim write
 (NAME: SCENARIO__SWITCH).
 Usage: plot_physics_switches.py DIR OUT_PNG"""
-import csv
 import json
 import os
 import sys
 
-from plot_common import save
+from plot_common import read_columns, save
 
 SCENARIOS = [("v132", "default drop (config/v132.yaml)"),
              ("p3d5_study", "P3D5 study drop (config/p3d5_study.yaml)"),
@@ -26,13 +25,8 @@ def settled_alpha_deg(work, name):
 
 
 def alpha_series(path):
-    with open(path) as f:
-        rows = csv.DictReader(line for line in f if not line.startswith("#"))
-        t, a = [], []
-        for r in rows:
-            t.append(float(r["time_s"]))
-            a.append(float(r["alpha_deg"]))
-    return t, a
+    data = read_columns(path, ["time_s", "alpha_deg"])
+    return data["time_s"], data["alpha_deg"]
 
 
 def main(work, out_png):

@@ -12,7 +12,7 @@ namespace pds::dynamics {
 namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-using Vec8 = Eigen::Matrix<double, Speed::kSize, 1>;
+using SpeedVector = Eigen::Matrix<double, Speed::kSize, 1>;
 
 // Gain of the term that pulls the integrated quaternion back to unit norm.
 constexpr double kQuatNormGain = 1.0;
@@ -32,37 +32,92 @@ Matrix3d skew(const Vector3d& v) {
   return S;
 }
 
-// The vehicle's yaw axis relative to the parafoil (the line axis) in hang axes, at relative pitch th.
-Vector3d yawAxisInHang(double th) { return {-std::sin(th), 0.0, std::cos(th)}; }
+// The vehicle's yaw and pitch axes relative to the parafoil in hang axes, at relative pitch th and
+// roll phi (R_lh = Rz(psi) Ry(th) Rx(phi), so yaw = Rx^T Ry^T e_z, the line axis, and
+// pitch = Rx^T e_y; the roll axis is e_x), and the rates they turn at in hang axes.
+struct JointAxes {
+  Vector3d yaw, pitch, yaw_rate, pitch_rate;
+};
+JointAxes jointAxes(double th, double phi, double th_d, double phi_d, bool roll) {
+  const Vector3d c_th(-std::sin(th), 0.0, std::cos(th));
+  const Vector3d c_th_d(-std::cos(th), 0.0, -std::sin(th));  // d c_th / d th
+  const Vector3d e_y = Vector3d::UnitY();
+  if (!roll) return {c_th, e_y, c_th_d * th_d, Vector3d::Zero()};
+  const double cp = std::cos(phi), sp = std::sin(phi);
+  Matrix3d Rx_t, dRx_t;  // Rx(phi)^T and its derivative in phi
+  Rx_t << 1, 0, 0, 0, cp, sp, 0, -sp, cp;
+  dRx_t << 0, 0, 0, 0, -sp, cp, 0, -cp, -sp;
+  return {Rx_t * c_th, Rx_t * e_y, Rx_t * c_th_d * th_d + dRx_t * c_th * phi_d, dRx_t * e_y * phi_d};
+}
 
-// Solves S x = b for a symmetric positive definite 5x5 S by Cholesky (Golub & Van Loan, Alg.
+// Solves S x = b for a symmetric positive definite N x N S by Cholesky (Golub & Van Loan, Alg.
 // 4.2.1), written out: Eigen's LLT costs several times more at this size.
-Eigen::Matrix<double, 5, 1> solveSpd5(const Eigen::Matrix<double, 5, 5>& S, const Eigen::Matrix<double, 5, 1>& b) {
-  double L[5][5] = {};
-  for (int j = 0; j < 5; ++j) {
+template <int N>
+Eigen::Matrix<double, N, 1> solveSpd(const Eigen::Matrix<double, N, N>& S, const Eigen::Matrix<double, N, 1>& b) {
+  double L[N][N] = {};
+  for (int j = 0; j < N; ++j) {
     double d = S(j, j);
     for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
     L[j][j] = std::sqrt(d);
-    for (int i = j + 1; i < 5; ++i) {
+    for (int i = j + 1; i < N; ++i) {
       double v = S(i, j);
       for (int k = 0; k < j; ++k) v -= L[i][k] * L[j][k];
       L[i][j] = v / L[j][j];
     }
   }
-  double y[5];
-  for (int i = 0; i < 5; ++i) {
+  double y[N];
+  for (int i = 0; i < N; ++i) {
     double v = b(i);
     for (int k = 0; k < i; ++k) v -= L[i][k] * y[k];
     y[i] = v / L[i][i];
   }
-  Eigen::Matrix<double, 5, 1> x;
-  for (int i = 4; i >= 0; --i) {
+  Eigen::Matrix<double, N, 1> x;
+  for (int i = N - 1; i >= 0; --i) {
     double v = y[i];
-    for (int k = i + 1; k < 5; ++k) v -= L[k][i] * x(k);
+    for (int k = i + 1; k < N; ++k) v -= L[k][i] * x(k);
     x(i) = v / L[i][i];
   }
   return x;
 }
+
+// The mass matrix M = [A, B; B^T, C] over the speeds (v_C, then N more: omega_P, the two relative
+// rates and, with elastic lines, the stretch rate), A = m I3 without the apparent mass and
+// m I3 + M_a (NED, still SPD) with it. M u = f goes through the Schur complement
+// S = C - B^T A^-1 B, N x N and SPD as M is: a quarter of the work of the whole Cholesky.
+template <int N>
+class MassMatrix {
+ public:
+  MassMatrix(double m_tot, const Matrix3d* apparent, const Eigen::Matrix<double, 3, N>& B,
+             const Eigen::Matrix<double, N, N>& C)
+      : m_tot_(m_tot), apparent_(apparent != nullptr), B_(B) {
+    if (!apparent_) {
+      S_ = C - B.transpose() * B / m_tot;
+    } else {
+      top_.compute(m_tot * Matrix3d::Identity() + *apparent);
+      const Eigen::Matrix<double, 3, N> top_B = top_.solve(B);
+      S_ = C - B.transpose() * top_B;
+    }
+  }
+  SpeedVector solve(const SpeedVector& rhs) const {
+    SpeedVector u = SpeedVector::Zero();
+    if (!apparent_) {
+      u.template segment<N>(3) = solveSpd<N>(S_, rhs.template segment<N>(3) - B_.transpose() * rhs.template head<3>() / m_tot_);
+      u.template head<3>() = (rhs.template head<3>() - B_ * u.template segment<N>(3)) / m_tot_;
+    } else {
+      u.template segment<N>(3) =
+          solveSpd<N>(S_, rhs.template segment<N>(3) - B_.transpose() * top_.solve(rhs.template head<3>()));
+      u.template head<3>() = top_.solve(rhs.template head<3>() - B_ * u.template segment<N>(3));
+    }
+    return u;
+  }
+
+ private:
+  double m_tot_;
+  bool apparent_;
+  Eigen::Matrix<double, 3, N> B_;
+  Eigen::Matrix<double, N, N> S_;
+  Eigen::LLT<Matrix3d> top_;
+};
 
 }  // namespace
 
@@ -73,7 +128,8 @@ PdsModel::PdsModel(const Scenario& scenario, EffectList effects)
   R_pl_ = rotY(p.rigging_angle_rad);
   R_hv_ = rotY(v.hanging_angle_rad);
   vehicle_inertia_h_ = R_hv_ * v.inertia_kgm2.asDiagonal() * R_hv_.transpose();
-  s_p_ = R_pl_ * Vector3d(0.0, 0.0, -p.line_length_m);
+  line_axis_p_ = R_pl_ * Vector3d(0.0, 0.0, -1.0);
+  s_p_ = p.line_length_m * line_axis_p_;
   d_h_ = Vector3d(0.0, 0.0, v.confluence_to_cg_m);
   lever_arm_sq_p_ = skew(s_p_).transpose() * skew(s_p_);
   vehicle_inertia_hinge_h_ = vehicle_inertia_h_ + v.mass_kg * skew(d_h_).transpose() * skew(d_h_);  // parallel axes
@@ -103,6 +159,15 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const Vector3d w_p(x[State::kOmega], x[State::kOmega + 1], x[State::kOmega + 2]);
   const double psi = x[State::kRelYaw], th = x[State::kRelPitch];
   const double psi_d = x[State::kRelYawRate], th_d = x[State::kRelPitchRate];
+  // Elastic lines: the canopy sits line_length_m + stretch up the line axis and moves along it.
+  const LineParams& lines = sc.lines;
+  const bool elastic = lines.elastic();
+  const double stretch = elastic ? x[State::kLineStretch] : 0.0;
+  const double stretch_d = elastic ? x[State::kLineStretchRate] : 0.0;
+  const Vector3d s_p = elastic ? Vector3d(s_p_ + stretch * line_axis_p_) : s_p_;
+  // The vehicle's roll relative to the lines, last of yaw-pitch-roll.
+  const bool roll = sc.joint.vehicle_roll;
+  const double phi = roll ? x[State::kRelRoll] : 0.0, phi_d = roll ? x[State::kRelRollRate] : 0.0;
 
   // Staging: the study's S' (linear ramp per stage), then any effect on the area.
   staging::AreaNow an = staging::areaNow(*st.realised, t_s);
@@ -125,7 +190,8 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
       tensor ? scaled(lissamanBrownTensor(pp, rho, area_m2, an.rate_m2ps), apparent_mass_scale_) : ApparentMass{};
 
   // Canopy aerodynamics at the quarter chord.
-  const Vector3d v_p = v_c + R_np * w_p.cross(s_p_);
+  const Vector3d n_lines = R_np * line_axis_p_;  // confluence point -> canopy
+  const Vector3d v_p = v_c + R_np * w_p.cross(s_p) + n_lines * stretch_d;
   const Vector3d u_air = R_np.transpose() * (v_p - wind);
   const double V = u_air.norm();
   const double alpha = std::atan2(u_air.z(), u_air.x());
@@ -135,13 +201,14 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   aero::AeroCoefficients c = sc.aero.at(alpha, out_of_range);
 
   // Vehicle kinematics (needed by effects that look at the relative yaw and vehicle alpha).
-  const Matrix3d R_lh = rotZ(psi) * rotY(th);
+  const Matrix3d R_lh = roll ? Matrix3d(rotZ(psi) * rotY(th) * rotX(phi)) : Matrix3d(rotZ(psi) * rotY(th));
   const Matrix3d R_ph = R_pl_ * R_lh;
   const Matrix3d R_hp = R_ph.transpose();
   const Matrix3d R_nh = R_np * R_ph;
-  const Vector3d c_th = yawAxisInHang(th);
-  const Vector3d c_th_d(-std::cos(th), 0.0, -std::sin(th));   // d c_th / d th
-  const Vector3d w_rel = c_th * psi_d + e_y * th_d;
+  // The yaw and pitch axes in hang axes (the roll axis is e_x), and what they turn at with th and phi.
+  const JointAxes ax = jointAxes(th, roll ? phi : 0.0, th_d, phi_d, roll);
+  const Vector3d w_rel = roll ? Vector3d(ax.yaw * psi_d + ax.pitch * th_d + Vector3d::UnitX() * phi_d)
+                              : Vector3d(ax.yaw * psi_d + e_y * th_d);
   const Vector3d w_h = R_hp * w_p + w_rel;
   const Vector3d v_v = v_c + R_nh * w_h.cross(d_h_);
   const Vector3d va = v_v - wind;
@@ -204,19 +271,18 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
     T_aero_v_h += R_hv_ * Vector3d(0.0, 0.0, n_v);
   }
 
-  // Kane's method on u = (v_C, omega_P, rel yaw rate, rel pitch rate). Partial velocities:
-  //   parafoil CG  v = v_C + X omega_P,            X = -R_np [s_p]x
-  //   vehicle body omega_H = G (omega_P, psi_d, th_d), G = [R_hp | c_th | e_y]
-  //   vehicle CG   v = v_C + D omega_H,            D = -R_nh [d_h]x
-  // so M and f are assembled block by block (the zero blocks of the 3x8 Jacobians skipped).
-  const Matrix3d X = -R_np * skew(s_p_);
+  // Kane's method on u = (v_C, omega_P, rel yaw rate, rel pitch rate[, stretch rate][, roll rate]).
+  // Partial velocities:
+  //   parafoil CG  v = v_C + X omega_P + n stretch_d,   X = -R_np [s_p]x
+  //   vehicle body omega_H = G (omega_P, psi_d, th_d[, stretch_d, phi_d]), G = [R_hp | yaw | pitch [| 0 | e_x]]
+  //   vehicle CG   v = v_C + D omega_H,                 D = -R_nh [d_h]x
+  // so M and f are assembled block by block (the zero blocks of the Jacobians skipped).
+  const Matrix3d X = -R_np * skew(s_p);
   const Matrix3d D = -R_nh * skew(d_h_);
-  Eigen::Matrix<double, 3, 5> G;
-  G << R_hp, c_th, e_y;
-  const Eigen::Matrix<double, 3, 5> DG = D * G;
   // Velocity-product accelerations (what the accelerations are when u-dot is zero).
-  const Vector3d a_p0 = R_np * w_p.cross(w_p.cross(s_p_));
-  const Vector3d alpha_h0 = -w_rel.cross(R_hp * w_p) + c_th_d * th_d * psi_d;
+  const Vector3d a_p0 = R_np * (w_p.cross(w_p.cross(s_p)) + 2.0 * stretch_d * w_p.cross(line_axis_p_));
+  Vector3d alpha_h0 = -w_rel.cross(R_hp * w_p) + ax.yaw_rate * psi_d;
+  if (roll) alpha_h0 += ax.pitch_rate * th_d;
   const Vector3d a_v0 = R_nh * (alpha_h0.cross(d_h_) + w_h.cross(w_h.cross(d_h_)));
 
   const double m_v = sc.vehicle.mass_kg;
@@ -242,73 +308,94 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   const Vector3d F_v_eff = F_v - m_v * a_v0;
   const Vector3d T_v_eff = T_aero_v_h - I_v * alpha_h0 - w_h.cross(I_v * w_h);
 
-  // Mass matrix M = [m I3, B; B^T, C] over u, m = m_pt + m_v. X^T X and D^T D are constant (R_np
-  // and R_nh are rotations), so C's vehicle part is the vehicle's inertia about the hinge.
-  const double m_tot = m_pt + m_v;
-  Eigen::Matrix<double, 3, 5> B = m_v * DG;
-  B.leftCols<3>() += m_pt * X;
-  Eigen::Matrix<double, 5, 5> C = G.transpose() * vehicle_inertia_hinge_h_ * G;
-  C.topLeftCorner<3, 3>() += m_pt * lever_arm_sq_p_;
-  C.topLeftCorner<3, 3>().diagonal() += I_p_diag;
-  if (tensor) {
-    B.leftCols<3>() += M_an * X;
-    C.topLeftCorner<3, 3>() += X.transpose() * M_an * X;
-    C.topLeftCorner<3, 3>().diagonal() += am.inertia_kgm2;
-  }
-
-  Vec8 f;
-  f.head<3>() = F_p + F_v_eff;
-  // Euler's equations with a growing inertia: the air taken in and the spreading span carry no
-  // angular momentum in, so I dw/dt = M - w x (I w) - (dI/dt) w.
-  f.segment<3>(3) = X.transpose() * F_p + M_aero_p - w_p.cross(I_p_diag.cwiseProduct(w_p)) -
-                    cm.inertia_rate_kgm2ps.cwiseProduct(w_p) + M_am;
-  f.tail<2>().setZero();
-  f.tail<5>() += G.transpose() * (D.transpose() * F_v_eff + T_v_eff);
+  // The lines' pull on the canopy with elastic lines; the stretch's partial velocity is n_lines at
+  // the canopy alone.
+  double tension_n = 0.0;
+  if (elastic && stretch > 0.0)
+    tension_n = std::max(0.0, lines.stiffness_n_per_m * stretch + lines.damping_ns_per_m * stretch_d);
   const JointParams& j = sc.joint;
-  f(Speed::kRelYawRate) += -j.yaw_stiffness_nm_per_rad * psi - j.yaw_damping_nms_per_rad * psi_d;
-  f(Speed::kRelPitchRate) += -j.pitch_stiffness_nm_per_rad * th - j.pitch_damping_nms_per_rad * th_d;
+  const double m_tot = m_pt + m_v;
+  const Matrix3d* apparent = tensor ? &M_an : nullptr;
+  Vector3d vehicle_acc = Vector3d::Zero();  // for the snapshot
+  // M u_dot = f over the speeds after v_C, G the vehicle's angular-velocity Jacobian over them:
+  // 3x5 for the 8-DOF model; 3x7 (omega_P, psi, th, stretch, phi) with elastic lines or the roll,
+  // a DOF that is off pinned (unit diagonal, no coupling, no force: its rate stays 0).
+  const auto solveMotion = [&](const auto& G) -> SpeedVector {
+    constexpr int N = std::decay_t<decltype(G)>::ColsAtCompileTime;
+    const Eigen::Matrix<double, 3, N> DG = D * G;
+    // Mass matrix M = [m I3, B; B^T, C] over u, m = m_pt + m_v. X^T X and D^T D are constant (R_np
+    // and R_nh are rotations), so C's vehicle part is the vehicle's inertia about the hinge.
+    Eigen::Matrix<double, 3, N> B = m_v * DG;
+    B.template leftCols<3>() += m_pt * X;
+    Eigen::Matrix<double, N, N> C = G.transpose() * vehicle_inertia_hinge_h_ * G;
+    C.template topLeftCorner<3, 3>() += m_pt * (elastic ? Matrix3d(skew(s_p).transpose() * skew(s_p)) : lever_arm_sq_p_);
+    C.template topLeftCorner<3, 3>().diagonal() += I_p_diag;
+    if (tensor) {
+      B.template leftCols<3>() += M_an * X;
+      C.template topLeftCorner<3, 3>() += X.transpose() * M_an * X;
+      C.template topLeftCorner<3, 3>().diagonal() += am.inertia_kgm2;
+    }
 
-  // M u_dot = f through the Schur complement of the m I3 block: S = C - B^T B / m is 5x5 and SPD
-  // (as M is), a quarter of the work of the 8x8 Cholesky. With the apparent mass the block is
-  // m I3 + M_a (NED), still SPD.
-  // Riser torsion -kappa T sin(psi) (scenario.hpp), T = n . (m_v a_v - F_v) the line tension with
-  // a_v = v_C-dot + DG (omega_P, psi, th)-dot + a_v0: linear in u_dot, T = w . u_dot + T0, so the
-  // torque joins the solve as a rank-one update of M, (M + e w^T) u_dot = f - e T0 with
-  // e = kappa sin(psi) at psi's row (Sherman & Morrison): with b = M^-1 e and u = M^-1 f,
-  // M^-1 (f - e T0) = u - T0 b, so one more solve. Slack lines (T <= 0 without it) give none.
-  const auto withTorsion = [&](const auto& solve) -> Vec8 {
-    const Vec8 u = solve(f);
-    if (!(j.yaw_torsion_m > 0.0)) return u;
-    const Vector3d n = (R_np * s_p_).normalized();  // confluence point -> canopy
-    Vec8 w;
-    w.head<3>() = m_v * n;
-    w.tail<5>() = m_v * DG.transpose() * n;
-    const double T0 = n.dot(m_v * a_v0 - F_v);
-    if (!(w.dot(u) + T0 > 0.0)) return u;
-    Vec8 e = Vec8::Zero();
-    e(Speed::kRelYawRate) = j.yaw_torsion_m * std::sin(psi);
-    const Vec8 b = solve(e), a = u - T0 * b;
-    return a - b * (w.dot(a) / (1.0 + w.dot(b)));
+    SpeedVector f = SpeedVector::Zero();
+    f.head<3>() = F_p + F_v_eff;
+    // Euler's equations with a growing inertia: the air taken in and the spreading span carry no
+    // angular momentum in, so I dw/dt = M - w x (I w) - (dI/dt) w.
+    f.segment<3>(3) = X.transpose() * F_p + M_aero_p - w_p.cross(I_p_diag.cwiseProduct(w_p)) -
+                      cm.inertia_rate_kgm2ps.cwiseProduct(w_p) + M_am;
+    f.template segment<N>(3) += G.transpose() * (D.transpose() * F_v_eff + T_v_eff);
+    f(Speed::kRelYawRate) += -j.yaw_stiffness_nm_per_rad * psi - j.yaw_damping_nms_per_rad * psi_d;
+    f(Speed::kRelPitchRate) += -j.pitch_stiffness_nm_per_rad * th - j.pitch_damping_nms_per_rad * th_d;
+    if constexpr (N == 7) {
+      constexpr int kS = Speed::kLineStretchRate - 3, kR = Speed::kRelRollRate - 3;  // rows of C
+      if (elastic) {
+        // The canopy's translational mass (and apparent mass) along n_lines.
+        const Vector3d A_n = m_pt * n_lines + (tensor ? Vector3d(M_an * n_lines) : Vector3d::Zero());
+        B.col(kS) = A_n;
+        C.template block<3, 1>(0, kS) = X.transpose() * A_n;
+        C.template block<1, 3>(kS, 0) = C.template block<3, 1>(0, kS).transpose();
+        C(kS, kS) = n_lines.dot(A_n);
+        f(Speed::kLineStretchRate) = n_lines.dot(F_p) - tension_n;
+        f(Speed::kRelYawRate) -= j.yaw_torsion_m * tension_n * std::sin(psi);  // the tension is known
+      } else {
+        C(kS, kS) = 1.0;
+      }
+      if (roll)
+        f(Speed::kRelRollRate) += -j.roll_stiffness_nm_per_rad * phi - j.roll_damping_nms_per_rad * phi_d;
+      else
+        C(kR, kR) = 1.0;
+    }
+
+    const MassMatrix<N> mass(m_tot, apparent, B, C);
+    SpeedVector u = mass.solve(f);
+    // Riser torsion -kappa T sin(psi) (scenario.hpp) with rigid lines: T = n . (m_v a_v - F_v) with
+    // a_v = v_C-dot + DG (the other speeds)-dot + a_v0 is linear in u_dot, T = w . u_dot + T0, so
+    // the torque joins the solve as a rank-one update of M, (M + e w^T) u_dot = f - e T0 with
+    // e = kappa sin(psi) at psi's row (Sherman & Morrison): with b = M^-1 e and u = M^-1 f,
+    // M^-1 (f - e T0) = u - T0 b, so one more solve. Slack lines (T <= 0 without it) give none.
+    if (!elastic && j.yaw_torsion_m > 0.0) {
+      SpeedVector w = SpeedVector::Zero();
+      w.head<3>() = m_v * n_lines;
+      w.template segment<N>(3) = m_v * DG.transpose() * n_lines;
+      const double T0 = n_lines.dot(m_v * a_v0 - F_v);
+      if (w.dot(u) + T0 > 0.0) {
+        SpeedVector e = SpeedVector::Zero();
+        e(Speed::kRelYawRate) = j.yaw_torsion_m * std::sin(psi);
+        const SpeedVector b = mass.solve(e), a = u - T0 * b;
+        u = a - b * (w.dot(a) / (1.0 + w.dot(b)));
+      }
+    }
+    if (snap) vehicle_acc = u.head<3>() + DG * u.template segment<N>(3) + a_v0;
+    return u;
   };
-  Vec8 u_dot;
-  if (!tensor) {
-    const Eigen::Matrix<double, 5, 5> S = C - B.transpose() * B / m_tot;
-    u_dot = withTorsion([&](const Vec8& rhs) {
-      Vec8 u;
-      u.tail<5>() = solveSpd5(S, rhs.tail<5>() - B.transpose() * rhs.head<3>() / m_tot);
-      u.head<3>() = (rhs.head<3>() - B * u.tail<5>()) / m_tot;
-      return u;
-    });
+  SpeedVector u_dot;
+  if (!elastic && !roll) {
+    Eigen::Matrix<double, 3, 5> G;
+    G << R_hp, ax.yaw, ax.pitch;
+    u_dot = solveMotion(G);
   } else {
-    const Eigen::LLT<Matrix3d> top(m_tot * Matrix3d::Identity() + M_an);
-    const Eigen::Matrix<double, 3, 5> top_B = top.solve(B);
-    const Eigen::Matrix<double, 5, 5> S = C - B.transpose() * top_B;
-    u_dot = withTorsion([&](const Vec8& rhs) {
-      Vec8 u;
-      u.tail<5>() = solveSpd5(S, rhs.tail<5>() - B.transpose() * top.solve(rhs.head<3>()));
-      u.head<3>() = top.solve(rhs.head<3>() - B * u.tail<5>());
-      return u;
-    });
+    Eigen::Matrix<double, 3, 7> G;
+    G << R_hp, ax.yaw, ax.pitch, Vector3d::Zero(), (roll ? Vector3d(Vector3d::UnitX()) : Vector3d(Vector3d::Zero()));
+    u_dot = solveMotion(G);
   }
 
   for (int i = 0; i < 3; ++i) {
@@ -328,6 +415,14 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   xdot[State::kRelPitch] = th_d;
   xdot[State::kRelYawRate] = u_dot[Speed::kRelYawRate];
   xdot[State::kRelPitchRate] = u_dot[Speed::kRelPitchRate];
+  if (elastic || roll) {  // xdot holds stateSize() values
+    xdot[State::kLineStretch] = stretch_d;
+    xdot[State::kLineStretchRate] = u_dot[Speed::kLineStretchRate];
+  }
+  if (roll) {
+    xdot[State::kRelRoll] = phi_d;
+    xdot[State::kRelRollRate] = u_dot[Speed::kRelRollRate];
+  }
 
   if (!snap) return;
   ModelSnapshot& s = *snap;
@@ -341,7 +436,7 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   s.apparent_mass_kg = am.mass_kg;
   s.apparent_inertia_kgm2 = am.inertia_kgm2;
   s.R_np = R_np;
-  s.canopy_pos_ned = r_c + R_np * s_p_;
+  s.canopy_pos_ned = r_c + R_np * s_p;
   s.canopy_vel_ned = v_p;
   s.omega_p_radps = w_p;
   s.alpha_rad = alpha;
@@ -356,13 +451,15 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   s.R_nv = R_nv;
   s.vehicle_pos_ned = r_c + R_nh * d_h_;
   s.vehicle_vel_ned = v_v;
-  s.vehicle_acc_ned = u_dot.head<3>() + DG * u_dot.tail<5>() + a_v0;
+  s.vehicle_acc_ned = vehicle_acc;
   s.vehicle_specific_force_body = R_nv.transpose() * (s.vehicle_acc_ned - g * e_z);
   s.vehicle_rates_body_radps = R_hv_.transpose() * w_h;
   s.vehicle_alpha_rad = ctx.vehicle_alpha_rad;
   s.vehicle_drag_area_m2 = cda;
   s.rel_yaw_rad = psi;
   s.rel_pitch_rad = th;
+  s.line_stretch_m = stretch;
+  s.rel_roll_rad = phi;
   s.wind_ned_mps = wind;
   s.sensed_wind_ned_mps = wind;
   for (const auto& e : effects_) e->modifySensedWind(ctx, s.sensed_wind_ned_mps);
@@ -373,12 +470,15 @@ StateVector PdsModel::initialState() const {
   const InitialConditions& ic = scenario_.initial;
   const Matrix3d R_nv = rotationFromEulerZyx(ic.roll_rad, ic.pitch_rad, ic.yaw_rad);
   const Matrix3d R_nh = R_nv * R_hv_.transpose();
-  const Matrix3d R_ph = R_pl_ * rotZ(ic.rel_yaw_rad) * rotY(ic.rel_pitch_rad);
+  const bool roll = scenario_.joint.vehicle_roll;
+  Matrix3d R_ph = R_pl_ * rotZ(ic.rel_yaw_rad) * rotY(ic.rel_pitch_rad);
+  if (roll) R_ph = R_ph * rotX(ic.rel_roll_rad);
   const Matrix3d R_np = R_nh * R_ph.transpose();
   const Vector3d w_h = R_hv_ * ic.body_rates_radps;
   // The parafoil turns with the vehicle but for the twist's rate about the line axis (w_h = R_hp w_p
-  // + c_th psi_dot, as in the right-hand side).
-  const Vector3d w_p = R_ph * (w_h - yawAxisInHang(ic.rel_pitch_rad) * ic.rel_yaw_rate_radps);
+  // + yaw axis psi_dot, as in the right-hand side).
+  const Vector3d line_axis_h = jointAxes(ic.rel_pitch_rad, roll ? ic.rel_roll_rad : 0.0, 0.0, 0.0, roll).yaw;
+  const Vector3d w_p = R_ph * (w_h - line_axis_h * ic.rel_yaw_rate_radps);
   const Vector3d r_v(0.0, 0.0, -ic.alt_m);
   const Vector3d r_c = r_v - R_nh * d_h_;
   const Vector3d v_c = ic.vel_ned_mps - R_nh * w_h.cross(d_h_);
@@ -394,6 +494,8 @@ StateVector PdsModel::initialState() const {
   x(State::kRelYaw) = ic.rel_yaw_rad;
   x(State::kRelPitch) = ic.rel_pitch_rad;
   x(State::kRelYawRate) = ic.rel_yaw_rate_radps;
+  x(State::kLineStretchRate) = ic.line_stretch_rate_mps;
+  x(State::kRelRoll) = ic.rel_roll_rad;
   return x;
 }
 

@@ -1,6 +1,8 @@
 // The 8-DOF parafoil-vehicle model (the study's PDS): two rigid bodies joined at the confluence
-// point, the parafoil free in 6 DOF, the vehicle free in yaw and pitch relative to it. Equations of
-// motion by Kane's method on the generalized speeds (v_C, omega_P, rel yaw rate, rel pitch rate).
+// point, the parafoil free in 6 DOF, the vehicle free in yaw and pitch relative to it; with elastic
+// lines (scenario key lines) the lines' stretch, with joint.vehicle_roll the vehicle's roll relative
+// to the lines. Equations of motion by Kane's method on the generalized speeds (v_C, omega_P, rel yaw
+// rate, rel pitch rate[, stretch rate][, rel roll rate]).
 // The right-hand side is a pure function of time, state and the realised stage schedule.
 #pragma once
 
@@ -48,6 +50,8 @@ struct ModelSnapshot {
   double vehicle_alpha_rad = 0.0;
   double vehicle_drag_area_m2 = 0.0;
   double rel_yaw_rad = 0.0, rel_pitch_rad = 0.0;
+  double line_stretch_m = 0.0;  // elastic lines: the canopy's distance beyond line_length_m
+  double rel_roll_rad = 0.0;    // joint.vehicle_roll: the vehicle's roll relative to the lines
   Eigen::Vector3d wind_ned_mps;         // true wind at the vehicle
   Eigen::Vector3d sensed_wind_ned_mps;  // what the air data system reports
   Eigen::Vector3d line_force_ned;       // force the lines exert on the vehicle at the confluence point
@@ -67,6 +71,11 @@ class PdsModel {
   // The state the scenario's initial conditions imply: the vehicle's attitude and velocity as
   // given, the parafoil placed above it along the line axis with the rigging and hanging angles.
   StateVector initialState() const;
+  // How many of the state's values are integrated: State::kRigidSize for the 8-DOF model, through
+  // the stretch with elastic lines, all with the vehicle's roll.
+  int stateSize() const {
+    return scenario_.joint.vehicle_roll ? State::kSize : scenario_.lines.elastic() ? State::kRelRoll : State::kRigidSize;
+  }
 
   const Scenario& scenario() const { return scenario_; }
   const EffectList& effects() const { return effects_; }
@@ -81,7 +90,8 @@ class PdsModel {
   Eigen::Matrix3d R_pl_;          // line frame -> parafoil body (rigging angle)
   Eigen::Matrix3d R_hv_;          // vehicle body -> hang frame (hanging angle)
   Eigen::Matrix3d vehicle_inertia_h_;  // vehicle inertia about its CG, hang-frame axes
-  Eigen::Vector3d s_p_;           // confluence point -> parafoil CG (quarter chord), parafoil axes
+  Eigen::Vector3d line_axis_p_;   // unit, confluence point -> canopy, parafoil axes
+  Eigen::Vector3d s_p_;           // confluence point -> parafoil CG (quarter chord), parafoil axes, lines unstretched
   Eigen::Vector3d d_h_;           // confluence point -> vehicle CG, hang-frame axes
   Eigen::Matrix3d lever_arm_sq_p_;           // [s_p]x^T [s_p]x: the parafoil CG's lever, per kg
   Eigen::Matrix3d vehicle_inertia_hinge_h_;  // vehicle inertia about the confluence point, hang axes

@@ -83,6 +83,22 @@ struct JointParams {
   // -T (r1 r2 / L) sin(psi) for lines of length L spread r1 and r2 at their two ends (L >> r), T the
   // line tension; nothing while the lines are slack. The value is r1 r2 / L [m]; 0: none.
   double yaw_torsion_m = 0.0;
+  // The vehicle's roll relative to the lines (joint.vehicle_roll), after yaw and pitch: the DOF the
+  // study names as a limit of its PDS. Off: the roll is locked (the 8-DOF model). On, the risers
+  // hold it with this stiffness and damping (0: only the pendulum of the vehicle's weight).
+  bool vehicle_roll = false;
+  double roll_stiffness_nm_per_rad = 0.0;
+  double roll_damping_nms_per_rad = 0.0;
+};
+
+// The lines' axial elasticity (scenario key lines): the canopy's distance from the confluence point
+// becomes a degree of freedom, held by a spring and damper that can only pull. Tension
+// T = k s + c s-dot while the lines are stretched (s > 0) and pulling, else 0: the lines go slack.
+// The lines stay stiff in bending. stiffness 0: rigid lines (the 8-DOF model, no stretch state).
+struct LineParams {
+  double stiffness_n_per_m = 0.0;   // all lines together, EA / L
+  double damping_ns_per_m = 0.0;
+  bool elastic() const { return stiffness_n_per_m > 0.0; }
 };
 
 struct WindProfile {
@@ -108,6 +124,10 @@ struct InitialConditions {
   double rel_yaw_rad = 0.0;         // line twist
   double rel_yaw_rate_radps = 0.0;  // the twist unwinding
   double rel_pitch_rad = 0.0;       // vehicle CG off the line axis
+  double rel_roll_rad = 0.0;        // with joint.vehicle_roll
+  // With elastic lines: the canopy moving away from the confluence point along the lines, the lines
+  // unstretched (a snatch as they come taut). 0 with rigid lines.
+  double line_stretch_rate_mps = 0.0;
 };
 
 struct IntegratorSettings {
@@ -135,6 +155,7 @@ struct Scenario {
   ParafoilParams parafoil;
   CanopyDerivatives derivatives;
   JointParams joint;
+  LineParams lines;
   WindProfile wind;
   AtmosphereSpec atmosphere;
   aero::AeroTable aero;

@@ -158,12 +158,22 @@ void parseDerivatives(const YamlFields& f, const YAML::Node& n, CanopyDerivative
 
 void parseJoint(const YamlFields& f, const YAML::Node& n, JointParams& j) {
   f.onlyKeys(n, {"pitch_stiffness_nm_per_rad", "pitch_damping_nms_per_rad", "yaw_stiffness_nm_per_rad",
-                 "yaw_damping_nms_per_rad", "yaw_torsion_m"}, "joint");
+                 "yaw_damping_nms_per_rad", "yaw_torsion_m", "vehicle_roll", "roll_stiffness_nm_per_rad",
+                 "roll_damping_nms_per_rad"}, "joint");
   if (n["pitch_stiffness_nm_per_rad"]) j.pitch_stiffness_nm_per_rad = f.nonNegative(n, "pitch_stiffness_nm_per_rad", "joint");
   if (n["pitch_damping_nms_per_rad"]) j.pitch_damping_nms_per_rad = f.nonNegative(n, "pitch_damping_nms_per_rad", "joint");
   if (n["yaw_stiffness_nm_per_rad"]) j.yaw_stiffness_nm_per_rad = f.nonNegative(n, "yaw_stiffness_nm_per_rad", "joint");
   if (n["yaw_damping_nms_per_rad"]) j.yaw_damping_nms_per_rad = f.nonNegative(n, "yaw_damping_nms_per_rad", "joint");
   if (n["yaw_torsion_m"]) j.yaw_torsion_m = f.nonNegative(n, "yaw_torsion_m", "joint");
+  if (n["vehicle_roll"]) j.vehicle_roll = f.flag(n, "vehicle_roll", "joint");
+  if (n["roll_stiffness_nm_per_rad"]) j.roll_stiffness_nm_per_rad = f.nonNegative(n, "roll_stiffness_nm_per_rad", "joint");
+  if (n["roll_damping_nms_per_rad"]) j.roll_damping_nms_per_rad = f.nonNegative(n, "roll_damping_nms_per_rad", "joint");
+}
+
+void parseLines(const YamlFields& f, const YAML::Node& n, LineParams& l) {
+  f.onlyKeys(n, {"stiffness_n_per_m", "damping_ns_per_m"}, "lines");
+  if (n["stiffness_n_per_m"]) l.stiffness_n_per_m = f.nonNegative(n, "stiffness_n_per_m", "lines");
+  if (n["damping_ns_per_m"]) l.damping_ns_per_m = f.nonNegative(n, "damping_ns_per_m", "lines");
 }
 
 void checkProfile(const YamlFields& f, const std::string& path, const std::vector<double>& x,
@@ -268,7 +278,7 @@ void parseStaging(const YamlFields& f, const YAML::Node& n, staging::StageSchedu
 void parseInitial(const YamlFields& f, const YAML::Node& n, InitialConditions& ic) {
   const std::string p = "initial";
   f.onlyKeys(n, {"alt_m", "vel_ned_mps", "roll_deg", "pitch_deg", "yaw_deg", "body_rates_dps", "rel_yaw_deg",
-                 "rel_yaw_rate_dps", "rel_pitch_deg"}, p);
+                 "rel_yaw_rate_dps", "rel_pitch_deg", "rel_roll_deg", "line_stretch_rate_mps"}, p);
   readBounded(f, n, "alt_m", p, bounds::kAltitude_m, ic.alt_m, true);
   if (n["vel_ned_mps"]) {
     ic.vel_ned_mps = vec3(f, n, "vel_ned_mps", p);
@@ -285,6 +295,8 @@ void parseInitial(const YamlFields& f, const YAML::Node& n, InitialConditions& i
   readBoundedDeg(f, n, "rel_yaw_deg", p, bounds::kEulerAngle_deg, ic.rel_yaw_rad);
   readBoundedDeg(f, n, "rel_yaw_rate_dps", p, bounds::kBodyRate_dps, ic.rel_yaw_rate_radps);
   readBoundedDeg(f, n, "rel_pitch_deg", p, bounds::kEulerAngle_deg, ic.rel_pitch_rad);
+  readBoundedDeg(f, n, "rel_roll_deg", p, bounds::kEulerAngle_deg, ic.rel_roll_rad);
+  readBounded(f, n, "line_stretch_rate_mps", p, bounds::kSpeed_mps, ic.line_stretch_rate_mps);
 }
 
 void parseIntegrator(const YamlFields& f, const YAML::Node& n, IntegratorSettings& s) {
@@ -338,7 +350,7 @@ void parseEffects(const YamlFields& f, const YAML::Node& n, std::vector<EffectSp
 
 void parseInto(const YamlFields& f, const YAML::Node& root, Scenario& s) {
   f.onlyKeys(root, {"format", "name", "description", "release_time_s", "duration_s", "output_rate_hz", "gravity_mps2",
-                    "vehicle", "parafoil", "canopy_derivatives", "joint", "wind", "atmosphere", "aero", "staging",
+                    "vehicle", "parafoil", "canopy_derivatives", "joint", "lines", "wind", "atmosphere", "aero", "staging",
                     "initial", "integrator", "effects", "trim_split_alpha_deg"}, "");
   if (root["format"]) {
     const std::string format = f.text(root, "format", "");
@@ -357,6 +369,7 @@ void parseInto(const YamlFields& f, const YAML::Node& root, Scenario& s) {
   if (root["parafoil"]) parseParafoil(f, f.requireMap(root, "parafoil", ""), s.parafoil);
   if (root["canopy_derivatives"]) parseDerivatives(f, f.requireMap(root, "canopy_derivatives", ""), s.derivatives);
   if (root["joint"]) parseJoint(f, f.requireMap(root, "joint", ""), s.joint);
+  if (root["lines"]) parseLines(f, f.requireMap(root, "lines", ""), s.lines);
   if (root["wind"]) parseWind(f, f.requireMap(root, "wind", ""), s.wind);
   if (root["atmosphere"]) parseAtmosphere(f, f.requireMap(root, "atmosphere", ""), s.atmosphere);
   if (root["aero"]) {
@@ -385,6 +398,14 @@ void validateScenario(const Scenario& s) {
   if (const std::string why = sampleCountProblem(s.duration_s, s.output_rate_hz); !why.empty()) f.fail("duration_s", why);
   if (s.schedule.stages.front().start_s < s.release_time_s)
     f.fail("staging.stages[0].start_s", "stage 1 starts before release_time_s");
+  if (!s.lines.elastic() && s.lines.damping_ns_per_m > 0.0)
+    f.fail("lines.damping_ns_per_m", "damps the lines' stretch, which needs lines.stiffness_n_per_m > 0 (rigid lines do not stretch)");
+  if (!s.lines.elastic() && s.initial.line_stretch_rate_mps != 0.0)
+    f.fail("initial.line_stretch_rate_mps", "needs elastic lines (lines.stiffness_n_per_m > 0): rigid lines do not stretch");
+  const std::string locked = "needs joint.vehicle_roll: true (without it the vehicle's roll is locked to the lines)";
+  if (!s.joint.vehicle_roll && s.joint.roll_stiffness_nm_per_rad > 0.0) f.fail("joint.roll_stiffness_nm_per_rad", locked);
+  if (!s.joint.vehicle_roll && s.joint.roll_damping_nms_per_rad > 0.0) f.fail("joint.roll_damping_nms_per_rad", locked);
+  if (!s.joint.vehicle_roll && s.initial.rel_roll_rad != 0.0) f.fail("initial.rel_roll_deg", locked);
 }
 
 Scenario loadScenario(const fs::path& path) {

@@ -16,6 +16,9 @@ namespace {
 constexpr double kMaxBodyRate_radps = 30.0;
 constexpr double kMaxAirspeed_mps = 400.0;
 constexpr double kMaxRelativePitch_rad = 170.0 * M_PI / 180.0;
+// Slack lines that let the canopy fall this share of their length toward the vehicle are no longer
+// lines stiff in bending, as the model has them.
+constexpr double kMaxSlackShareOfLineLength = 0.5;
 
 // Kinks closer than this to an output time are met at the output time (avoids sub-ulp steps).
 constexpr double kTimeEps_s = 1e-9;
@@ -87,7 +90,7 @@ Simulator::Simulator(const Scenario& scenario, EffectList extra_effects, std::un
                      std::shared_ptr<const FlightInputs> flight)
     : model_(scenario, scenarioEffects(scenario, std::move(extra_effects), flight)),
       stages_(stages ? std::move(stages) : std::make_unique<LocalStageSource>(scenario.schedule)),
-      integrator_(State::kSize,
+      integrator_(model_.stateSize(),
                   [this](double t, const double* x, double* xdot) {
                     model_.derivatives(t, x, {&stages_->realised()}, xdot);
                   },
@@ -119,10 +122,11 @@ void Simulator::sensitivityRhs(double t, const double* x, const double* xdot, in
   constexpr double kSensDelta = 1e-7;
   const std::size_t jj = static_cast<std::size_t>(j);
   double worst = 1.0 / sens_scales_[jj];
-  for (int i = 0; i < State::kSize; ++i) worst = std::max(worst, std::abs(s_j[i]) / (std::abs(x[i]) + 1.0));
+  const int n = model_.stateSize();
+  for (int i = 0; i < n; ++i) worst = std::max(worst, std::abs(s_j[i]) / (std::abs(x[i]) + 1.0));
   const double sigma = kSensDelta / worst;
-  StateVector xp, fp;
-  for (int i = 0; i < State::kSize; ++i) xp[i] = x[i] + sigma * s_j[i];
+  StateVector xp = StateVector::Zero(), fp;
+  for (int i = 0; i < n; ++i) xp[i] = x[i] + sigma * s_j[i];
   const aero::TableEntry& e = sens_entries_[jj];
   const double v0 = model_.scenario().aero.value(e);
   model_.setTableValue(e, v0 + sigma);
@@ -134,7 +138,7 @@ void Simulator::sensitivityRhs(double t, const double* x, const double* xdot, in
   }
   model_.setTableValue(e, v0);
   ++sens_rhs_evaluations_;
-  for (int i = 0; i < State::kSize; ++i) sdot_j[i] = (fp[i] - xdot[i]) / sigma;
+  for (int i = 0; i < n; ++i) sdot_j[i] = (fp[i] - xdot[i]) / sigma;
 }
 
 void Simulator::keepSensitivitySample() {
@@ -156,12 +160,13 @@ void Simulator::linearisedSamples(std::size_t j, double h, std::vector<ModelSnap
   PdsModel moved = model_;
   const aero::TableEntry& e = sens_entries_[j];
   moved.setTableValue(e, model_.scenario().aero.value(e) + h);
-  const std::size_t per_sample = sens_entries_.size() * State::kSize;
+  const int n = model_.stateSize();
+  const std::size_t per_sample = sens_entries_.size() * static_cast<std::size_t>(n);
   out.resize(sample_states_.size());
   for (std::size_t k = 0; k < sample_states_.size(); ++k) {
     StateVector x = sample_states_[k];
-    const double* s = sample_sens_.data() + k * per_sample + j * State::kSize;
-    for (int i = 0; i < State::kSize; ++i) x[i] += h * s[i];
+    const double* s = sample_sens_.data() + k * per_sample + j * static_cast<std::size_t>(n);
+    for (int i = 0; i < n; ++i) x[i] += h * s[i];
     out[k] = moved.snapshot(sample_t_s_[k], x.data(), {&stages_->realised()});
   }
 }
@@ -192,7 +197,7 @@ const ModelSnapshot& Simulator::start() {
     const std::size_t samples = static_cast<std::size_t>(n_outputs_) + 1;
     sample_t_s_.reserve(samples);
     sample_states_.reserve(samples);
-    sample_sens_.reserve(samples * sens_entries_.size() * State::kSize);
+    sample_sens_.reserve(samples * sens_entries_.size() * static_cast<std::size_t>(model_.stateSize()));
   }
   keepSensitivitySample();
   return last_;
@@ -256,7 +261,7 @@ void Simulator::checkHealth(const ModelSnapshot& s) const {
   std::string bad;
   double value = 0.0;
   std::string why;
-  for (int i = 0; i < State::kSize; ++i)
+  for (int i = 0; i < model_.stateSize(); ++i)
     if (!std::isfinite(x_[i])) {
       bad = stateName(i);
       value = x_[i];
@@ -283,6 +288,19 @@ void Simulator::checkHealth(const ModelSnapshot& s) const {
     why = "exceeds " + formatNumber(kMaxRelativePitch_rad * kRadToDeg) +
           " deg: the vehicle swung over the confluence point";
   }
+  if (bad.empty() && std::abs(x_[State::kRelRoll]) > kMaxRelativePitch_rad) {
+    bad = stateName(State::kRelRoll);
+    value = x_[State::kRelRoll];
+    why = "exceeds " + formatNumber(kMaxRelativePitch_rad * kRadToDeg) + " deg: the vehicle rolled over the confluence point";
+  }
+  const double line_length_m = model_.scenario().parafoil.line_length_m;
+  if (bad.empty() && model_.scenario().lines.elastic() &&
+      x_[State::kLineStretch] < -kMaxSlackShareOfLineLength * line_length_m) {
+    bad = stateName(State::kLineStretch);
+    value = x_[State::kLineStretch];
+    why = "is below -" + formatNumber(kMaxSlackShareOfLineLength * line_length_m) +
+          " m: the slack lines let the canopy fall halfway to the vehicle";
+  }
   if (bad.empty()) return;
   std::ostringstream msg;
   msg << "simulation '" << model_.scenario().name << "' diverged at t = " << t_s_ << " s in stage " << s.stage + 1
@@ -293,7 +311,7 @@ void Simulator::checkHealth(const ModelSnapshot& s) const {
 void Simulator::failIntegration(const IntegrationError& e) const {
   const int stage = staging::stageIndexAt(stages_->realised(), e.t_s());
   std::string bad = "none (all finite)";
-  for (int i = 0; i < State::kSize; ++i)
+  for (int i = 0; i < model_.stateSize(); ++i)
     if (!std::isfinite(x_[i])) {
       bad = stateName(i);
       break;

@@ -126,7 +126,7 @@ class Simulator {
   long sens_rhs_evaluations_ = 0;
   std::vector<double> sample_t_s_;
   std::vector<StateVector> sample_states_;
-  std::vector<double> sample_sens_;  // sample k's sensitivities at [k * ns * kSize + j * kSize + i]
+  std::vector<double> sample_sens_;  // sample k's sensitivities at [k * ns * n + j * n + i], n = model_.stateSize()
 };
 
 }  // namespace pds::dynamics

@@ -215,6 +215,13 @@ geometry_msgs::TransformStamped transform(double t_s, const std::string& parent,
 Eigen::Matrix3d lineFromParafoil(const dynamics::Scenario& sc) { return dynamics::rotY(sc.parafoil.rigging_angle_rad); }
 // The vehicle body is the hang frame pitched by the hanging angle (pds_model.cpp R_hv).
 Eigen::Matrix3d hangFromVehicle(const dynamics::Scenario& sc) { return dynamics::rotY(sc.vehicle.hanging_angle_rad); }
+
+// The canopy's frame up the lines, line_length_m plus the stretch of elastic lines.
+geometry_msgs::TransformStamped linesToParafoil(const dynamics::Scenario& sc, const FrameNames& f, double t_s,
+                                                double stretch_m) {
+  return transform(t_s, f.lines, f.parafoil, fluFromFrd({0.0, 0.0, -(sc.parafoil.line_length_m + stretch_m)}),
+                   fluFromFrdRelative(lineFromParafoil(sc).transpose()));
+}
 }  // namespace
 
 FrameNames frameNames(const std::string& world_frame, const std::string& prefix) {
@@ -224,22 +231,27 @@ FrameNames frameNames(const std::string& world_frame, const std::string& prefix)
 
 std::vector<geometry_msgs::TransformStamped> staticFrames(const dynamics::Scenario& sc, const FrameNames& f,
                                                           double t_s) {
-  // The canopy sits line_length_m up the lines; the vehicle CG confluence_to_cg_m below the hang point.
-  return {transform(t_s, f.lines, f.parafoil, fluFromFrd({0.0, 0.0, -sc.parafoil.line_length_m}),
-                    fluFromFrdRelative(lineFromParafoil(sc).transpose())),
-          transform(t_s, f.hang, f.vehicle, fluFromFrd({0.0, 0.0, sc.vehicle.confluence_to_cg_m}),
-                    fluFromFrdRelative(hangFromVehicle(sc)))};
+  // The vehicle CG sits confluence_to_cg_m below the hang point; the canopy line_length_m up the lines
+  // unless they stretch (then movingFrames has it).
+  std::vector<geometry_msgs::TransformStamped> out;
+  if (!sc.lines.elastic()) out.push_back(linesToParafoil(sc, f, t_s, 0.0));
+  out.push_back(transform(t_s, f.hang, f.vehicle, fluFromFrd({0.0, 0.0, sc.vehicle.confluence_to_cg_m}),
+                          fluFromFrdRelative(hangFromVehicle(sc))));
+  return out;
 }
 
 std::vector<geometry_msgs::TransformStamped> movingFrames(const dynamics::ModelSnapshot& s,
                                                           const dynamics::Scenario& sc, const FrameNames& f) {
   const Eigen::Matrix3d R_ned_lines = s.R_np * lineFromParafoil(sc);
-  // Vehicle yaw about the line axis, then pitch off it (pds_model.cpp R_lh).
-  const Eigen::Matrix3d R_lines_hang = dynamics::rotZ(s.rel_yaw_rad) * dynamics::rotY(s.rel_pitch_rad);
-  return {transform(s.t_s, f.world, f.confluence, enuFromNed(s.confluence_pos_ned), Eigen::Matrix3d::Identity()),
-          transform(s.t_s, f.confluence, f.lines, Eigen::Vector3d::Zero(),
-                    enuFluFromNedFrd(R_ned_lines)),
-          transform(s.t_s, f.lines, f.hang, Eigen::Vector3d::Zero(), fluFromFrdRelative(R_lines_hang))};
+  // Vehicle yaw about the line axis, then pitch off it, then roll (pds_model.cpp R_lh).
+  Eigen::Matrix3d R_lines_hang = dynamics::rotZ(s.rel_yaw_rad) * dynamics::rotY(s.rel_pitch_rad);
+  if (sc.joint.vehicle_roll) R_lines_hang = R_lines_hang * dynamics::rotX(s.rel_roll_rad);
+  std::vector<geometry_msgs::TransformStamped> out{
+      transform(s.t_s, f.world, f.confluence, enuFromNed(s.confluence_pos_ned), Eigen::Matrix3d::Identity()),
+      transform(s.t_s, f.confluence, f.lines, Eigen::Vector3d::Zero(), enuFluFromNedFrd(R_ned_lines)),
+      transform(s.t_s, f.lines, f.hang, Eigen::Vector3d::Zero(), fluFromFrdRelative(R_lines_hang))};
+  if (sc.lines.elastic()) out.push_back(linesToParafoil(sc, f, s.t_s, s.line_stretch_m));
+  return out;
 }
 
 geometry_msgs::TransformStamped bodyFrame(double t_s, const std::string& world_frame, const std::string& child_frame,

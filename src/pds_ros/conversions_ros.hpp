@@ -74,10 +74,12 @@ struct FrameNames {
   std::string world, confluence, lines, parafoil, hang, vehicle;
 };
 FrameNames frameNames(const std::string& world_frame, const std::string& prefix);
-// The rigging and hanging geometry, constant over a drop: lines -> parafoil and hang -> vehicle.
+// The rigging and hanging geometry, constant over a drop: lines -> parafoil (unless the lines are
+// elastic) and hang -> vehicle.
 std::vector<geometry_msgs::TransformStamped> staticFrames(const dynamics::Scenario& scenario, const FrameNames& f,
                                                           double t_s);
-// The moving part: world -> confluence, confluence -> lines, lines -> hang.
+// The moving part: world -> confluence, confluence -> lines, lines -> hang, and with elastic lines
+// lines -> parafoil (line_length_m plus the stretch).
 std::vector<geometry_msgs::TransformStamped> movingFrames(const dynamics::ModelSnapshot& s,
                                                           const dynamics::Scenario& scenario, const FrameNames& f);
 // One body directly under the world frame (the replay's vehicle).

@@ -240,6 +240,16 @@ cases:
     input: scenario/combine_inflation_unknown.yaml
     wrong: "combine_inflation: instant"
     message: ["key staging.combine_inflation", "expected 'fill_distance' or 'sum_of_times'", "got 'instant'"]
+  - case: scenario_line_damping_without_stiffness
+    kind: scenario
+    input: scenario/line_damping_without_stiffness.yaml
+    wrong: "damping for the stretch of rigid lines"
+    message: ["key lines.damping_ns_per_m", "needs lines.stiffness_n_per_m > 0"]
+  - case: scenario_roll_stiffness_without_roll
+    kind: scenario
+    input: scenario/roll_stiffness_without_roll.yaml
+    wrong: "a roll stiffness with the vehicle's roll locked"
+    message: ["key joint.roll_stiffness_nm_per_rad", "needs joint.vehicle_roll: true"]
   - case: scenario_missing_base
     kind: scenario
     input: scenario/missing_base.yaml

@@ -91,6 +91,24 @@ TEST(Conversions, TfTreeReproducesTheModelsBodies) {
   EXPECT_LT((world_vehicle.rotation() - enuFluFromNedFrd(s.R_nv)).norm(), 1e-12);
 }
 
+// With elastic lines the canopy's frame moves up and down the lines: it leaves the static frames
+// for the moving ones, at line_length_m plus the stretch.
+TEST(Conversions, TfTreeFollowsTheStretchOfElasticLines) {
+  auto sc = scenario();
+  sc.lines.stiffness_n_per_m = 2.0e5;
+  const dynamics::ModelSnapshot s = sampleOf(sc, 700);
+  ASSERT_GT(std::abs(s.line_stretch_m), 0.05);  // loaded lines, visibly stretched
+  const FrameNames f = frameNames("world", "");
+  const auto fixed = staticFrames(sc, f, s.t_s);
+  const auto moving = movingFrames(s, sc, f);
+  ASSERT_EQ(fixed.size(), 1u);
+  ASSERT_EQ(moving.size(), 4u);
+  EXPECT_EQ(moving[3].child_frame_id, f.parafoil);
+  const Eigen::Isometry3d world_parafoil = pose(moving[0]) * pose(moving[1]) * pose(moving[3]);
+  EXPECT_LT((world_parafoil.translation() - enuFromNed(s.canopy_pos_ned)).norm(), 1e-9);
+  EXPECT_LT((world_parafoil.rotation() - enuFluFromNedFrd(s.R_np)).norm(), 1e-12);
+}
+
 TEST(Conversions, OdometryTwistIsTheVelocityInTheBody) {
   const auto sc = scenario();
   const dynamics::ModelSnapshot s = sampleOf(sc, 300);

@@ -68,10 +68,13 @@ TEST(RecordScenario, KeepsTheBasesLineStateAtRelease) {
   base.initial.rel_yaw_rad = 25.0 * kDegToRad;
   base.initial.rel_yaw_rate_radps = 10.0 * kDegToRad;
   base.initial.rel_pitch_rad = 3.0 * kDegToRad;
+  base.lines.stiffness_n_per_m = 2.0e5;
+  base.initial.line_stretch_rate_mps = 1.5;
   const dynamics::Scenario s = scenarioForRecord(base, rec);
   EXPECT_DOUBLE_EQ(s.initial.rel_yaw_rad, base.initial.rel_yaw_rad);
   EXPECT_DOUBLE_EQ(s.initial.rel_yaw_rate_radps, base.initial.rel_yaw_rate_radps);
   EXPECT_DOUBLE_EQ(s.initial.rel_pitch_rad, base.initial.rel_pitch_rad);
+  EXPECT_DOUBLE_EQ(s.initial.line_stretch_rate_mps, base.initial.line_stretch_rate_mps);
 }
 
 replay::DropRecord twoSampleRecord(double yaw0_deg, double yaw1_deg) {

@@ -4,84 +4,11 @@
 
 #include <cmath>
 
+#include "dynamics_test_support.hpp"
 #include "pds_dynamics/line_tension.hpp"
-#include "pds_dynamics/simulator.hpp"
 
 using namespace pds::dynamics;
-
-namespace {
-constexpr double kDeg = M_PI / 180.0;
-
-Scenario loadConfig(const std::string& name) { return loadScenario(std::string(PDS_SOURCE_DIR) + "/config/" + name); }
-
-// No canopy (stage 1 opens after the run ends) and no vehicle drag: nothing but gravity and the
-// hinge acts.
-Scenario aeroOff() {
-  Scenario s = loadConfig("v132.yaml");
-  s.duration_s = 6.0;
-  s.vehicle.drag_area_m2 = 0.0;
-  s.schedule.stages = {{1000.0, 100.0, 1.0}};
-  s.integrator.rel_tol = 1e-10;
-  s.integrator.abs_tol = 1e-10;
-  return s;
-}
-
-double totalEnergy(const Scenario& sc, const ModelSnapshot& s) {
-  const double g = sc.gravity_mps2;
-  const double ke_p = 0.5 * s.parafoil_mass_kg * s.canopy_vel_ned.squaredNorm() +
-                      0.5 * s.omega_p_radps.dot(s.parafoil_inertia_kgm2.cwiseProduct(s.omega_p_radps));
-  const Eigen::Vector3d w_v = s.vehicle_rates_body_radps;
-  const double ke_v = 0.5 * sc.vehicle.mass_kg * s.vehicle_vel_ned.squaredNorm() +
-                      0.5 * w_v.dot(sc.vehicle.inertia_kgm2.cwiseProduct(w_v));
-  // NED: potential energy m g h with height h = -z.
-  const double pe = -(sc.parafoil.structural_mass_kg * g * s.canopy_pos_ned.z() + sc.vehicle.mass_kg * g * s.vehicle_pos_ned.z());
-  const double spring = 0.5 * sc.joint.yaw_stiffness_nm_per_rad * s.rel_yaw_rad * s.rel_yaw_rad +
-                        0.5 * sc.joint.pitch_stiffness_nm_per_rad * s.rel_pitch_rad * s.rel_pitch_rad;
-  return ke_p + ke_v + pe + spring;
-}
-// Nothing from outside acts (no gravity, every aero coefficient and derivative zero, no vehicle
-// drag, no wind, no damping; a uniform atmosphere) while the canopy opens in two stages: the
-// system together with the air it takes in keeps its linear momentum and its angular momentum.
-Scenario inflatingWithNoLoads(bool enclosed_air_momentum) {
-  Scenario s = loadConfig("v132.yaml");
-  s.duration_s = 6.0;
-  s.gravity_mps2 = 0.0;
-  s.vehicle.drag_area_m2 = 0.0;
-  for (const pds::aero::TableEntry& e : s.aero.entries()) s.aero.setValue(e, 0.0);
-  s.derivatives = CanopyDerivatives{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  s.joint.pitch_damping_nms_per_rad = 0.0;
-  s.joint.yaw_damping_nms_per_rad = 0.0;
-  s.wind = WindProfile{};
-  s.atmosphere.model = AtmosphereSpec::Model::kTable;
-  s.atmosphere.alt_m = {0.0, 20000.0};
-  s.atmosphere.rho_kgpm3 = {0.7, 0.7};
-  s.schedule.stages = {{0.5, 150.0, 1.5}, {2.5, s.parafoil.final_area_m2, 2.0}};
-  s.initial.vel_ned_mps = Eigen::Vector3d(40.0, 5.0, 10.0);
-  s.initial.body_rates_radps = Eigen::Vector3d(0.2, -0.3, 0.4);
-  s.initial.rel_pitch_rad = 20 * kDeg;
-  s.initial.rel_yaw_rad = 30 * kDeg;
-  s.parafoil.enclosed_air_momentum = enclosed_air_momentum;
-  s.integrator.rel_tol = 1e-10;
-  s.integrator.abs_tol = 1e-10;
-  return s;
-}
-
-struct Momentum {
-  Eigen::Vector3d linear_kgmps, angular_kgm2ps;  // angular: about the NED origin
-};
-
-// The canopy as a body at its quarter chord (the model's parafoil reference), the vehicle at its CG.
-Momentum momentumOf(const Scenario& sc, const ModelSnapshot& s) {
-  const double m_v = sc.vehicle.mass_kg;
-  Momentum m;
-  m.linear_kgmps = s.parafoil_mass_kg * s.canopy_vel_ned + m_v * s.vehicle_vel_ned;
-  m.angular_kgm2ps = s.parafoil_mass_kg * s.canopy_pos_ned.cross(s.canopy_vel_ned) +
-                     s.R_np * s.parafoil_inertia_kgm2.cwiseProduct(s.omega_p_radps) +
-                     m_v * s.vehicle_pos_ned.cross(s.vehicle_vel_ned) +
-                     s.R_nv * sc.vehicle.inertia_kgm2.cwiseProduct(s.vehicle_rates_body_radps);
-  return m;
-}
-}  // namespace
+using namespace pds::test;
 
 TEST(Dynamics, FreeFallMatchesTheAnalyticAnswer) {
   const Scenario sc = aeroOff();
@@ -141,18 +68,10 @@ TEST(Dynamics, AReleaseTwistRateTurnsTheParafoilAgainstTheVehicleAboutTheLines) 
 TEST(Dynamics, MomentumIsKeptWhileTheCanopyTakesInAir) {
   const Scenario sc = inflatingWithNoLoads(true);
   const SimulationResult r = Simulator(sc).run();
+  expectMomentumKept(sc, r);
   const ModelSnapshot& s0 = r.samples.front();
-  const Momentum m0 = momentumOf(sc, s0);
-  // Scales: |P| and the angular momentum of |P| at the lever of the system's size.
-  const double p_scale = m0.linear_kgmps.norm();
-  const double h_scale = p_scale * (sc.parafoil.line_length_m + sc.vehicle.confluence_to_cg_m) + m0.angular_kgm2ps.norm();
   double mass_gain = 0.0;
-  for (const ModelSnapshot& s : r.samples) {
-    const Momentum m = momentumOf(sc, s);
-    EXPECT_NEAR((m.linear_kgmps - m0.linear_kgmps).norm(), 0.0, 1e-7 * p_scale) << "t = " << s.t_s;
-    EXPECT_NEAR((m.angular_kgm2ps - m0.angular_kgm2ps).norm(), 0.0, 1e-7 * h_scale) << "t = " << s.t_s;
-    mass_gain = std::max(mass_gain, s.parafoil_mass_kg - s0.parafoil_mass_kg);
-  }
+  for (const ModelSnapshot& s : r.samples) mass_gain = std::max(mass_gain, s.parafoil_mass_kg - s0.parafoil_mass_kg);
   // The canopy took in hundreds of kilograms of air, so the check has teeth.
   EXPECT_GT(mass_gain, 0.7 * 0.9 * sc.parafoil.enclosed_volume_per_area_m * sc.parafoil.final_area_m2);
 }
@@ -189,23 +108,11 @@ TEST(Dynamics, MomentumWithTheAirsImpulseIsKeptWhileTheApparentMassGrows) {
   sc.parafoil.apparent_mass_tensor = true;
   sc.parafoil.table_includes_munk_moment = false;  // no table here: the whole of Kirchhoff's equations
   const SimulationResult r = Simulator(sc).run();
-  auto total = [&](const ModelSnapshot& s) {
-    Momentum m = momentumOf(sc, s);
-    const Momentum f = fluidImpulse(s);
-    m.linear_kgmps += f.linear_kgmps;
-    m.angular_kgm2ps += f.angular_kgm2ps;
-    return m;
-  };
-  const Momentum m0 = total(r.samples.front());
-  const double p_scale = m0.linear_kgmps.norm();
-  const double h_scale = p_scale * (sc.parafoil.line_length_m + sc.vehicle.confluence_to_cg_m) + m0.angular_kgm2ps.norm();
+  expectMomentumKept(sc, r, fluidImpulse);
+  const double p_scale = (momentumOf(sc, r.samples.front()).linear_kgmps + fluidImpulse(r.samples.front()).linear_kgmps).norm();
   double impulse_share = 0.0;
-  for (const ModelSnapshot& s : r.samples) {
-    const Momentum m = total(s);
-    EXPECT_NEAR((m.linear_kgmps - m0.linear_kgmps).norm(), 0.0, 1e-7 * p_scale) << "t = " << s.t_s;
-    EXPECT_NEAR((m.angular_kgm2ps - m0.angular_kgm2ps).norm(), 0.0, 1e-7 * h_scale) << "t = " << s.t_s;
+  for (const ModelSnapshot& s : r.samples)
     impulse_share = std::max(impulse_share, fluidImpulse(s).linear_kgmps.norm() / p_scale);
-  }
   // The air's impulse grew from nothing to a sizable share of the whole, so the check has teeth.
   EXPECT_EQ(r.samples.front().apparent_mass_kg.norm(), 0.0);
   EXPECT_GT(impulse_share, 0.02);
@@ -315,37 +222,15 @@ TEST(Dynamics, OutputsComeAtTheConfiguredRate) {
 // it changes (T depends on them), so at any state the model must move exactly as with a plain yaw
 // spring k + kappa T sin(psi) / psi at the tension it reports; and lines in compression (slack)
 // carry no torsion.
-namespace {
-StateVector derivativesAt(const Scenario& sc, double t_s, const StateVector& x, ModelSnapshot* snap = nullptr) {
-  const PdsModel model(sc);
-  const StagingInputs st{&sc.schedule};
-  StateVector xdot;
-  model.derivatives(t_s, x.data(), st, xdot.data());
-  if (snap) *snap = model.snapshot(t_s, x.data(), st);
-  return xdot;
-}
-}  // namespace
 
 TEST(Dynamics, RiserTorsionIsTheYawSpringOfTheLineTension) {
   Scenario sc = loadConfig("v132.yaml");
   sc.schedule.stages = {{sc.release_time_s, sc.parafoil.final_area_m2, 0.5}};  // open, loaded lines
   sc.initial.rel_yaw_rad = 40 * kDeg;
   sc.initial.rel_yaw_rate_radps = 10 * kDeg;
-  Scenario torsion = sc;
-  torsion.joint.yaw_torsion_m = 0.4;
-  const StateVector x = PdsModel(torsion).initialState();
-  const double t = sc.release_time_s + 1.0, psi = x(State::kRelYaw);
-  ModelSnapshot s;
-  const StateVector with = derivativesAt(torsion, t, x, &s);
-  const double T = lineTension_n(s);
-  ASSERT_GT(T, 1e4);  // the open canopy loads the lines
-  Scenario spring = sc;
-  spring.joint.yaw_stiffness_nm_per_rad += torsion.joint.yaw_torsion_m * T * std::sin(psi) / psi;
-  const StateVector as_spring = derivativesAt(spring, t, x);
-  for (int i = 0; i < State::kSize; ++i)
-    EXPECT_NEAR(with(i), as_spring(i), 1e-9 * (1.0 + std::abs(as_spring(i)))) << stateName(i);
-  // It restores: the twist's acceleration is lower than without it.
-  EXPECT_LT(with(State::kRelYawRate), derivativesAt(sc, t, x)(State::kRelYawRate) - 1e-3);
+  const StateVector x = PdsModel(sc).initialState();
+  const double T = expectTorsionIsTheYawSpringOfTheTension(sc, 0.4, sc.release_time_s + 1.0, x);
+  EXPECT_GT(T, 1e4);  // the open canopy loads the lines
 
   // Slack lines: before the canopy opens, a braked vehicle pushes the canopy (RigidLinesPush...).
   Scenario slack = aeroOff();

@@ -134,6 +134,8 @@ dynamics::Scenario scenarioForRecord(const dynamics::Scenario& base, const repla
   s.initial.rel_yaw_rad = base.initial.rel_yaw_rad;  // the lines' state is the model's (scenario.hpp)
   s.initial.rel_yaw_rate_radps = base.initial.rel_yaw_rate_radps;
   s.initial.rel_pitch_rad = base.initial.rel_pitch_rad;
+  s.initial.rel_roll_rad = base.initial.rel_roll_rad;
+  s.initial.line_stretch_rate_mps = base.initial.line_stretch_rate_mps;
   if (!rec.has(rec.p_dps) || !rec.has(rec.q_dps) || !rec.has(rec.r_dps))
     note("the record has no body-rate columns: the drop starts with zero body rates");
   s.duration_s = rec.time_s.back() - m.release_time_s;

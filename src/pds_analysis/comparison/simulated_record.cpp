@@ -82,16 +82,18 @@ void writeParafoilStates(const dynamics::SimulationResult& result, const std::fi
   writeFileAtomically(path, [&](std::ostream& out) {
     out << "# parafoil states of a pds simulation (angles in deg, SI otherwise; stage is 1-based, 0 before stage 1)\n";
     out << "time_s,stage,area_m2,alpha_deg,beta_deg,roll_deg,pitch_deg,yaw_deg,airspeed_mps,q_pa,CL,CD,CM,"
-           "Cm_conf,rel_yaw_deg,rel_pitch_deg,line_force_n,vehicle_alpha_deg,parafoil_mass_kg,line_tension_n\n";
+           "Cm_conf,rel_yaw_deg,rel_pitch_deg,line_force_n,vehicle_alpha_deg,parafoil_mass_kg,line_tension_n,"
+           "line_stretch_m,rel_roll_deg\n";
     char buf[512];
     for (const dynamics::ModelSnapshot& s : result.samples) {
       const Eigen::Vector3d e = dynamics::eulerZyxFromRotation(s.R_np);
       std::snprintf(buf, sizeof buf,
-                    "%.6f,%d,%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+                    "%.6f,%d,%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
                     s.t_s, s.stage + 1, s.area_m2, s.alpha_rad * kRadToDeg, s.beta_rad * kRadToDeg, e.x() * kRadToDeg,
                     e.y() * kRadToDeg, e.z() * kRadToDeg, s.airspeed_mps, s.q_pa, s.coeffs.CL, s.coeffs.CD, s.coeffs.CM,
                     s.cm_conf, s.rel_yaw_rad * kRadToDeg, s.rel_pitch_rad * kRadToDeg, s.line_force_ned.norm(),
-                    s.vehicle_alpha_rad * kRadToDeg, s.parafoil_mass_kg, dynamics::lineTension_n(s));
+                    s.vehicle_alpha_rad * kRadToDeg, s.parafoil_mass_kg, dynamics::lineTension_n(s), s.line_stretch_m,
+                    s.rel_roll_rad * kRadToDeg);
       out << buf;
     }
   });
