@@ -105,7 +105,7 @@ void DropPublisher::publishMarkers(const dynamics::ModelSnapshot& s) {
   lines.scale.x = kLineWidth_m;
   for (const double y : {-0.5 * span_m, 0.0, 0.5 * span_m}) {
     lines.points.push_back(point(0.0, 0.0, 0.0));
-    lines.points.push_back(point(0.0, y, p.line_length_m));
+    lines.points.push_back(point(0.0, y, p.line_length_m + s.line_stretch_m));  // up to the canopy
   }
   a.markers.push_back(lines);
 
