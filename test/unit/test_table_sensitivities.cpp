@@ -36,8 +36,16 @@ std::vector<double> rerunAlpha(dynamics::Scenario s, const aero::TableEntry& e, 
 
 }  // namespace
 
-TEST(TableSensitivities, AgreeWithCentralDifferencesOfRerunDrops) {
-  const dynamics::Scenario s = shortDrop();
+// The 8-DOF model, and the model with elastic lines and the vehicle's roll (21 integrated states).
+struct ModelVariant {
+  std::string name;
+  void (*apply)(dynamics::Scenario&);
+};
+class TableSensitivitiesOf : public ::testing::TestWithParam<ModelVariant> {};
+
+TEST_P(TableSensitivitiesOf, AgreeWithCentralDifferencesOfRerunDrops) {
+  dynamics::Scenario s = shortDrop();
+  GetParam().apply(s);
   const std::vector<std::string> names = {"CL@10deg", "CD@10deg", "CM@10deg", "CL@70deg"};
   std::vector<aero::TableEntry> entries;
   for (const auto& n : names) entries.push_back(entryNamed(s.aero, n));
@@ -62,6 +70,20 @@ TEST(TableSensitivities, AgreeWithCentralDifferencesOfRerunDrops) {
                                       << largest << " rad per unit";
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, TableSensitivitiesOf,
+    ::testing::Values(ModelVariant{"EightDof", [](dynamics::Scenario&) {}},
+                      ModelVariant{"ElasticLinesAndRoll",
+                                   [](dynamics::Scenario& s) {
+                                     s.lines.stiffness_n_per_m = 1.0e6;
+                                     s.lines.damping_ns_per_m = 4.9e3;
+                                     s.joint.vehicle_roll = true;
+                                     s.joint.roll_stiffness_nm_per_rad = 2.0e5;
+                                     s.joint.roll_damping_nms_per_rad = 4.0e4;
+                                     s.initial.rel_roll_rad = 0.1;  // so the roll moves
+                                   }}),
+    [](const ::testing::TestParamInfo<ModelVariant>& info) { return info.param.name; });
 
 TEST(TableSensitivities, VanishForAValueTheDropNeverVisits) {
   const dynamics::Scenario s = shortDrop();
