@@ -6,9 +6,8 @@
 # Usage: scripts/make_physics_figure.sh [OUT_PNG]     (default: doc/figures/physics_switches.png)
 #   env: PDS_BUILD_DIR (default build). About 10 s.
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=${PDS_BUILD_DIR:-$root/build}
-sim=$build/devel/lib/pds/pds_sim
+source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
+sim=$bin/pds_sim
 [ -x "$sim" ] || { echo "make_physics_figure: $sim not built (scripts/build.sh)" >&2; exit 1; }
 out_png=${1:-$root/doc/figures/physics_switches.png}
 work=$(mktemp -d)

@@ -32,6 +32,14 @@ def output_dir(script, tool, json_name):
     return root, data
 
 
+def dir_and_png_args(usage):
+    """The DIR and OUT_PNG arguments of a figure script, or exits 2 with its usage."""
+    if len(sys.argv) != 3:
+        sys.stderr.write(usage + "\n")
+        sys.exit(2)
+    return sys.argv[1], sys.argv[2]
+
+
 def read_columns(path, names):
     """Named columns of a pds CSV (its '#' comment lines skipped), each as a list of floats."""
     with open(path) as f:

@@ -5,9 +5,8 @@ with its fitted weathercock and twist, from the NAME_parafoil.csv files scripts/
 has pds_sim write (NAME: DROP__VARIANT).
 Usage: plot_lines_and_roll.py DIR OUT_PNG"""
 import os
-import sys
 
-from plot_common import read_columns, save
+from plot_common import dir_and_png_args, read_columns, save
 
 LINES = [("rigid", "rigid lines", "k", "-"),
          ("k1e6", "elastic, 10⁶ N/m", "tab:blue", "--"),
@@ -64,7 +63,4 @@ def main(work, out_png):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.stderr.write(__doc__ + "\n")
-        sys.exit(2)
-    main(sys.argv[1], sys.argv[2])
+    main(*dir_and_png_args(__doc__))

@@ -6,9 +6,8 @@ NAME_parafoil.csv and NAME_summary.json files scripts/make_physics_figure.sh has
 Usage: plot_physics_switches.py DIR OUT_PNG"""
 import json
 import os
-import sys
 
-from plot_common import read_columns, save
+from plot_common import dir_and_png_args, read_columns, save
 
 SCENARIOS = [("v132", "default drop (config/v132.yaml)"),
              ("p3d5_study", "P3D5 study drop (config/p3d5_study.yaml)"),
@@ -50,7 +49,4 @@ def main(work, out_png):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.stderr.write(__doc__ + "\n")
-        sys.exit(2)
-    main(sys.argv[1], sys.argv[2])
+    main(*dir_and_png_args(__doc__))

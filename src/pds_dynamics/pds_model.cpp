@@ -80,8 +80,8 @@ Eigen::Matrix<double, N, 1> solveSpd(const Eigen::Matrix<double, N, N>& S, const
   return x;
 }
 
-// The mass matrix M = [A, B; B^T, C] over the speeds (v_C, then N more: omega_P, the two relative
-// rates and, with elastic lines, the stretch rate), A = m I3 without the apparent mass and
+// The mass matrix M = [A, B; B^T, C] over the speeds (v_C, then N more: omega_P, the relative yaw
+// and pitch rates and, N = 7, the stretch and roll rates), A = m I3 without the apparent mass and
 // m I3 + M_a (NED, still SPD) with it. M u = f goes through the Schur complement
 // S = C - B^T A^-1 B, N x N and SPD as M is: a quarter of the work of the whole Cholesky.
 template <int N>
@@ -201,14 +201,13 @@ void PdsModel::compute(double t_s, const double* x, const StagingInputs& st, dou
   aero::AeroCoefficients c = sc.aero.at(alpha, out_of_range);
 
   // Vehicle kinematics (needed by effects that look at the relative yaw and vehicle alpha).
-  const Matrix3d R_lh = roll ? Matrix3d(rotZ(psi) * rotY(th) * rotX(phi)) : Matrix3d(rotZ(psi) * rotY(th));
-  const Matrix3d R_ph = R_pl_ * R_lh;
+  const Matrix3d R_ph = R_pl_ * linesFromHang(psi, th, phi);
   const Matrix3d R_hp = R_ph.transpose();
   const Matrix3d R_nh = R_np * R_ph;
   // The yaw and pitch axes in hang axes (the roll axis is e_x), and what they turn at with th and phi.
-  const JointAxes ax = jointAxes(th, roll ? phi : 0.0, th_d, phi_d, roll);
-  const Vector3d w_rel = roll ? Vector3d(ax.yaw * psi_d + ax.pitch * th_d + Vector3d::UnitX() * phi_d)
-                              : Vector3d(ax.yaw * psi_d + e_y * th_d);
+  const JointAxes ax = jointAxes(th, phi, th_d, phi_d, roll);
+  Vector3d w_rel = ax.yaw * psi_d + ax.pitch * th_d;
+  if (roll) w_rel.x() += phi_d;
   const Vector3d w_h = R_hp * w_p + w_rel;
   const Vector3d v_v = v_c + R_nh * w_h.cross(d_h_);
   const Vector3d va = v_v - wind;
@@ -471,13 +470,13 @@ StateVector PdsModel::initialState() const {
   const Matrix3d R_nv = rotationFromEulerZyx(ic.roll_rad, ic.pitch_rad, ic.yaw_rad);
   const Matrix3d R_nh = R_nv * R_hv_.transpose();
   const bool roll = scenario_.joint.vehicle_roll;
-  Matrix3d R_ph = R_pl_ * rotZ(ic.rel_yaw_rad) * rotY(ic.rel_pitch_rad);
-  if (roll) R_ph = R_ph * rotX(ic.rel_roll_rad);
+  const double rel_roll = roll ? ic.rel_roll_rad : 0.0;
+  const Matrix3d R_ph = R_pl_ * linesFromHang(ic.rel_yaw_rad, ic.rel_pitch_rad, rel_roll);
   const Matrix3d R_np = R_nh * R_ph.transpose();
   const Vector3d w_h = R_hv_ * ic.body_rates_radps;
   // The parafoil turns with the vehicle but for the twist's rate about the line axis (w_h = R_hp w_p
   // + yaw axis psi_dot, as in the right-hand side).
-  const Vector3d line_axis_h = jointAxes(ic.rel_pitch_rad, roll ? ic.rel_roll_rad : 0.0, 0.0, 0.0, roll).yaw;
+  const Vector3d line_axis_h = jointAxes(ic.rel_pitch_rad, rel_roll, 0.0, 0.0, roll).yaw;
   const Vector3d w_p = R_ph * (w_h - line_axis_h * ic.rel_yaw_rate_radps);
   const Vector3d r_v(0.0, 0.0, -ic.alt_m);
   const Vector3d r_c = r_v - R_nh * d_h_;
@@ -495,7 +494,7 @@ StateVector PdsModel::initialState() const {
   x(State::kRelPitch) = ic.rel_pitch_rad;
   x(State::kRelYawRate) = ic.rel_yaw_rate_radps;
   x(State::kLineStretchRate) = ic.line_stretch_rate_mps;
-  x(State::kRelRoll) = ic.rel_roll_rad;
+  x(State::kRelRoll) = rel_roll;
   return x;
 }
 

@@ -103,6 +103,9 @@ class PdsModel {
 Eigen::Matrix3d rotX(double a);
 Eigen::Matrix3d rotY(double a);
 Eigen::Matrix3d rotZ(double a);
+// The hang frame's axes in the line frame: the vehicle's yaw about the line axis, then its pitch,
+// then its roll (0 while joint.vehicle_roll is off): Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Matrix3d linesFromHang(double rel_yaw, double rel_pitch, double rel_roll);
 // Aerospace Z-Y-X Euler angles (yaw, pitch, roll) of a body->NED rotation, and back.
 Eigen::Vector3d eulerZyxFromRotation(const Eigen::Matrix3d& R_nb);  // (roll, pitch, yaw)
 Eigen::Matrix3d rotationFromEulerZyx(double roll, double pitch, double yaw);

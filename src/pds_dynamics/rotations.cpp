@@ -25,6 +25,12 @@ Eigen::Matrix3d rotZ(double a) {
   return R;
 }
 
+Eigen::Matrix3d linesFromHang(double rel_yaw, double rel_pitch, double rel_roll) {
+  Eigen::Matrix3d R = rotZ(rel_yaw) * rotY(rel_pitch);
+  if (rel_roll != 0.0) R = R * rotX(rel_roll);  // a locked roll costs the right-hand side nothing
+  return R;
+}
+
 // Stevens & Lewis, Aircraft Control and Simulation, eq. 1.3-20 (NED <- body, Z-Y-X sequence).
 Eigen::Matrix3d rotationFromEulerZyx(double roll, double pitch, double yaw) {
   return rotZ(yaw) * rotY(pitch) * rotX(roll);

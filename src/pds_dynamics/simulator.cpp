@@ -15,7 +15,8 @@ namespace {
 // Beyond these the drop has diverged (the canopy tumbles or the solver blew up).
 constexpr double kMaxBodyRate_radps = 30.0;
 constexpr double kMaxAirspeed_mps = 400.0;
-constexpr double kMaxRelativePitch_rad = 170.0 * M_PI / 180.0;
+// The vehicle swung (pitch) or rolled over the confluence point past this.
+constexpr double kMaxHingeAngle_rad = 170.0 * M_PI / 180.0;
 // Slack lines that let the canopy fall this share of their length toward the vehicle are no longer
 // lines stiff in bending, as the model has them.
 constexpr double kMaxSlackShareOfLineLength = 0.5;
@@ -282,16 +283,16 @@ void Simulator::checkHealth(const ModelSnapshot& s) const {
     value = s.airspeed_mps;
     why = "exceeds " + formatNumber(kMaxAirspeed_mps) + " m/s";
   }
-  if (bad.empty() && std::abs(x_[State::kRelPitch]) > kMaxRelativePitch_rad) {
+  if (bad.empty() && std::abs(x_[State::kRelPitch]) > kMaxHingeAngle_rad) {
     bad = stateName(State::kRelPitch);
     value = x_[State::kRelPitch];
-    why = "exceeds " + formatNumber(kMaxRelativePitch_rad * kRadToDeg) +
+    why = "exceeds " + formatNumber(kMaxHingeAngle_rad * kRadToDeg) +
           " deg: the vehicle swung over the confluence point";
   }
-  if (bad.empty() && std::abs(x_[State::kRelRoll]) > kMaxRelativePitch_rad) {
+  if (bad.empty() && std::abs(x_[State::kRelRoll]) > kMaxHingeAngle_rad) {
     bad = stateName(State::kRelRoll);
     value = x_[State::kRelRoll];
-    why = "exceeds " + formatNumber(kMaxRelativePitch_rad * kRadToDeg) + " deg: the vehicle rolled over the confluence point";
+    why = "exceeds " + formatNumber(kMaxHingeAngle_rad * kRadToDeg) + " deg: the vehicle rolled over the confluence point";
   }
   const double line_length_m = model_.scenario().parafoil.line_length_m;
   if (bad.empty() && model_.scenario().lines.elastic() &&

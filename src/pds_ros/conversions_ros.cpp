@@ -243,9 +243,7 @@ std::vector<geometry_msgs::TransformStamped> staticFrames(const dynamics::Scenar
 std::vector<geometry_msgs::TransformStamped> movingFrames(const dynamics::ModelSnapshot& s,
                                                           const dynamics::Scenario& sc, const FrameNames& f) {
   const Eigen::Matrix3d R_ned_lines = s.R_np * lineFromParafoil(sc);
-  // Vehicle yaw about the line axis, then pitch off it, then roll (pds_model.cpp R_lh).
-  Eigen::Matrix3d R_lines_hang = dynamics::rotZ(s.rel_yaw_rad) * dynamics::rotY(s.rel_pitch_rad);
-  if (sc.joint.vehicle_roll) R_lines_hang = R_lines_hang * dynamics::rotX(s.rel_roll_rad);
+  const Eigen::Matrix3d R_lines_hang = dynamics::linesFromHang(s.rel_yaw_rad, s.rel_pitch_rad, s.rel_roll_rad);
   std::vector<geometry_msgs::TransformStamped> out{
       transform(s.t_s, f.world, f.confluence, enuFromNed(s.confluence_pos_ned), Eigen::Matrix3d::Identity()),
       transform(s.t_s, f.confluence, f.lines, Eigen::Vector3d::Zero(), enuFluFromNedFrd(R_ned_lines)),
