@@ -6,12 +6,8 @@
 # Usage: scripts/make_lines_figure.sh [OUT_PNG]     (default: doc/figures/lines_and_roll.png)
 #   env: PDS_BUILD_DIR (default build). About 5 s.
 set -euo pipefail
-source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
-sim=$bin/pds_sim
-[ -x "$sim" ] || { echo "make_lines_figure: $sim not built (scripts/build.sh)" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/figure_env.sh"
 out_png=${1:-$root/doc/figures/lines_and_roll.png}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 # Damping 10 % of critical for a 600 kg canopy on the lines' spring.
 printf 'format: pds-scenario/1\nlines: {stiffness_n_per_m: 1.0e6, damping_ns_per_m: 4899}\n' > "$work/k1e6.yaml"
 printf 'format: pds-scenario/1\nlines: {stiffness_n_per_m: 2.0e5, damping_ns_per_m: 2191}\n' > "$work/k2e5.yaml"

@@ -6,12 +6,8 @@
 # Usage: scripts/make_physics_figure.sh [OUT_PNG]     (default: doc/figures/physics_switches.png)
 #   env: PDS_BUILD_DIR (default build). About 10 s.
 set -euo pipefail
-source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
-sim=$bin/pds_sim
-[ -x "$sim" ] || { echo "make_physics_figure: $sim not built (scripts/build.sh)" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/figure_env.sh"
 out_png=${1:-$root/doc/figures/physics_switches.png}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 printf 'format: pds-scenario/1\nparafoil: {enclosed_air_momentum: true}\n' > "$work/enclosed_air.yaml"
 printf 'format: pds-scenario/1\nparafoil: {apparent_mass_tensor: true}\n' > "$work/tensor.yaml"
 for scenario in v132 p3d5_study p3d3_study; do
