@@ -471,7 +471,10 @@ StateVector PdsModel::initialState() const {
   const Matrix3d R_nh = R_nv * R_hv_.transpose();
   const bool roll = scenario_.joint.vehicle_roll;
   const double rel_roll = roll ? ic.rel_roll_rad : 0.0;
-  const Matrix3d R_ph = R_pl_ * linesFromHang(ic.rel_yaw_rad, ic.rel_pitch_rad, rel_roll);
+  // (R_pl Rz) Ry, as it always was: R_pl (Rz Ry) rounds differently, and the restarted windows of
+  // the segmented view carry that into the diagnosis' fourth digit.
+  Matrix3d R_ph = R_pl_ * rotZ(ic.rel_yaw_rad) * rotY(ic.rel_pitch_rad);
+  if (rel_roll != 0.0) R_ph = R_ph * rotX(rel_roll);
   const Matrix3d R_np = R_nh * R_ph.transpose();
   const Vector3d w_h = R_hv_ * ic.body_rates_radps;
   // The parafoil turns with the vehicle but for the twist's rate about the line axis (w_h = R_hp w_p
