@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """README's figure of the physics switches: the parafoil alpha of each drop (one panel each) as
-shipped, with the enclosed air's momentum and with the apparent-mass tensor, from the
+shipped and with each of the two switched the other way (the default drop has neither, the study
+drops have both: the enclosed air's momentum and the apparent-mass tensor), from the
 NAME_parafoil.csv and NAME_summary.json files scripts/make_physics_figure.sh has pds_sim write
 (NAME: SCENARIO__SWITCH).
 Usage: plot_physics_switches.py DIR OUT_PNG"""
@@ -12,9 +13,11 @@ from plot_common import dir_and_png_args, read_columns, save
 SCENARIOS = [("v132", "default drop (config/v132.yaml)"),
              ("p3d5_study", "P3D5 study drop (config/p3d5_study.yaml)"),
              ("p3d3_study", "P3D3 study drop (config/p3d3_study.yaml)")]
-SWITCHES = [("shipped", "as shipped", "k", "-"),
-            ("enclosed_air", "+ enclosed-air momentum", "tab:blue", "--"),
-            ("tensor", "+ Lissaman-Brown apparent-mass tensor", "tab:red", ":")]
+SWITCHES = [("shipped", "k", "-"), ("enclosed_air", "tab:blue", "--"), ("tensor", "tab:red", ":")]
+LABELS = {"v132": {"shipped": "as shipped", "enclosed_air": "+ enclosed-air momentum",
+                   "tensor": "+ Lissaman-Brown apparent-mass tensor"},
+          "study": {"shipped": "as shipped (both, the tensor at 0.35)", "enclosed_air": "- enclosed-air momentum",
+                    "tensor": "- apparent-mass tensor"}}
 
 
 def settled_alpha_deg(work, name):
@@ -34,8 +37,10 @@ def main(work, out_png):
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(len(SCENARIOS), 1, figsize=(9, 8.5), sharex=True)
     for ax, (scenario, title) in zip(axes, SCENARIOS):
-        for key, label, color, style in SWITCHES:
+        labels = LABELS["v132" if scenario == "v132" else "study"]
+        for key, color, style in SWITCHES:
             name = f"{scenario}__{key}"
+            label = labels[key]
             t, a = alpha_series(os.path.join(work, f"{name}_parafoil.csv"))
             t = [x - t[0] for x in t]  # the runs start at deployment start
             ax.plot(t, a, color=color, linestyle=style, linewidth=1.2,

@@ -1,4 +1,5 @@
-// The study model (config/v132_study.yaml: one table and both corrections) on the two drops, each
+// The study model (config/v132_study.yaml: one table, both corrections, and the air the canopy moves:
+// the enclosed air's momentum and a scale on Lissaman and Brown's tensor) on the two drops, each
 // with its own initial state and stage start times, and the model's areas and inflation times:
 // P3D5 settles at the low trim in the study's band; P3D3 swings below the low trim in stage 1 and
 // back past the unstable trim in stage 2, and settles at the high one in the study's band ("the
@@ -9,6 +10,8 @@
 #include <cmath>
 
 #include "pds_analysis/report/run_summary.hpp"
+#include "pds_dynamics/apparent_mass.hpp"
+#include "pds_dynamics/effect_registry.hpp"
 #include "pds_dynamics/simulator.hpp"
 
 using namespace pds;
@@ -48,7 +51,7 @@ std::pair<double, double> alphaRangeInStage(const SimulationResult& r, int stage
 TEST(StudyModel, OneModelForBothDrops) {
   // The drops change only what a drop is: the model (table, corrections, physics) is the same.
   const Scenario p5 = config("p3d5_study.yaml"), p3 = config("p3d3_study.yaml");
-  EXPECT_EQ(p5.effects.size(), 2u);
+  EXPECT_EQ(p5.effects.size(), 3u);  // the two corrections and the scale on the apparent-mass tensor
   ASSERT_EQ(p5.effects.size(), p3.effects.size());
   for (std::size_t i = 0; i < p5.effects.size(); ++i) {
     EXPECT_EQ(p5.effects[i].id, p3.effects[i].id);
@@ -63,6 +66,18 @@ TEST(StudyModel, OneModelForBothDrops) {
   }
   EXPECT_EQ(p5.derivatives.Cm_q, p3.derivatives.Cm_q);
   EXPECT_EQ(p5.parafoil.enclosed_volume_per_area_m, p3.parafoil.enclosed_volume_per_area_m);
+}
+
+TEST(StudyModel, CarriesTheAirTheCanopyMoves) {
+  // Issue 16: the enclosed air's momentum and the apparent-mass tensor are in the study model.
+  for (const char* drop : {"p3d5_study.yaml", "p3d3_study.yaml"}) {
+    SCOPED_TRACE(drop);
+    const Scenario sc = config(drop);
+    EXPECT_TRUE(sc.parafoil.enclosed_air_momentum);
+    const double k = apparentMassTensorScale(sc.parafoil, createEffects(sc.effects, sc.source));
+    EXPECT_GT(k, 0.0);
+    EXPECT_LE(k, 1.0);
+  }
 }
 
 TEST(StudyModel, P3d5SettlesAtTheLowTrimInTheStudysBand) {
