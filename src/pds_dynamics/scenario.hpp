@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <utility>
@@ -179,5 +180,9 @@ Scenario loadScenario(const std::filesystem::path& path);
 void applyScenarioOverlay(Scenario& base, const std::filesystem::path& overlay_path);
 // Throws pds::InputError when the scenario cannot be simulated.
 void validateScenario(const Scenario& s);
+// One entry of a scenario's `effects:` list as the loader reads it, in the stream's precision. With
+// `add` the entry is a further instance beside one of the same kind the scenario may have (an
+// overlay of found effects); without it such an instance takes the entry's parameter values.
+void writeEffectEntry(std::ostream& o, const EffectSpec& e, bool add);
 
 }  // namespace pds::dynamics

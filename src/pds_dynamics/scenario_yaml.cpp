@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <ostream>
 
 #include "pds_common/angles.hpp"
 #include "pds_common/input_file.hpp"
@@ -317,12 +319,34 @@ void parseIntegrator(const YamlFields& f, const YAML::Node& n, IntegratorSetting
   if (n["max_steps_per_output"]) s.max_steps_per_output = static_cast<long>(f.positive(n, "max_steps_per_output", p));
 }
 
-// Adds the listed effects to `effects`: an id already present gets the new parameter values.
+// The value an effect's parameter has in `spec`: as given, else the effect's default.
+double specValue(const EffectSpec& spec, const EffectParameter& p) {
+  for (const auto& [name, value] : spec.params)
+    if (name == p.name) return value;
+  return p.value;
+}
+
+// Whether `later` names the same effect instance as `earlier`: the same id and the same choice in
+// every discrete parameter (stage_lift_loss in stage 3 is not the one in stage 1).
+bool sameInstance(const EffectSpec& earlier, const EffectSpec& later) {
+  if (earlier.id != later.id) return false;
+  const EffectRegistry& reg = EffectRegistry::instance();
+  if (!reg.has(later.id)) return true;  // createEffects names the unknown id
+  const std::unique_ptr<Effect> kind = reg.create(later.id);  // owns the parameter list below
+  for (const EffectParameter& p : kind->parameters())
+    if (p.discrete && specValue(earlier, p) != specValue(later, p)) return false;
+  return true;
+}
+
+// Adds the listed effects to `effects`. An entry naming an instance already present (sameInstance)
+// gives it the entry's parameter values, unless the entry says `add: true`: then it is a further
+// instance acting beside it (the overlays pds_diagnose and pds_fit write say so, because their
+// models add what they found to the scenario's own effects).
 void parseEffects(const YamlFields& f, const YAML::Node& n, std::vector<EffectSpec>& effects) {
-  if (!n.IsSequence()) f.fail("effects", "expected a list of {id: NAME, params: {...}}");
+  if (!n.IsSequence()) f.fail("effects", "expected a list of {id: NAME, params: {...}, add: BOOL}");
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string p = "effects[" + std::to_string(i) + "]";
-    f.onlyKeys(n[i], {"id", "params"}, p);
+    f.onlyKeys(n[i], {"id", "params", "add"}, p);
     EffectSpec e;
     e.id = f.text(n[i], "id", p);
     if (n[i]["params"]) {
@@ -332,18 +356,20 @@ void parseEffects(const YamlFields& f, const YAML::Node& n, std::vector<EffectSp
         e.params.emplace_back(name, f.number(kv.second, p + ".params." + name));
       }
     }
-    auto same = std::find_if(effects.begin(), effects.end(), [&](const EffectSpec& x) { return x.id == e.id; });
+    const bool add = n[i]["add"] && f.flag(n[i], "add", p);
+    auto same = add ? effects.end()
+                    : std::find_if(effects.begin(), effects.end(), [&](const EffectSpec& x) { return sameInstance(x, e); });
     if (same == effects.end()) {
       effects.push_back(std::move(e));
       continue;
     }
     for (const auto& param : e.params) {
-      auto p = std::find_if(same->params.begin(), same->params.end(),
+      auto q = std::find_if(same->params.begin(), same->params.end(),
                             [&](const auto& kv) { return kv.first == param.first; });
-      if (p == same->params.end())
+      if (q == same->params.end())
         same->params.push_back(param);
       else
-        p->second = param.second;
+        q->second = param.second;
     }
   }
 }
@@ -436,6 +462,13 @@ void applyScenarioOverlay(Scenario& base, const fs::path& overlay_path) {
   validateScenario(merged);
   merged.source = base.source;
   base = std::move(merged);
+}
+
+void writeEffectEntry(std::ostream& o, const EffectSpec& e, bool add) {
+  o << "  - id: " << e.id << "\n    params: {";
+  for (std::size_t k = 0; k < e.params.size(); ++k) o << (k ? ", " : "") << e.params[k].first << ": " << e.params[k].second;
+  o << "}\n";
+  if (add) o << "    add: true\n";
 }
 
 }  // namespace pds::dynamics

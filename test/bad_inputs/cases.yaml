@@ -348,6 +348,11 @@ cases:
     input: overlay/parameter_not_a_number.yaml
     wrong: "a word for tau_s"
     message: ["key effects[0].params.tau_s", "expected a number", "'slow'"]
+  - case: overlay_add_not_a_flag
+    kind: overlay
+    input: overlay/add_not_a_flag.yaml
+    wrong: "a word for add"
+    message: ["key effects[0].add", "expected true or false", "'twice'"]
   - case: overlay_effects_not_a_list
     kind: overlay
     input: overlay/effects_not_a_list.yaml

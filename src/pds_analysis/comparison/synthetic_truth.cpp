@@ -15,12 +15,7 @@ std::string truthYaml(const dynamics::Scenario& sc, const std::string& scenario_
   o << "]\n";
   o << "effects:\n";
   if (sc.effects.empty()) o << "  []\n";
-  for (const auto& e : sc.effects) {
-    o << "  - id: " << e.id << "\n    params: {";
-    for (std::size_t i = 0; i < e.params.size(); ++i)
-      o << (i ? ", " : "") << e.params[i].first << ": " << e.params[i].second;
-    o << "}\n";
-  }
+  for (const auto& e : sc.effects) dynamics::writeEffectEntry(o, e, false);
   o << "sensor_noise:\n  seed: " << seed << "\n  alt_m: " << n.alt_m << "\n  vel_mps: " << n.vel_mps
     << "\n  attitude_deg: " << n.attitude_deg << "\n  wind_mps: " << n.wind_mps << "\n  accel_mps2: " << n.accel_mps2
     << "\n  rate_dps: " << n.rate_dps << "\n  rho_kgpm3: " << n.rho_kgpm3 << "\n";

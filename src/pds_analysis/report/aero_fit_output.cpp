@@ -318,11 +318,7 @@ void writeAeroFitOutputs(const AeroFitRun& run, const fs::path& out_dir, const f
            "format: pds-scenario/1\naero: {table: fitted_table.yaml}\n";
       if (run.result.effects.empty()) return;
       o << std::setprecision(10) << "effects:\n";
-      for (const dynamics::EffectSpec& e : run.result.effects) {
-        o << "  - id: " << e.id << "\n    params: {";
-        for (std::size_t k = 0; k < e.params.size(); ++k) o << (k ? ", " : "") << e.params[k].first << ": " << e.params[k].second;
-        o << "}\n";
-      }
+      for (const dynamics::EffectSpec& e : run.result.effects) dynamics::writeEffectEntry(o, e, true);
     });
     const std::string j = aeroFitJson(run).dump(1);
     writeFileAtomically(staging / "fit.json", [&](std::ostream& o) { o << j << '\n'; });

@@ -271,19 +271,7 @@ std::string foundOverlayYaml(const DiagnosisRounds& r, const std::string& proven
                             : "refitted jointly with the effects (--refit-aero)")
       << "\n";
   o << "effects:\n";
-  for (const CandidateVerdict& v : r.found) {
-    o << "  - id: " << v.candidate.effect << "\n    params: {";
-    bool first = true;
-    for (const auto& [name, value] : v.candidate.settings) {
-      o << (first ? "" : ", ") << name << ": " << value;
-      first = false;
-    }
-    for (const ParameterEstimate& p : v.params) {
-      o << (first ? "" : ", ") << p.name << ": " << p.value;
-      first = false;
-    }
-    o << "}\n";
-  }
+  for (const CandidateVerdict& v : r.found) dynamics::writeEffectEntry(o, fittedSpec(v), true);
   return o.str();
 }
 
