@@ -146,4 +146,19 @@ TEST(ForeignBench, PairsSettleLowAndHighAndRecordsReadAndReduce) {
   }
 }
 
+// The misses made larger (bench_larger.yaml, doc/foreign_bench.md): every pair still has its two
+// trims, the condition under which their sizes were chosen.
+TEST(ForeignBench, LargerMissesKeepBothTrims) {
+  const Bench bench = readBench(std::filesystem::path(PDS_SOURCE_DIR) / "test/foreign/bench_larger.yaml");
+  ASSERT_GE(bench.cases.size(), 7u);
+  pds::test::TempDir dir("foreign_bench_larger");
+  for (const BenchCase& c : bench.cases) {
+    const auto drops = generateCase(bench, c, dir.path());
+    ASSERT_EQ(drops.size(), 2u);
+    for (std::size_t i = 0; i < drops.size(); ++i)
+      EXPECT_TRUE(inTrimBand(c.drops[i].trim, drops[i].settled_alpha_deg))
+          << drops[i].name << " (" << c.drops[i].trim << ") settled at " << drops[i].settled_alpha_deg << " deg";
+  }
+}
+
 }  // namespace
