@@ -1,7 +1,8 @@
 # The mismatch bench's four missed effects made larger (doc/foreign_bench.md, "The misses made
-# larger"): each at sizes up to the largest at which the foreign pair keeps its high trim (the
-# Lissaman-Brown apparent mass has none: from 0.6 x its normal term, bench 0.5, the high drop settles
-# low). Same drops and seeds as bench.yaml; no comparable values (intervals are not measured here).
+# larger"): each at sizes up to about the largest at which the foreign pair keeps its high trim
+# (pds_foreign_drop --scan, initial pitch -30 to 12 deg, the four stagings below). The Lissaman-Brown
+# apparent mass has none: from 0.6 x its normal term, bench 0.5, every high drop settles low.
+# Same drops and seeds as bench.yaml (but the damping of 24's high drop); no comparable values.
 # Run: FOREIGN_BENCH_MANIFEST=test/foreign/bench_larger.yaml FOREIGN_BENCH_DOMAINS=segmented \
 #        FOREIGN_BENCH_NO_COMPARE=1 FOREIGN_BENCH_ARGS="--max-rounds 1" scripts/run_foreign_bench.sh OUT
 format: pds-foreign-bench/1
@@ -33,7 +34,7 @@ stagings:
     - {start_s: 14.00, area_m2: 396.2, inflate_s: 3.16}
     - {start_s: 20.00, area_m2: 508.0, inflate_s: 3.12}
 cases:
-  - id: yaw_vehicle_drag_x4    # 70 deg initial line twist, 6 s period, 15 s decay; cross-flow drag ratio 4 (bench: 3; from 4.5 the high drop settles low)
+  - id: yaw_vehicle_drag_x4    # 70 deg initial line twist, 6 s period, 15 s decay; cross-flow drag ratio 4 (bench: 3; from 4.5 the high drop settles low with v132's staging, from 6 with any)
     expect: [yaw_vehicle_drag]
     effects: {line_twist_deg: 70.0, twist_period_s: 6.0, twist_decay_s: 15.0, side_drag_ratio: 4.0}
     comparable: {}
@@ -75,10 +76,17 @@ cases:
     drops:
       - {trim: low, initial_pitch_deg: 0.0, staging: v132, seed: 1515}
       - {trim: high, initial_pitch_deg: -21.0, staging: v132, seed: 1516}
-  - id: pitch_damping_x16    # extra canopy moment -16 rho S c^3 |q| q (bench: 2; from 24 the high drop settles low)
+  - id: pitch_damping_x16    # extra canopy moment -16 rho S c^3 |q| q (bench: 2)
     expect: [pitch_damping]
     effects: {rotational_damping: 16.0}
     comparable: {}
     drops:
       - {trim: low, initial_pitch_deg: 0.0, staging: v132, seed: 1515}
       - {trim: high, initial_pitch_deg: -21.0, staging: v132, seed: 1516}
+  - id: pitch_damping_x24    # -24 rho S c^3 |q| q: with v132's staging the high drop settles low, with P3D3's from -27 deg it is high; from 32 no staging keeps it
+    expect: [pitch_damping]
+    effects: {rotational_damping: 24.0}
+    comparable: {}
+    drops:
+      - {trim: low, initial_pitch_deg: 0.0, staging: v132, seed: 1515}
+      - {trim: high, initial_pitch_deg: -27.0, staging: p3d3, seed: 1516}
