@@ -5,8 +5,8 @@
 # coded into the program"). config/p3d5_study.yaml and config/p3d3_study.yaml fly it with each
 # drop's own initial state, stage start times, wind and release time; areas and inflation times
 # are the model's. P3D5 settles low; P3D3 swings below the low trim, then back past it and settles
-# high. The model carries the air the canopy moves: the enclosed air's momentum and Lissaman and
-# Brown's apparent-mass tensor, at 0.35 of their values (the random search
+# high. The model carries the air the canopy moves: the enclosed air's momentum, and Lissaman and
+# Brown's apparent-mass tensor at 0.35 of its value (the random search
 # config/studies/study_model_search.yaml draws that scale too, and finds the study's outcome only
 # from 0.15 to 0.45: with more, P3D3's high trim becomes a limit cycle; doc/study_model.md).
 format: pds-scenario/1

@@ -143,6 +143,22 @@ struct IntegratorSettings {
 struct EffectSpec {
   std::string id;
   std::vector<std::pair<std::string, double>> params;
+
+  // The value given for `name`, if any (otherwise the effect's default applies).
+  std::optional<double> given(const std::string& name) const {
+    for (const auto& [n, v] : params)
+      if (n == name) return v;
+    return std::nullopt;
+  }
+  // Gives `name` the value `value`, replacing the one given before.
+  void set(const std::string& name, double value) {
+    for (auto& [n, v] : params)
+      if (n == name) {
+        v = value;
+        return;
+      }
+    params.emplace_back(name, value);
+  }
 };
 
 struct Scenario {

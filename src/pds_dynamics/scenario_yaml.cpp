@@ -319,13 +319,6 @@ void parseIntegrator(const YamlFields& f, const YAML::Node& n, IntegratorSetting
   if (n["max_steps_per_output"]) s.max_steps_per_output = static_cast<long>(f.positive(n, "max_steps_per_output", p));
 }
 
-// The value an effect's parameter has in `spec`: as given, else the effect's default.
-double specValue(const EffectSpec& spec, const EffectParameter& p) {
-  for (const auto& [name, value] : spec.params)
-    if (name == p.name) return value;
-  return p.value;
-}
-
 // Whether `later` names the same effect instance as `earlier`: the same id and the same choice in
 // every discrete parameter (stage_lift_loss in stage 3 is not the one in stage 1).
 bool sameInstance(const EffectSpec& earlier, const EffectSpec& later) {
@@ -334,7 +327,7 @@ bool sameInstance(const EffectSpec& earlier, const EffectSpec& later) {
   if (!reg.has(later.id)) return true;  // createEffects names the unknown id
   const std::unique_ptr<Effect> kind = reg.create(later.id);  // owns the parameter list below
   for (const EffectParameter& p : kind->parameters())
-    if (p.discrete && specValue(earlier, p) != specValue(later, p)) return false;
+    if (p.discrete && earlier.given(p.name).value_or(p.value) != later.given(p.name).value_or(p.value)) return false;
   return true;
 }
 
@@ -363,14 +356,7 @@ void parseEffects(const YamlFields& f, const YAML::Node& n, std::vector<EffectSp
       effects.push_back(std::move(e));
       continue;
     }
-    for (const auto& param : e.params) {
-      auto q = std::find_if(same->params.begin(), same->params.end(),
-                            [&](const auto& kv) { return kv.first == param.first; });
-      if (q == same->params.end())
-        same->params.push_back(param);
-      else
-        q->second = param.second;
-    }
+    for (const auto& [name, value] : e.params) same->set(name, value);
   }
 }
 

@@ -204,11 +204,7 @@ void ParameterPath::apply(Scenario& s, double v) const {
     case Kind::kEffect: {
       auto e = std::find_if(s.effects.begin(), s.effects.end(), [&](const auto& x) { return x.id == effect_id_; });
       if (e == s.effects.end()) e = s.effects.insert(s.effects.end(), dynamics::EffectSpec{effect_id_, {}});
-      auto kv = std::find_if(e->params.begin(), e->params.end(), [&](const auto& x) { return x.first == effect_param_; });
-      if (kv == e->params.end())
-        e->params.emplace_back(effect_param_, v);
-      else
-        kv->second = v;
+      e->set(effect_param_, v);
       return;
     }
     case Kind::kCombine:
@@ -234,9 +230,7 @@ std::optional<double> ParameterPath::valueIn(const Scenario& s) const {
     case Kind::kEffect: {
       const auto e = std::find_if(s.effects.begin(), s.effects.end(), [&](const auto& x) { return x.id == effect_id_; });
       if (e == s.effects.end()) return std::nullopt;
-      const auto kv = std::find_if(e->params.begin(), e->params.end(), [&](const auto& x) { return x.first == effect_param_; });
-      if (kv == e->params.end()) return std::nullopt;
-      return kv->second;
+      return e->given(effect_param_);
     }
     case Kind::kCombine:
       return std::nullopt;

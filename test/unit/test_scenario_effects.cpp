@@ -31,10 +31,9 @@ fs::path writeOverlay(const pds::test::TempDir& dir, const std::string& name, co
 }
 
 double param(const EffectSpec& e, const std::string& name) {
-  for (const auto& [n, v] : e.params)
-    if (n == name) return v;
-  ADD_FAILURE() << e.id << " has no " << name;
-  return NAN;
+  const std::optional<double> v = e.given(name);
+  if (!v) ADD_FAILURE() << e.id << " has no " << name;
+  return v.value_or(NAN);
 }
 
 const EffectSpec* find(const Scenario& s, const std::string& id, double stage) {

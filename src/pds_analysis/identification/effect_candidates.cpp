@@ -34,9 +34,9 @@ bool sameSettings(const dynamics::EffectSpec& have, const EffectCandidate& c) {
   for (const auto& setting : c.settings) {
     const std::string& name = setting.first;
     const double value = setting.second;
-    const auto it = std::find_if(have.params.begin(), have.params.end(), [&](const auto& kv) { return kv.first == name; });
+    const std::optional<double> given = have.given(name);
     // The scenario's effect uses the default when it does not name the parameter.
-    const double v = it != have.params.end() ? it->second : dynamics::EffectRegistry::instance().create(c.effect)->parameter(name);
+    const double v = given ? *given : dynamics::EffectRegistry::instance().create(c.effect)->parameter(name);
     if (v != value) return false;
   }
   return true;
