@@ -8,9 +8,9 @@
 
 namespace pds::dynamics {
 
-double FlightInputs::relativeYawAt(double t) const {
+double FlightInputs::Series::at(double t) const {
   if (t_s.empty()) return 0.0;
-  return interpolateLinear(t_s, relative_yaw_rad, t, OutsideTable::kHoldEnds);
+  return interpolateLinear(t_s, value, t, OutsideTable::kHoldEnds);
 }
 
 void Effect::setParameter(const std::string& name, double v) {

@@ -30,14 +30,20 @@ struct EffectContext {
   double chord_m = 0.0;
 };
 
-// Quantities reduced from a recorded flight that an effect may take as inputs (the study takes
-// the vehicle's yaw relative to the parafoil from the vehicle data, with beta = 0).
+// Quantities reduced from a recorded flight that an effect may take as inputs: the study takes
+// the vehicle's yaw relative to the parafoil from the vehicle data (beta = 0), and a sensor error
+// depends on the state of the vehicle that flew, which the record tells better than a model that is
+// wrong in form.
 struct FlightInputs {
-  std::vector<double> t_s;
-  std::vector<double> relative_yaw_rad;
-  bool empty() const { return t_s.empty(); }
-  // Linear interpolation, held at the ends; NaN samples are skipped by the reducer upstream.
-  double relativeYawAt(double t_s) const;
+  // One reduced quantity's finite samples against the record's time_s.
+  struct Series {
+    std::vector<double> t_s, value;
+    bool empty() const { return t_s.empty(); }
+    // Linear interpolation, held at the ends.
+    double at(double t_s) const;
+  };
+  Series relative_yaw_rad;
+  Series vehicle_alpha_rad;  // against the steady wind the model flies, not the recorded wind
 };
 
 struct EffectParameter {

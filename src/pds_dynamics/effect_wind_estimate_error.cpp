@@ -2,7 +2,10 @@
 // data system's inlets do not face the wind, and its wind estimate is off by a bias (the study,
 // "Identifying Flight Data and PDS Analysis Problems"). The default threshold, 70 deg of vehicle
 // alpha, is the first stage's attitude (about 90 deg) rather than the 30 deg above which the
-// reduction stops trusting the estimate.
+// reduction stops trusting the estimate. When the drop replays a record, the vehicle alpha that
+// switches the bias is the flight's (FlightInputs: reduced against the steady wind the model flies),
+// not the model's: the error belongs to the sensor that flew, and a model wrong in form leaves the
+// first stage's attitude at another time (doc/foreign_bench.md: 0.6 s earlier on the foreign bench).
 #include <cmath>
 
 #include "pds_common/angles.hpp"
@@ -24,8 +27,11 @@ class WindEstimateError final : public Effect {
     return "the recorded wind estimate is off by (bias_n, bias_e) while the vehicle alpha exceeds the threshold";
   }
   std::unique_ptr<Effect> clone() const override { return std::make_unique<WindEstimateError>(*this); }
+  void bindFlightInputs(std::shared_ptr<const FlightInputs> inputs) override { flight_ = std::move(inputs); }
   void modifySensedWind(const EffectContext& ctx, Eigen::Vector3d& wind) const override {
-    if (ctx.vehicle_alpha_rad > threshold_rad_) {
+    const bool from_flight = flight_ && !flight_->vehicle_alpha_rad.empty();
+    const double alpha_rad = from_flight ? flight_->vehicle_alpha_rad.at(ctx.t_s) : ctx.vehicle_alpha_rad;
+    if (alpha_rad > threshold_rad_) {
       wind.x() += bias_n_;
       wind.y() += bias_e_;
     }
@@ -38,6 +44,7 @@ class WindEstimateError final : public Effect {
     threshold_rad_ = value(2) * kDegToRad;
   }
   double bias_n_ = 0.0, bias_e_ = 0.0, threshold_rad_ = 0.0;
+  std::shared_ptr<const FlightInputs> flight_;
 };
 }  // namespace
 

@@ -21,7 +21,7 @@ class YawVehicleDrag final : public Effect {
   std::unique_ptr<Effect> clone() const override { return std::make_unique<YawVehicleDrag>(*this); }
   void bindFlightInputs(std::shared_ptr<const FlightInputs> inputs) override { flight_ = std::move(inputs); }
   void modifyVehicleDragArea(const EffectContext& ctx, double& cda) const override {
-    const double yaw = flight_ && !flight_->empty() ? flight_->relativeYawAt(ctx.t_s) : ctx.relative_yaw_rad;
+    const double yaw = flight_ && !flight_->relative_yaw_rad.empty() ? flight_->relative_yaw_rad.at(ctx.t_s) : ctx.relative_yaw_rad;
     const double s = std::sin(yaw);
     cda *= 1.0 + gain_ * s * s;
   }

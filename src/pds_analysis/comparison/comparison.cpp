@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "pds_analysis/comparison/record_scenario.hpp"
 #include "pds_analysis/comparison/simulated_record.hpp"
 #include "pds_common/angles.hpp"
 #include "pds_common/input_error.hpp"
@@ -85,6 +86,24 @@ dynamics::TrimOutcome flightTrim(const FlightTarget& t, double split_alpha_rad) 
                                split_alpha_rad);
 }
 
+namespace {
+// The flight's vehicle alpha against the steady wind the model flies (scenarioForRecord: the median
+// of the reliable FADS samples), not against the recorded wind: an effect switched by it may be an
+// error of that very wind (wind_estimate_error), which would otherwise move its own switch.
+std::vector<double> vehicleAlphaInSteadyWind(const replay::DropRecord& record, const replay::FlightReduction& reduction,
+                                             const CompareOptions& o) {
+  double wind_n_mps = 0.0, wind_e_mps = 0.0;
+  std::size_t used = 0;
+  if (!steadyWindFromRecord(record, reduction, true, wind_n_mps, wind_e_mps, used) &&
+      !steadyWindFromRecord(record, reduction, false, wind_n_mps, wind_e_mps, used))
+    return reduction.alpha_vehicle_rad;  // no wind sample at all: the reduction's own alpha
+  replay::DropRecord steady = record;
+  steady.wind_n_mps.assign(record.size(), wind_n_mps);
+  steady.wind_e_mps.assign(record.size(), wind_e_mps);
+  return replay::reduceFlight(steady, reductionOptions(record.meta, o)).alpha_vehicle_rad;
+}
+}  // namespace
+
 FlightTarget prepareFlight(replay::DropRecord record, const CompareOptions& o) {
   FlightTarget t;
   t.name = record.meta.name;
@@ -112,11 +131,15 @@ FlightTarget prepareFlight(replay::DropRecord record, const CompareOptions& o) {
     }
   }
   auto inputs = std::make_shared<dynamics::FlightInputs>();
-  for (std::size_t i = 0; i < record.size(); ++i)
-    if (std::isfinite(t.reduction.relative_yaw_rad[i])) {
-      inputs->t_s.push_back(record.time_s[i]);
-      inputs->relative_yaw_rad.push_back(t.reduction.relative_yaw_rad[i]);
-    }
+  auto keepFinite = [&](const std::vector<double>& reduced, dynamics::FlightInputs::Series& series) {
+    for (std::size_t i = 0; i < record.size(); ++i)
+      if (std::isfinite(reduced[i])) {
+        series.t_s.push_back(record.time_s[i]);
+        series.value.push_back(reduced[i]);
+      }
+  };
+  keepFinite(t.reduction.relative_yaw_rad, inputs->relative_yaw_rad);
+  keepFinite(vehicleAlphaInSteadyWind(record, t.reduction, o), inputs->vehicle_alpha_rad);
   t.inputs = std::move(inputs);
   t.record = std::move(record);
   return t;
