@@ -40,13 +40,10 @@ TEST_P(HiddenEffect, RanksFirstIsSignificantAndHalvesTheError) {
   EXPECT_TRUE(lead.significant);
   EXPECT_LE(lead.cost_after, 0.5 * lead.cost_before);
   for (const auto& [name, value] : lead.candidate.settings)  // the stage, where the effect has one
-    for (const auto& [hname, hvalue] : c.hidden.params)
-      if (name == hname && name == "stage") {
-        EXPECT_EQ(value, hvalue);
-      }
-  double truth = NAN;
-  for (const auto& [name, value] : c.hidden.params)
-    if (name == c.checked_parameter) truth = value;
+    if (name == "stage" && c.hidden.given(name)) {
+      EXPECT_EQ(value, *c.hidden.given(name));
+    }
+  const double truth = c.hidden.given(c.checked_parameter).value_or(NAN);
   const double est = test::estimateOf(lead, c.checked_parameter);
   EXPECT_NEAR(est, truth, kSigmas * test::stdErrorOf(lead, c.checked_parameter)) << c.checked_parameter;
   std::printf("%s: %s = %.5g +- %.3g (truth %.5g, %.2f sigma)\n", c.name.c_str(), c.checked_parameter.c_str(), est,
