@@ -29,13 +29,14 @@ inline replay::DropRecord syntheticFlight(dynamics::Scenario truth, const std::v
   return rec;
 }
 
-// Both variants with the same hidden effects, prepared for the diagnosis against `base`.
-inline std::vector<analysis::DiagnosisFlight> hiddenEffectFlights(const std::vector<dynamics::EffectSpec>& hidden,
-                                                                  const dynamics::Scenario& base,
-                                                                  const analysis::CompareOptions& o) {
+// The variants (default: both trims, P3D5-like low and P3D3-like high) with the same hidden effects,
+// each with its own noise, prepared for the diagnosis against `base`.
+inline std::vector<analysis::DiagnosisFlight> hiddenEffectFlights(
+    const std::vector<dynamics::EffectSpec>& hidden, const dynamics::Scenario& base, const analysis::CompareOptions& o,
+    const std::vector<std::string>& variants = {"p3d5_like.yaml", "p3d3_like_pitch.yaml"}) {
   std::vector<analysis::DiagnosisFlight> out;
   std::uint64_t seed = 100;
-  for (const char* v : {"p3d5_like.yaml", "p3d3_like_pitch.yaml"})
+  for (const std::string& v : variants)
     out.push_back(analysis::prepareDiagnosisFlight(base, syntheticFlight(configScenario(v), hidden, seed++), o));
   return out;
 }

@@ -16,6 +16,7 @@ struct HiddenCase {
   std::string name;
   dynamics::EffectSpec hidden;
   std::string checked_parameter;
+  std::vector<std::string> variants = {"p3d5_like.yaml", "p3d3_like_pitch.yaml"};
 };
 
 std::ostream& operator<<(std::ostream& o, const HiddenCase& c) { return o << c.name; }
@@ -31,7 +32,7 @@ TEST_P(HiddenEffect, RanksFirstIsSignificantAndHalvesTheError) {
   const HiddenCase& c = GetParam();
   const dynamics::Scenario base = test::configScenario("v132.yaml");
   analysis::DiagnosisOptions opt;
-  const auto flights = test::hiddenEffectFlights({c.hidden}, base, opt.compare);
+  const auto flights = test::hiddenEffectFlights({c.hidden}, base, opt.compare, c.variants);
   const analysis::DiagnosisResult r = analysis::diagnose(flights, opt);
   ASSERT_FALSE(r.ranking.empty());
   const analysis::CandidateVerdict& lead = r.ranking.front();
@@ -58,8 +59,11 @@ INSTANTIATE_TEST_SUITE_P(
                    "delta_CD"},
         HiddenCase{"apparent_mass", test::effect("apparent_mass", {{"k", 1.3}}), "k"},
         HiddenCase{"inflation_lag", test::effect("inflation_lag", {{"tau_s", 0.6}}), "tau_s"},
+        // The P3D3-like drop starts near 70 deg of vehicle alpha, where the bias hardly acts, and a
+        // flight that does not see an effect cannot confirm it held out: two P3D5-like drops.
         HiddenCase{"wind_estimate_error",
-                   test::effect("wind_estimate_error", {{"bias_n_mps", 4.0}, {"bias_e_mps", -2.5}}), "bias_n_mps"},
+                   test::effect("wind_estimate_error", {{"bias_n_mps", 4.0}, {"bias_e_mps", -2.5}}), "bias_n_mps",
+                   {"p3d5_like.yaml", "p3d5_like.yaml"}},
         HiddenCase{"pitch_damping", test::effect("pitch_damping", {{"delta_Cm_q", -4.0}}), "delta_Cm_q"}),
     [](const ::testing::TestParamInfo<HiddenCase>& i) { return i.param.name; });
 

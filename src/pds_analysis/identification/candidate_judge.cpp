@@ -11,7 +11,7 @@
 namespace pds::analysis {
 
 namespace {
-// Held-out fits of a simulated view start at the joint fit and stop after this many iterations.
+// Held-out fits of a simulated view stop after this many iterations.
 constexpr int kHeldOutIterations = 8;
 // A candidate whose start scan moves the cost by less than this fraction does not act on the flights.
 constexpr double kInertRelativeChange = 1e-7;
@@ -102,6 +102,14 @@ std::vector<double> bestStart(const FitProblem& p, const EffectCandidate& cand, 
     }
   }
   return best;
+}
+
+// The candidate absent: its presence parameters at their null values, the others at their starts.
+std::vector<double> nullValues(const EffectCandidate& cand) {
+  std::vector<double> x = cand.startValues();
+  for (std::size_t i = 0; i < cand.fitted.size(); ++i)
+    if (cand.fitted[i].tests_presence) x[i] = std::clamp(cand.fitted[i].null_value, cand.fitted[i].lower, cand.fitted[i].upper);
+  return x;
 }
 
 std::vector<std::size_t> allFlights(const ResidualView& view) {
@@ -262,7 +270,19 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
       train.table = s.nuisance_table;
       train.effects = joint.effects;
       train.base_table = held_table;
-      const LmResult ft = levenbergMarquardt(train.lm(withNuisance(train.table, theta)), lm);
+      // The training part starts from its own best start, not from the joint fit, which has seen
+      // the test part: along a direction the training flights do not see, a fit started there keeps
+      // the test part's value, and the "held-out" gain is in-sample. A training part that cannot
+      // see the candidate at all gives it no value: the test part is predicted without it (no gain,
+      // no subset estimate).
+      double train_change = 0.0;
+      const double train_base = train.cost(withNuisance(train.table, nullValues(cand)));
+      const std::vector<double> train_start = bestStart(train, cand, train_base, train_change);
+      if (train_change < kInertRelativeChange) {
+        sims += train.simulations();
+        continue;
+      }
+      const LmResult ft = levenbergMarquardt(train.lm(withNuisance(train.table, train_start)), lm);
       const std::vector<double> th(ft.x.begin() + static_cast<long>(nt), ft.x.end());
       subset_estimates.push_back(th);
       v.diverged_evaluations += ft.failed_evaluations;
