@@ -87,19 +87,16 @@ dynamics::TrimOutcome flightTrim(const FlightTarget& t, double split_alpha_rad) 
 }
 
 namespace {
-// The flight's vehicle alpha against the steady wind the model flies (scenarioForRecord: the median
-// of the reliable FADS samples), not against the recorded wind: an effect switched by it may be an
-// error of that very wind (wind_estimate_error), which would otherwise move its own switch.
+// The flight's vehicle alpha against the steady wind the model flies (steadyWindForScenario), not
+// against the recorded wind: an effect switched by it may be an error of that very wind
+// (wind_estimate_error), which would otherwise move its own switch.
 std::vector<double> vehicleAlphaInSteadyWind(const replay::DropRecord& record, const replay::FlightReduction& reduction,
                                              const CompareOptions& o) {
-  double wind_n_mps = 0.0, wind_e_mps = 0.0;
-  std::size_t used = 0;
-  if (!steadyWindFromRecord(record, reduction, true, wind_n_mps, wind_e_mps, used) &&
-      !steadyWindFromRecord(record, reduction, false, wind_n_mps, wind_e_mps, used))
-    return reduction.alpha_vehicle_rad;  // no wind sample at all: the reduction's own alpha
+  const std::optional<SteadyWind> w = steadyWindForScenario(record, reduction);
+  if (!w) return reduction.alpha_vehicle_rad;  // no wind sample at all: the reduction's own alpha
   replay::DropRecord steady = record;
-  steady.wind_n_mps.assign(record.size(), wind_n_mps);
-  steady.wind_e_mps.assign(record.size(), wind_e_mps);
+  steady.wind_n_mps.assign(record.size(), w->n_mps);
+  steady.wind_e_mps.assign(record.size(), w->e_mps);
   return replay::reduceFlight(steady, reductionOptions(record.meta, o)).alpha_vehicle_rad;
 }
 }  // namespace

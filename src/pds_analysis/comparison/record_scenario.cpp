@@ -120,6 +120,15 @@ bool steadyWindFromRecord(const replay::DropRecord& rec, const replay::FlightRed
   return true;
 }
 
+std::optional<SteadyWind> steadyWindForScenario(const replay::DropRecord& rec, const replay::FlightReduction& reduction) {
+  for (const bool reliable_only : {true, false}) {
+    SteadyWind w;
+    w.reliable_only = reliable_only;
+    if (steadyWindFromRecord(rec, reduction, reliable_only, w.n_mps, w.e_mps, w.samples)) return w;
+  }
+  return std::nullopt;
+}
+
 dynamics::Scenario scenarioForRecord(const dynamics::Scenario& base, const replay::DropRecord& rec,
                                      const replay::FlightReduction& reduction, std::vector<std::string>* notes) {
   auto note = [&](const std::string& s) {
@@ -190,24 +199,21 @@ dynamics::Scenario scenarioForRecord(const dynamics::Scenario& base, const repla
     note("density: the base scenario's atmosphere (the record gives none)");
   }
 
-  double wn = 0.0, we = 0.0;
-  std::size_t used = 0;
-  char buf[320];
-  if (steadyWindFromRecord(rec, reduction, true, wn, we, used)) {
-    std::snprintf(buf, sizeof buf,
-                  "wind: steady (%.2f N, %.2f E) m/s, the median of the %zu FADS wind samples where the vehicle "
-                  "alpha is low (the FADS wind is unreliable at high alpha); the base's wind profile is dropped",
-                  wn, we, used);
-  } else if (steadyWindFromRecord(rec, reduction, false, wn, we, used)) {
-    std::snprintf(buf, sizeof buf,
-                  "wind: steady (%.2f N, %.2f E) m/s, the median of all %zu FADS wind samples: the vehicle alpha is "
-                  "never low in this record, so every wind sample is of the unreliable kind",
-                  wn, we, used);
-  }
-  if (used > 0) {
+  if (const std::optional<SteadyWind> w = steadyWindForScenario(rec, reduction)) {
+    char buf[320];
+    if (w->reliable_only)
+      std::snprintf(buf, sizeof buf,
+                    "wind: steady (%.2f N, %.2f E) m/s, the median of the %zu FADS wind samples where the vehicle "
+                    "alpha is low (the FADS wind is unreliable at high alpha); the base's wind profile is dropped",
+                    w->n_mps, w->e_mps, w->samples);
+    else
+      std::snprintf(buf, sizeof buf,
+                    "wind: steady (%.2f N, %.2f E) m/s, the median of all %zu FADS wind samples: the vehicle alpha is "
+                    "never low in this record, so every wind sample is of the unreliable kind",
+                    w->n_mps, w->e_mps, w->samples);
     s.wind = dynamics::WindProfile{};
-    s.wind.steady_n_mps = wn;
-    s.wind.steady_e_mps = we;
+    s.wind.steady_n_mps = w->n_mps;
+    s.wind.steady_e_mps = w->e_mps;
     note(buf);
   } else {
     note("wind: the base scenario's (the record has no wind sample)");

@@ -3,6 +3,7 @@
 // release_time_s as the initial conditions, and a steady wind estimated from the record.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,15 @@ dynamics::InitialConditions initialConditionsAt(const replay::DropRecord& rec, d
 // when there is no such sample (outputs untouched).
 bool steadyWindFromRecord(const replay::DropRecord& rec, const replay::FlightReduction& reduction, bool reliable_only,
                           double& wind_n_mps, double& wind_e_mps, std::size_t& samples_used);
+
+// The steady wind scenarioForRecord flies: the median of the reliable samples, else of all of them
+// (`reliable_only` says which); nothing when the record has no wind sample.
+struct SteadyWind {
+  double n_mps = 0.0, e_mps = 0.0;
+  std::size_t samples = 0;
+  bool reliable_only = true;
+};
+std::optional<SteadyWind> steadyWindForScenario(const replay::DropRecord& rec, const replay::FlightReduction& reduction);
 
 // `base` with the record's metadata and initial state; duration = last record time - release time;
 // name = record name; stages are time-triggered at the measured starts. Density: the record's

@@ -104,14 +104,6 @@ std::vector<double> bestStart(const FitProblem& p, const EffectCandidate& cand, 
   return best;
 }
 
-// The candidate absent: its presence parameters at their null values, the others at their starts.
-std::vector<double> nullValues(const EffectCandidate& cand) {
-  std::vector<double> x = cand.startValues();
-  for (std::size_t i = 0; i < cand.fitted.size(); ++i)
-    if (cand.fitted[i].tests_presence) x[i] = std::clamp(cand.fitted[i].null_value, cand.fitted[i].lower, cand.fitted[i].upper);
-  return x;
-}
-
 std::vector<std::size_t> allFlights(const ResidualView& view) {
   std::vector<std::size_t> all(view.flightCount());
   std::iota(all.begin(), all.end(), std::size_t{0});
@@ -171,6 +163,9 @@ std::vector<HeldOutSplit> heldOutSplits(const ResidualView& view, double window_
     FitProblem base(view, s.test, pointers(s.test_masks));
     base.table = nuisance_table;
     s.base_cost = nuisanceBaseCost(base, opt);
+    FitProblem train(view, s.train, pointers(s.train_masks));
+    train.table = nuisance_table;
+    s.train_base_cost = train.cost(withNuisance(train.table, {}));
   }
   return splits;
 }
@@ -276,8 +271,7 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
       // see the candidate at all gives it no value: the test part is predicted without it (no gain,
       // no subset estimate).
       double train_change = 0.0;
-      const double train_base = train.cost(withNuisance(train.table, nullValues(cand)));
-      const std::vector<double> train_start = bestStart(train, cand, train_base, train_change);
+      const std::vector<double> train_start = bestStart(train, cand, sp.train_base_cost, train_change);
       if (train_change < kInertRelativeChange) {
         sims += train.simulations();
         continue;

@@ -19,6 +19,7 @@ struct HeldOutSplit {
   std::vector<std::size_t> train, test;
   std::vector<std::vector<char>> train_masks, test_masks;
   double base_cost = 0.0;  // the base model's on the test part (the nuisance table refitted there alone)
+  double train_base_cost = 0.0;  // the base model's on the training part (the nuisance table at its priors)
 };
 
 struct JudgeSetup {
