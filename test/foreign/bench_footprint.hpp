@@ -24,8 +24,15 @@ struct DropFootprint {
   bool in_band = false;  // the drop with the effect settles in the trim band the manifest asks of it
 };
 
-// Flies the case's drops with and without its effects into work/with/ID and work/without/ID and
-// measures each. Throws std::runtime_error when the model as given diverges on a drop.
+// The case's drops flown with its effects into work/with/ID and without them (same seeds, same
+// noise) into work/without/ID.
+struct CaseTwins {
+  std::filesystem::path with_dir, without_dir;
+  std::vector<GeneratedDrop> with, without;
+};
+CaseTwins generateTwins(const Bench& bench, const BenchCase& c, const std::filesystem::path& work);
+
+// Flies the case's drops with and without its effects (generateTwins) and measures each. Throws std::runtime_error when the model as given diverges on a drop.
 std::vector<DropFootprint> caseFootprint(const Bench& bench, const BenchCase& c, const pds::dynamics::Scenario& base,
                                          const std::filesystem::path& work);
 

@@ -60,17 +60,12 @@ TEST(BenchFootprint, WindBiasSwitchedByTheFlightsAlphaTakesBackMostOfIt) {
   pds_foreign::BenchCase c = benchCase(bench, "wind_estimate_error_x16");
   c.drops.resize(1);  // the low drop: its first stage holds the vehicle alpha above 70 deg for 2 s
   ASSERT_EQ(c.drops.front().trim, "low");
-  pds_foreign::BenchCase twin = c;
-  twin.effects.clear();
-  std::filesystem::create_directories(dir.path() / "with");
-  std::filesystem::create_directories(dir.path() / "without");
-  const auto with = pds_foreign::generateCase(bench, c, dir.path() / "with");
-  const auto without = pds_foreign::generateCase(bench, twin, dir.path() / "without");
+  const pds_foreign::CaseTwins twins = pds_foreign::generateTwins(bench, c, dir.path());
   const an::CompareOptions o = an::diagnosisCompareOptions();
   const an::DiagnosisFlight flight =
-      an::prepareDiagnosisFlight(base, pds::replay::readDropRecord(dir.path() / "with" / with[0].name), o);
+      an::prepareDiagnosisFlight(base, pds::replay::readDropRecord(twins.with_dir / twins.with[0].name), o);
   const an::DiagnosisFlight plain =
-      an::prepareDiagnosisFlight(base, pds::replay::readDropRecord(dir.path() / "without" / without[0].name), o);
+      an::prepareDiagnosisFlight(base, pds::replay::readDropRecord(twins.without_dir / twins.without[0].name), o);
 
   const double az_rad = pds_foreign::dropInitial(c.drops.front()).azimuth_deg * M_PI / 180.0;
   const double bias_mps = c.effects.at("fads_wind_bias_mps");
