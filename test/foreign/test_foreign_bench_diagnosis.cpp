@@ -3,8 +3,8 @@
 // test/foreign/null_calibration.yaml) on every case's LOW/HIGH pair, as a process, round 1 only (a
 // hit is round 1's significant leader): about 6 min on 2 cores; scripts/run_foreign_bench.sh makes
 // the full table in rounds. Asserted: nothing found on the two cases that expect nothing (the null
-// and the effect no candidate models), and at least kHitFloor cases whose first found effect is an
-// expected one: the count measured in doc/foreign_bench.md, a floor to raise as the diagnosis
+// and the effect no candidate models), no effect case naming an effect it does not hide, and at
+// least kHitFloor cases whose first found effect is an expected one: the count measured in doc/foreign_bench.md, a floor to raise as the diagnosis
 // improves (issue 15 asks for 8 of 8).
 #include <gtest/gtest.h>
 
@@ -45,7 +45,9 @@ TEST(ForeignBenchDiagnosis, DefaultDiagnosisHitsAndNamesNothingOnTheNull) {
       continue;
     }
     ++effect_cases;
-    if (found && std::find(c.expect.begin(), c.expect.end(), leader) != c.expect.end()) ++hits;
+    const bool expected = std::find(c.expect.begin(), c.expect.end(), leader) != c.expect.end();
+    EXPECT_TRUE(!found || expected) << c.id << ": named " << leader << ", not an effect the case hides (a miss must say nothing)";
+    if (found && expected) ++hits;
   }
   EXPECT_EQ(effect_cases, 8);
   EXPECT_GE(hits, kHitFloor);

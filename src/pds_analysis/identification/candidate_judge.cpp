@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
+#include <stdexcept>
 
 #include "pds_common/angles.hpp"
 #include "pds_common/error_text.hpp"
@@ -45,7 +47,7 @@ std::vector<double> withNuisance(const std::vector<TableParameter>& table, const
   return x;
 }
 
-std::vector<std::vector<double>> scanStarts(const EffectCandidate& cand, bool simulated) {
+std::vector<std::vector<double>> startsToScan(const EffectCandidate& cand, bool simulated) {
   std::vector<std::vector<double>> starts{cand.startValues()};
   if (simulated) {
     for (std::size_t i = 0; i < cand.fitted.size(); ++i) {
@@ -82,15 +84,45 @@ std::vector<std::vector<double>> scanStarts(const EffectCandidate& cand, bool si
   return starts;
 }
 
-// The best of the scan's starts (the nuisance entries at their priors). `largest_change`: the
-// largest relative change of the cost against `base_cost` over the starts (infinite where one diverges).
-std::vector<double> bestStart(const FitProblem& p, const EffectCandidate& cand, double base_cost, double& largest_change) {
-  const std::vector<std::vector<double>> starts = scanStarts(cand, p.view().simulationsPerEvaluation() > 0);
-  std::vector<double> best = starts.front();
+// A start scan: its starts and, per start, each of the problem's flights' residuals, unmasked (the
+// nuisance entries at their priors). Run once on all flights: a held-out split's training part
+// picks its own best start from the same runs.
+struct StartScan {
+  std::vector<std::vector<double>> starts;
+  std::vector<std::vector<std::optional<std::vector<double>>>> runs;  // [start][flight of the problem]
+};
+
+StartScan scanStarts(const FitProblem& p, const EffectCandidate& cand) {
+  StartScan s;
+  s.starts = startsToScan(cand, p.view().simulationsPerEvaluation() > 0);
+  for (const auto& x : s.starts) s.runs.push_back(p.flightResiduals(withNuisance(p.table, x)));
+  return s;
+}
+
+// Start i's cost over some of the scanned problem's flights (positions in its flights), each with
+// its mask or none; infinite where one of them diverges.
+double scanCost(const StartScan& s, std::size_t i, const std::vector<std::size_t>& flights, const std::vector<std::vector<char>>& masks) {
+  double c = 0.0;
+  for (std::size_t j = 0; j < flights.size(); ++j) {
+    const std::optional<std::vector<double>>& r = s.runs[i].at(flights[j]);
+    if (!r) return INFINITY;
+    const std::vector<char>* mask = masks.empty() ? nullptr : &masks[j];
+    if (mask && mask->size() != r->size()) throw std::logic_error("start scan: a mask of another length than its flight's residuals");
+    for (std::size_t e = 0; e < r->size(); ++e)
+      if (!mask || (*mask)[e]) c += (*r)[e] * (*r)[e];
+  }
+  return c;
+}
+
+// The best of the scan's starts over those flights. `largest_change`: the largest relative change of
+// the cost against `base_cost` over the starts (infinite where one diverges).
+std::vector<double> bestStart(const StartScan& s, const std::vector<std::size_t>& flights, const std::vector<std::vector<char>>& masks,
+                              double base_cost, double& largest_change) {
+  std::vector<double> best = s.starts.front();
   double best_cost = INFINITY;
   largest_change = 0.0;
-  for (const auto& x : starts) {
-    const double c = p.cost(withNuisance(p.table, x));
+  for (std::size_t i = 0; i < s.starts.size(); ++i) {
+    const double c = scanCost(s, i, flights, masks);
     if (!std::isfinite(c)) {
       largest_change = INFINITY;
       continue;
@@ -98,7 +130,7 @@ std::vector<double> bestStart(const FitProblem& p, const EffectCandidate& cand, 
     largest_change = std::max(largest_change, std::abs(c - base_cost) / std::max(base_cost, 1e-300));
     if (c < best_cost) {
       best_cost = c;
-      best = x;
+      best = s.starts[i];
     }
   }
   return best;
@@ -181,9 +213,11 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
   joint.effects = {fittedEffectOf(cand)};
   long sims = 0;  // beyond the problems' own: pds_fit's joint fit, the start-state runs
   LmResult fit;
+  StartScan joint_scan;
   try {
+    joint_scan = scanStarts(joint, cand);
     double largest_change = 0.0;
-    const std::vector<double> start = bestStart(joint, cand, s.cost_before, largest_change);
+    const std::vector<double> start = bestStart(joint_scan, joint.flights(), {}, s.cost_before, largest_change);
     if (largest_change < kInertRelativeChange && nt == 0 && !s.joint_fit) {
       // Across its whole range the candidate leaves the cost as it is (e.g. a stage these flights'
       // effect-sensitive channels never see): nothing to fit, no gain to judge.
@@ -269,9 +303,18 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
       // the test part: along a direction the training flights do not see, a fit started there keeps
       // the test part's value, and the "held-out" gain is in-sample. A training part that cannot
       // see the candidate at all gives it no value: the test part is predicted without it (no gain,
-      // no subset estimate).
+      // no subset estimate). Its start comes from the joint scan's runs of its flights (the joint
+      // problem flies every flight in order: a flight's index is its position there), except on
+      // pds_fit's table, which the joint scan did not fly.
+      std::optional<StartScan> own_scan;
+      std::vector<std::size_t> positions = sp.train;
+      if (held_table) {
+        own_scan = scanStarts(train, cand);
+        std::iota(positions.begin(), positions.end(), std::size_t{0});
+      }
       double train_change = 0.0;
-      const std::vector<double> train_start = bestStart(train, cand, sp.train_base_cost, train_change);
+      const std::vector<double> train_start =
+          bestStart(own_scan ? *own_scan : joint_scan, positions, sp.train_masks, sp.train_base_cost, train_change);
       if (train_change < kInertRelativeChange) {
         sims += train.simulations();
         continue;

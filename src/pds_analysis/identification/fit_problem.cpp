@@ -77,25 +77,30 @@ std::vector<dynamics::EffectSpec> FitProblem::effectsAt(const std::vector<double
   return out;
 }
 
-bool FitProblem::residuals(const std::vector<double>& x, std::vector<double>& r, int threads) const {
+std::vector<std::optional<std::vector<double>>> FitProblem::flightResiduals(const std::vector<double>& x, int threads) const {
   if (x.size() != size()) throw std::logic_error("FitProblem: " + std::to_string(x.size()) + " values for " + std::to_string(size()) + " parameters");
   // The table is built only where the problem changes it: else each flight keeps its own.
   const bool own_table = !table.empty() || base_table;
   std::optional<aero::AeroTable> t;
   if (own_table) t = tableAt(x);
   const std::vector<dynamics::EffectSpec> extra = effectsAt(x);
-  std::vector<std::vector<double>> per(flights_.size());
-  std::vector<char> ok(flights_.size(), 1);
+  std::vector<std::optional<std::vector<double>>> per(flights_.size());
   parallelFor(flights_.size(), threads, [&](std::size_t k) {
-    ok[k] = view_->residuals(flights_[k], extra, t ? &*t : nullptr, per[k]) ? 1 : 0;
+    std::vector<double> r;
+    if (view_->residuals(flights_[k], extra, t ? &*t : nullptr, r)) per[k] = std::move(r);
   });
   *evaluations_ += static_cast<long>(flights_.size());
+  return per;
+}
+
+bool FitProblem::residuals(const std::vector<double>& x, std::vector<double>& r, int threads) const {
+  const std::vector<std::optional<std::vector<double>>> per = flightResiduals(x, threads);
   r.clear();
   for (std::size_t k = 0; k < flights_.size(); ++k) {
-    if (!ok[k]) return false;
+    if (!per[k]) return false;
     const std::vector<char>* mask = masks_.empty() ? nullptr : masks_[k];
-    if (mask && mask->size() != per[k].size()) throw std::logic_error("FitProblem: a mask of another length than its flight's residuals");
-    for (std::size_t i = 0; i < per[k].size(); ++i) r.push_back(!mask || (*mask)[i] ? per[k][i] : 0.0);
+    if (mask && mask->size() != per[k]->size()) throw std::logic_error("FitProblem: a mask of another length than its flight's residuals");
+    for (std::size_t i = 0; i < per[k]->size(); ++i) r.push_back(!mask || (*mask)[i] ? (*per[k])[i] : 0.0);
   }
   return true;
 }

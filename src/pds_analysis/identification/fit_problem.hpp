@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,7 +48,9 @@ class FitProblem {
 
   aero::AeroTable tableAt(const std::vector<double>& x) const;
   std::vector<dynamics::EffectSpec> effectsAt(const std::vector<double>& x) const;  // held, then fitted
-  // The data rows (the used flights' residuals, stacked in order), flights on up to `threads` threads.
+  // Each used flight's residuals, unmasked (none where that flight diverges), on up to `threads` threads.
+  std::vector<std::optional<std::vector<double>>> flightResiduals(const std::vector<double>& x, int threads = 1) const;
+  // The data rows (the used flights' residuals, masked and stacked in order).
   bool residuals(const std::vector<double>& x, std::vector<double>& r, int threads = 1) const;
   double cost(const std::vector<double>& x) const;  // of the data rows; infinite where it diverges
   // For levenbergMarquardt: the data rows, then a row per table prior; finite-difference steps fdSteps().
