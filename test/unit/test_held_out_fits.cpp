@@ -3,11 +3,14 @@
 // candidate takes most of the cost, held out it must take nothing: fitted on the short flight it has
 // no value (that flight cannot see it), fitted on the long one it cannot act on the short one. A fit
 // that started from the joint fit (which has seen both) would keep the long flight's value and
-// report its in-sample gain as held out.
+// report its in-sample gain as held out. The candidate names the short flight as one it cannot act
+// on, and the explanation says so.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "diagnosis_test_support.hpp"
 
@@ -39,6 +42,10 @@ TEST(HeldOutFits, AnEffectOnlyOneFlightSeesGainsNothingHeldOut) {
   EXPECT_GT(v.cost_reduction_pct, 50.0) << "in sample, the spike the long flight carries";
   EXPECT_LT(std::abs(v.held_out_reduction_pct), 1.0) << "held out, neither flight can confirm the other";
   EXPECT_FALSE(v.significant);
+  EXPECT_EQ(v.blind_flights, std::vector<std::size_t>{1}) << "the short flight cannot see it";
+  ASSERT_EQ(r.flight_names.size(), 2u);
+  EXPECT_EQ(r.verdict, analysis::Verdict::kUnexplained);
+  EXPECT_NE(r.explanation.find("cannot act on " + r.flight_names[1]), std::string::npos) << r.explanation;
   std::printf("in sample %.1f %%, held out %.3g %%, delta_CD %.3g\n", v.cost_reduction_pct, v.held_out_reduction_pct,
               test::estimateOf(v, "delta_CD"));
 }

@@ -114,6 +114,22 @@ double scanCost(const StartScan& s, std::size_t i, const std::vector<std::size_t
   return c;
 }
 
+// The flights whose cost is the same at every start of the scan (none where a start diverges on it).
+std::vector<std::size_t> blindFlights(const StartScan& s) {
+  std::vector<std::size_t> blind;
+  const std::size_t n = s.runs.empty() ? 0 : s.runs.front().size();
+  for (std::size_t f = 0; f < n; ++f) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t i = 0; i < s.starts.size(); ++i) {
+      const double c = scanCost(s, i, {f}, {});
+      lo = std::min(lo, c);
+      hi = std::max(hi, c);
+    }
+    if (std::isfinite(hi) && hi - lo <= kInertRelativeChange * std::max(hi, 1e-300)) blind.push_back(f);
+  }
+  return blind;
+}
+
 // The best of the scan's starts over those flights. `largest_change`: the largest relative change of
 // the cost against `base_cost` over the starts (infinite where one diverges).
 std::vector<double> bestStart(const StartScan& s, const std::vector<std::size_t>& flights, const std::vector<std::vector<char>>& masks,
@@ -230,6 +246,10 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
       }
       scoreCandidate(v, {}, opt);
       return v;
+    }
+    if (joint.flights().size() >= 2) {
+      const std::vector<std::size_t> blind = blindFlights(joint_scan);
+      if (blind.size() < joint.flights().size()) v.blind_flights = blind;
     }
     if (s.joint_fit) {
       fit = s.joint_fit(cand, start, v);

@@ -380,6 +380,22 @@ void concludeDiagnosis(DiagnosisResult& res, const DiagnosisOptions& opt) {
   if (res.aero_refit.done)
     why << " (judged against the table refitted alone: cost " << res.aero_refit.cost_prior_table << " with the prior table, "
         << res.aero_refit.cost_refitted << " refitted, " << res.aero_refit.coefficients.size() << " entries)";
+  if (res.verdict == Verdict::kUnexplained) {
+    // Held out, a flight a candidate cannot act on cannot confirm what it does on the others: say
+    // which of those candidates removes most in sample, and which flights cannot see it.
+    const CandidateVerdict* partial = nullptr;
+    for (const CandidateVerdict& v : res.ranking)
+      if (!v.failed && !v.blind_flights.empty() && v.cost_reduction_pct > 0.0 &&
+          (!partial || v.cost_reduction_pct > partial->cost_reduction_pct))
+        partial = &v;
+    if (partial) {
+      why << "; " << partial->candidate.label << " removes " << partial->cost_reduction_pct
+          << "% of the cost in sample but cannot act on";
+      for (std::size_t k : partial->blind_flights)
+        why << " " << (k < res.flight_names.size() ? res.flight_names[k] : "flight " + std::to_string(k + 1));
+      why << ": held out, no other flight can confirm it (a drop that reaches where it acts on the others could)";
+    }
+  }
   res.explanation = why.str();
 }
 
@@ -418,6 +434,7 @@ DiagnosisResult diagnose(const std::vector<DiagnosisFlight>& given, const Diagno
     res.cost_before += f.cost_before;
     res.noise_cost += f.noise_cost;
     res.flight_cost_before.push_back(f.cost_before);
+    res.flight_names.push_back(f.target.name);
     stages = std::max(stages, f.target.stage_count);
   }
   std::vector<OutputErrorFlight> seen;

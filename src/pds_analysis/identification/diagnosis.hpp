@@ -141,6 +141,9 @@ struct CandidateVerdict {
   bool failed = false;
   std::string failure;
   bool inert = false;  // the candidate does not change the cost anywhere in its range: not fitted
+  // The flights (indices) whose cost it leaves as it is over its whole range, the others' not
+  // (two flights or more): held out, they cannot confirm what it does on the others.
+  std::vector<std::size_t> blind_flights;
   long simulations = 0;
   long diverged_evaluations = 0;  // parameter sets where the model diverged: counted as infinite cost
   std::vector<double> lm_cost_history;
@@ -170,6 +173,7 @@ struct DiagnosisResult {
   // quasi-steady, point-mass approximations); the verdict compares the cost above it with the noise.
   double view_floor_cost = 0.0;
   std::vector<double> flight_cost_before;
+  std::vector<std::string> flight_names;  // in the flights' order (what blind_flights indexes)
   std::vector<CandidateVerdict> ranking;  // best first
   // The second view this verdict combined with (combinesViews), and its cost before.
   std::optional<DiagnosisDomain> combined_with;

@@ -110,6 +110,7 @@ DiagnosisResult diagnoseEquationError(const std::vector<DiagnosisFlight>& given,
     double c = 0.0;
     for (double x : r) c += x * x;
     res.flight_cost_before.push_back(c);
+    res.flight_names.push_back(given[k].target.name);
     res.noise_cost += flights[k].noise_cost;
     stages = std::max(stages, flights[k].stage_count);
   }

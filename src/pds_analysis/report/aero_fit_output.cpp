@@ -152,7 +152,7 @@ json aeroFitJson(const AeroFitRun& run) {
   j["effect_parameters"] = eff;
   if (run.judged) {
     json judged = json::array();
-    for (const CandidateVerdict& v : run.judged->ranking) judged.push_back(candidateJson(v));
+    for (const CandidateVerdict& v : run.judged->ranking) judged.push_back(candidateJson(v, run.judged->flight_names));
     j["judged"] = {{"view", "trajectory, the table refitted with each effect (pds_diagnose's judge)"},
                    {"explanation", run.judged->explanation},
                    {"candidates", judged}};

@@ -28,7 +28,7 @@ nlohmann::json pairs(const std::vector<std::pair<std::string, double>>& v) {
 }
 }  // namespace
 
-nlohmann::json candidateJson(const CandidateVerdict& v) {
+nlohmann::json candidateJson(const CandidateVerdict& v, const std::vector<std::string>& flight_names) {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, value] : v.candidate.settings) params[name] = value;
   nlohmann::json estimates = nlohmann::json::array();
@@ -61,6 +61,11 @@ nlohmann::json candidateJson(const CandidateVerdict& v) {
   }
   if (v.failed) j["failure"] = v.failure;
   if (v.inert) j["inert"] = "the cost does not change anywhere in the candidate's range: not fitted";
+  if (!v.blind_flights.empty()) {
+    nlohmann::json blind = nlohmann::json::array();
+    for (std::size_t k : v.blind_flights) blind.push_back(k < flight_names.size() ? flight_names[k] : std::to_string(k + 1));
+    j["blind_flights"] = blind;
+  }
   if (!v.acts.stages.empty())
     j["acts"] = {{"t_since_release_s", {v.acts.t_start_s, v.acts.t_end_s}},
                  {"stages", v.acts.stages},
@@ -98,7 +103,7 @@ nlohmann::json diagnosisJson(const DiagnosisResult& r, const std::vector<Diagnos
   }
   j["flights"] = fl;
   nlohmann::json ranking = nlohmann::json::array();
-  for (const CandidateVerdict& v : r.ranking) ranking.push_back(candidateJson(v));
+  for (const CandidateVerdict& v : r.ranking) ranking.push_back(candidateJson(v, r.flight_names));
   j["ranking"] = ranking;
   if (r.aero_refit.done)
     j["aero_refit"] = {{"cost_prior_table", r.aero_refit.cost_prior_table},
@@ -156,7 +161,7 @@ nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptio
   j["rounds"] = each;
   nlohmann::json found = nlohmann::json::array();
   for (std::size_t k = 0; k < rounds.found.size(); ++k) {
-    nlohmann::json v = candidateJson(rounds.found[k]);
+    nlohmann::json v = candidateJson(rounds.found[k], rounds.rounds.front().result.flight_names);
     v["round"] = k + 1;
     found.push_back(std::move(v));
   }
@@ -410,6 +415,11 @@ void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<Diag
     }
     if (v.failed) h << "failed: " << esc(v.failure);
     if (v.inert) h << "not fitted: the cost does not change anywhere in its range";
+    if (!v.blind_flights.empty()) {
+      h << "cannot act on";
+      for (std::size_t k : v.blind_flights) h << " " << esc(k < r.flight_names.size() ? r.flight_names[k] : std::to_string(k + 1));
+      h << " (held out, no other flight can confirm it)";
+    }
     h << "</td><td>" << cost(v.cost_before) << "</td><td>" << significantText(v.cost_after, 4, v.cost_before) << "</td><td>"
       << pct(v.cost_reduction_pct) << "</td><td>" << pct(v.held_out_reduction_pct) << "</td><td>";
     if (both) h << pct(v.second_view_held_out_pct) << "</td><td>" << pct(v.combined_held_out_pct) << "</td><td>";

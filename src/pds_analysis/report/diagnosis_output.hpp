@@ -15,8 +15,9 @@ nlohmann::json diagnosisJson(const DiagnosisResult& result, const std::vector<Di
 // The rounds: the last round's fields at the top level, then `rounds` (each round's), `found` (each
 // round's leader), `stop` and `trajectory_cost_by_round` (per flight, in --flight order: as given, then after each leader).
 nlohmann::json diagnosisJson(const DiagnosisRounds& rounds, const DiagnosisOptions& options);
-// One judged candidate, as in a ranking of diagnosis.json (pds_fit's fit.json `judged` too).
-nlohmann::json candidateJson(const CandidateVerdict& v);
+// One judged candidate, as in a ranking of diagnosis.json (pds_fit's fit.json `judged` too);
+// `flight_names` name its blind flights.
+nlohmann::json candidateJson(const CandidateVerdict& v, const std::vector<std::string>& flight_names);
 // `effects:` overlay adding every effect found, in order (empty text when nothing was found).
 std::string foundOverlayYaml(const DiagnosisRounds& rounds, const std::string& provenance);
 // The bar chart of round `round`'s candidates (1-based), drawn by scripts/plot_diagnosis.py.
