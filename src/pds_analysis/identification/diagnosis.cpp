@@ -391,8 +391,7 @@ void concludeDiagnosis(DiagnosisResult& res, const DiagnosisOptions& opt) {
     if (partial) {
       why << "; " << partial->candidate.label << " removes " << partial->cost_reduction_pct
           << "% of the cost in sample but cannot act on";
-      for (std::size_t k : partial->blind_flights)
-        why << " " << (k < res.flight_names.size() ? res.flight_names[k] : "flight " + std::to_string(k + 1));
+      for (std::size_t k : partial->blind_flights) why << " " << res.flight_names.at(k);
       why << ": held out, no other flight can confirm it (a drop that reaches where it acts on the others could)";
     }
   }

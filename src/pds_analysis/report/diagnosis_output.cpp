@@ -63,7 +63,7 @@ nlohmann::json candidateJson(const CandidateVerdict& v, const std::vector<std::s
   if (v.inert) j["inert"] = "the cost does not change anywhere in the candidate's range: not fitted";
   if (!v.blind_flights.empty()) {
     nlohmann::json blind = nlohmann::json::array();
-    for (std::size_t k : v.blind_flights) blind.push_back(k < flight_names.size() ? flight_names[k] : std::to_string(k + 1));
+    for (std::size_t k : v.blind_flights) blind.push_back(flight_names.at(k));
     j["blind_flights"] = blind;
   }
   if (!v.acts.stages.empty())
@@ -417,7 +417,7 @@ void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<Diag
     if (v.inert) h << "not fitted: the cost does not change anywhere in its range";
     if (!v.blind_flights.empty()) {
       h << "cannot act on";
-      for (std::size_t k : v.blind_flights) h << " " << esc(k < r.flight_names.size() ? r.flight_names[k] : std::to_string(k + 1));
+      for (std::size_t k : v.blind_flights) h << " " << esc(r.flight_names.at(k));
       h << " (held out, no other flight can confirm it)";
     }
     h << "</td><td>" << cost(v.cost_before) << "</td><td>" << significantText(v.cost_after, 4, v.cost_before) << "</td><td>"
