@@ -32,7 +32,8 @@ struct CaseTwins {
 };
 CaseTwins generateTwins(const Bench& bench, const BenchCase& c, const std::filesystem::path& work);
 
-// Flies the case's drops with and without its effects (generateTwins) and measures each. Throws std::runtime_error when the model as given diverges on a drop.
+// Flies the case's drops with and without its effects (generateTwins) and measures each. Throws
+// std::runtime_error when the model as given diverges on a drop.
 std::vector<DropFootprint> caseFootprint(const Bench& bench, const BenchCase& c, const pds::dynamics::Scenario& base,
                                          const std::filesystem::path& work);
 

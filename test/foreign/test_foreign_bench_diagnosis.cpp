@@ -4,8 +4,8 @@
 // hit is round 1's significant leader): about 6 min on 2 cores; scripts/run_foreign_bench.sh makes
 // the full table in rounds. Asserted: nothing found on the two cases that expect nothing (the null
 // and the effect no candidate models), no effect case naming an effect it does not hide, and at
-// least kHitFloor cases whose first found effect is an expected one: the count measured in doc/foreign_bench.md, a floor to raise as the diagnosis
-// improves (issue 15 asks for 8 of 8).
+// least kHitFloor cases whose first found effect is an expected one: the count measured in
+// doc/foreign_bench.md, a floor to raise as the diagnosis improves (issue 15 asks for 8 of 8).
 #include <gtest/gtest.h>
 
 #include <algorithm>

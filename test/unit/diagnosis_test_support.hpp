@@ -29,11 +29,15 @@ inline replay::DropRecord syntheticFlight(dynamics::Scenario truth, const std::v
   return rec;
 }
 
-// The variants (default: both trims, P3D5-like low and P3D3-like high) with the same hidden effects,
-// each with its own noise, prepared for the diagnosis against `base`.
-inline std::vector<analysis::DiagnosisFlight> hiddenEffectFlights(
-    const std::vector<dynamics::EffectSpec>& hidden, const dynamics::Scenario& base, const analysis::CompareOptions& o,
-    const std::vector<std::string>& variants = {"p3d5_like.yaml", "p3d3_like_pitch.yaml"}) {
+// Both trims: the P3D5-like drop (low) and the P3D3-like one (high).
+inline const std::vector<std::string> kBothTrims = {"p3d5_like.yaml", "p3d3_like_pitch.yaml"};
+
+// The variants with the same hidden effects, each with its own noise, prepared for the diagnosis
+// against `base`.
+inline std::vector<analysis::DiagnosisFlight> hiddenEffectFlights(const std::vector<dynamics::EffectSpec>& hidden,
+                                                                  const dynamics::Scenario& base,
+                                                                  const analysis::CompareOptions& o,
+                                                                  const std::vector<std::string>& variants = kBothTrims) {
   std::vector<analysis::DiagnosisFlight> out;
   std::uint64_t seed = 100;
   for (const std::string& v : variants)

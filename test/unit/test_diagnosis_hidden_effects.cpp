@@ -16,7 +16,7 @@ struct HiddenCase {
   std::string name;
   dynamics::EffectSpec hidden;
   std::string checked_parameter;
-  std::vector<std::string> variants = {"p3d5_like.yaml", "p3d3_like_pitch.yaml"};
+  std::vector<std::string> variants = test::kBothTrims;
 };
 
 std::ostream& operator<<(std::ostream& o, const HiddenCase& c) { return o << c.name; }

@@ -5,7 +5,6 @@
 #include <map>
 #include <numeric>
 #include <optional>
-#include <stdexcept>
 
 #include "pds_common/angles.hpp"
 #include "pds_common/error_text.hpp"
@@ -102,15 +101,14 @@ StartScan scanStarts(const FitProblem& p, const EffectCandidate& cand) {
 // Start i's cost over some of the scanned problem's flights (positions in its flights), each with
 // its mask or none; infinite where one of them diverges.
 double scanCost(const StartScan& s, std::size_t i, const std::vector<std::size_t>& flights, const std::vector<std::vector<char>>& masks) {
-  double c = 0.0;
+  std::vector<double> rows;
   for (std::size_t j = 0; j < flights.size(); ++j) {
     const std::optional<std::vector<double>>& r = s.runs[i].at(flights[j]);
     if (!r) return INFINITY;
-    const std::vector<char>* mask = masks.empty() ? nullptr : &masks[j];
-    if (mask && mask->size() != r->size()) throw std::logic_error("start scan: a mask of another length than its flight's residuals");
-    for (std::size_t e = 0; e < r->size(); ++e)
-      if (!mask || (*mask)[e]) c += (*r)[e] * (*r)[e];
+    appendMasked(*r, masks.empty() ? nullptr : &masks[j], rows);
   }
+  double c = 0.0;
+  for (double v : rows) c += v * v;
   return c;
 }
 
@@ -247,10 +245,9 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
       scoreCandidate(v, {}, opt);
       return v;
     }
-    if (joint.flights().size() >= 2) {
-      const std::vector<std::size_t> blind = blindFlights(joint_scan);
-      if (blind.size() < joint.flights().size()) v.blind_flights = blind;
-    }
+    // Listed only when some flights are blind, not all (then the candidate acts on none).
+    if (const std::vector<std::size_t> blind = blindFlights(joint_scan); blind.size() < joint.flights().size())
+      v.blind_flights = blind;
     if (s.joint_fit) {
       fit = s.joint_fit(cand, start, v);
       sims += fit.evaluations;

@@ -377,13 +377,14 @@ void concludeDiagnosis(DiagnosisResult& res, const DiagnosisOptions& opt) {
     why << "; uncalibrated: fixed thresholds (z >= " << opt.significance_z << ", held out >= "
         << opt.min_held_out_reduction_pct << "%) set on pds_sim's own flights";
   }
-  if (res.aero_refit.done)
+  if (res.aero_refit.done) {
     why << " (judged against the table refitted alone: cost " << res.aero_refit.cost_prior_table << " with the prior table, "
-        << res.aero_refit.cost_refitted << " refitted, " << res.aero_refit.coefficients.size() << " entries"
-        << (res.domain == DiagnosisDomain::kEquationError
-                ? std::string(")")
-                : std::string("; the held-out scores keep each candidate's joint table, fitted to every flight, the held-out "
-                              "one included, so they overstate its gain: doc/diagnosis.md)"));
+        << res.aero_refit.cost_refitted << " refitted, " << res.aero_refit.coefficients.size() << " entries";
+    if (res.domain != DiagnosisDomain::kEquationError)
+      why << "; the held-out scores keep each candidate's joint table, fitted to every flight, the held-out one included, "
+             "so they overstate its gain: doc/diagnosis.md";
+    why << ")";
+  }
   if (res.verdict == Verdict::kUnexplained) {
     // Held out, a flight a candidate cannot act on cannot confirm what it does on the others: say
     // which of those candidates removes most in sample, and which flights cannot see it.

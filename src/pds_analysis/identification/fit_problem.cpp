@@ -93,14 +93,17 @@ std::vector<std::optional<std::vector<double>>> FitProblem::flightResiduals(cons
   return per;
 }
 
+void appendMasked(const std::vector<double>& r, const std::vector<char>* mask, std::vector<double>& out) {
+  if (mask && mask->size() != r.size()) throw std::logic_error("FitProblem: a mask of another length than its flight's residuals");
+  for (std::size_t i = 0; i < r.size(); ++i) out.push_back(!mask || (*mask)[i] ? r[i] : 0.0);
+}
+
 bool FitProblem::residuals(const std::vector<double>& x, std::vector<double>& r, int threads) const {
   const std::vector<std::optional<std::vector<double>>> per = flightResiduals(x, threads);
   r.clear();
   for (std::size_t k = 0; k < flights_.size(); ++k) {
     if (!per[k]) return false;
-    const std::vector<char>* mask = masks_.empty() ? nullptr : masks_[k];
-    if (mask && mask->size() != per[k]->size()) throw std::logic_error("FitProblem: a mask of another length than its flight's residuals");
-    for (std::size_t i = 0; i < per[k]->size(); ++i) r.push_back(!mask || (*mask)[i] ? (*per[k])[i] : 0.0);
+    appendMasked(*per[k], masks_.empty() ? nullptr : masks_[k], r);
   }
   return true;
 }

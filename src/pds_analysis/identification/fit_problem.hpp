@@ -66,6 +66,10 @@ class FitProblem {
   std::shared_ptr<std::atomic<long>> evaluations_;
 };
 
+// Appends a flight's residuals to `out`, an entry its mask (null: none) leaves out as zero; throws
+// std::logic_error when the mask's length is not the residuals'.
+void appendMasked(const std::vector<double>& r, const std::vector<char>* mask, std::vector<double>& out);
+
 // An effect candidate's fitted parameters as pds_fit's effect (the same names, bounds and start).
 FittedEffect fittedEffectOf(const EffectCandidate& c);
 // And back: pds_fit's effect (a bounds file's `effects:` entry) as a candidate for the judge, its
