@@ -46,3 +46,9 @@ catkin_add_gtest(test_bench_footprint ${PROJECT_SOURCE_DIR}/test/foreign/test_be
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_bench_footprint pds_foreign_footprint ${GTEST_MAIN_LIBRARIES})
 target_compile_definitions(test_bench_footprint PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The candidate judge's in-sample fit on the bench's drag-spike pair (about 6 s on 2 cores).
+catkin_add_gtest(test_foreign_joint_fit ${PROJECT_SOURCE_DIR}/test/foreign/test_foreign_joint_fit.cpp
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_foreign_joint_fit pds_foreign pds_analysis ${GTEST_MAIN_LIBRARIES})
+target_compile_definitions(test_foreign_joint_fit PRIVATE PDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -28,7 +28,7 @@ presence_offsets:  # fitted value - null value of each presence parameter, per n
   "apparent_mass": {k: [0.0388, 0.1639, 0, 0.05176, 0, 0.346, 0.1991, 0, 0, 0, 0.04128, 0.1052]}
   "inflation_lag": {tau_s: [0.6991, 0.8579, 0.7002, 0.8139, 0.6877, 1.599, 1.064, 0.683, 0.6896, 0.8143, 0.6953, 0.7435]}
   "pitch_damping": {delta_Cm_q: [0.0557, 0.3242, -0.1677, 0.08993, -0.07574, 0.7751, 0.3997, -0.1983, -0.08462, -0.1027, 0.072, 0.1958]}
-  "stage_drag_spike(stage=1)": {delta_CD: [0, 0, 0.5, 0, 0.000133, 0, 0, 0.001613, 0, 0.0003232, 0, 0]}
+  "stage_drag_spike(stage=1)": {delta_CD: [0, 0, 0.5, 0, 0.000133, 0, 0, 0.001613, 0, 0.001327, 0, 0]}
   "stage_drag_spike(stage=2)": {delta_CD: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]}
   "stage_drag_spike(stage=3)": {delta_CD: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]}
   "stage_drag_spike(stage=4)": {delta_CD: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]}

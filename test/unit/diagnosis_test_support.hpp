@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "pds_analysis/identification/diagnosis.hpp"
+#include "pds_analysis/identification/effect_candidates.hpp"
 #include "pds_analysis/comparison/sensor_noise.hpp"
 #include "pds_analysis/comparison/simulated_record.hpp"
 
@@ -47,6 +48,14 @@ inline std::vector<analysis::DiagnosisFlight> hiddenEffectFlights(const std::vec
 
 inline dynamics::EffectSpec effect(const std::string& id, std::vector<std::pair<std::string, double>> params) {
   return {id, std::move(params)};
+}
+
+// The one candidate of a five-stage model with this label (e.g. "stage_drag_spike(stage=2)"), as
+// DiagnosisOptions::candidates; empty when there is none.
+inline std::vector<analysis::EffectCandidate> onlyCandidate(const std::string& effect, const std::string& label) {
+  for (const analysis::EffectCandidate& c : analysis::enumerateCandidates(5, {effect}, {}))
+    if (c.label == label) return {c};
+  return {};
 }
 
 inline double estimateOf(const analysis::CandidateVerdict& v, const std::string& name) {

@@ -47,8 +47,7 @@ TEST(HeldOutFits, AnEffectOnlyOneFlightSeesGainsNothingHeldOut) {
   std::vector<analysis::DiagnosisFlight> flights;
   flights.push_back(analysis::prepareDiagnosisFlight(base, test::syntheticFlight(test::configScenario("p3d5_like.yaml"), hidden, 300), opt.compare));
   flights.push_back(analysis::prepareDiagnosisFlight(base, test::syntheticFlight(short_drop, hidden, 301), opt.compare));
-  for (const analysis::EffectCandidate& c : analysis::enumerateCandidates(5, {"stage_drag_spike"}, {}))
-    if (c.label == "stage_drag_spike(stage=5)") opt.candidates = {c};
+  opt.candidates = test::onlyCandidate("stage_drag_spike", "stage_drag_spike(stage=5)");
   ASSERT_EQ(opt.candidates.size(), 1u);
 
   const analysis::DiagnosisResult r = analysis::diagnose(flights, opt);
@@ -82,8 +81,7 @@ TEST(HeldOutFits, WithTheTableRefittedAnAbsentEffectGainsNothing) {
     s.aero = truth;
     flights.push_back(analysis::prepareDiagnosisFlight(base, test::syntheticFlight(s, {}, seed++), opt.compare));
   }
-  for (const analysis::EffectCandidate& c : analysis::enumerateCandidates(5, {"stage_drag_spike"}, {}))
-    if (c.label == "stage_drag_spike(stage=1)") opt.candidates = {c};
+  opt.candidates = test::onlyCandidate("stage_drag_spike", "stage_drag_spike(stage=1)");
   ASSERT_EQ(opt.candidates.size(), 1u);
 
   const analysis::DiagnosisResult r = analysis::diagnose(flights, opt);

@@ -151,8 +151,8 @@ TEST(NullCalibration, ModelFormOffsetsWidenOnlyTheirPresenceParameter) {
     return v;
   };
   analysis::CandidateVerdict lag = verdict("inflation_lag"), other = verdict("pitch_damping");
-  analysis::scoreCandidate(lag, {}, o);
-  analysis::scoreCandidate(other, {}, o);
+  analysis::scoreCandidate(lag, o);
+  analysis::scoreCandidate(other, o);
   EXPECT_NEAR(lag.params[0].model_form_std_error, model_form, 1e-12);
   EXPECT_NEAR(lag.params[0].std_error, std::hypot(0.1, model_form), 1e-12);
   EXPECT_NEAR(lag.params[0].z, 1.0 / std::hypot(0.1, model_form), 1e-9);

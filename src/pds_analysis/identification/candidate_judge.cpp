@@ -166,6 +166,36 @@ bool allResiduals(const ResidualView& view, const std::vector<dynamics::EffectSp
   }
   return true;
 }
+
+// The joint fit starts from the scan's best start and can stop in a local minimum that a held-out
+// fit, from its own flights' best start, went past. Restarts it (nuisance entries where it left
+// them) from the held-out estimate that costs all of its flights least, when that is below the
+// fit's cost by more than lm's tolerance, and keeps lm's end when its objective ends lower.
+// Returns the restart's diverged evaluations.
+long restartFromHeldOut(const FitProblem& joint, const std::vector<CandidateVerdict::HeldOutEstimate>& estimates, const LmOptions& lm,
+                        LmResult& fit, bool& restarted) {
+  const auto nt = static_cast<long>(joint.table.size());
+  const double fit_cost = nt > 0 ? joint.cost(fit.x) : fit.cost;
+  std::vector<double> best_start;
+  double best_cost = fit_cost * (1.0 - lm.relative_cost_tolerance);
+  for (const CandidateVerdict::HeldOutEstimate& e : estimates) {
+    std::vector<double> x(fit.x.begin(), fit.x.begin() + nt);
+    x.insert(x.end(), e.values.begin(), e.values.end());
+    const double c = joint.cost(x);
+    if (c < best_cost) {
+      best_cost = c;
+      best_start = std::move(x);
+    }
+  }
+  if (best_start.empty()) return 0;
+  LmResult again = levenbergMarquardt(joint.lm(best_start), lm);
+  const long failed = again.failed_evaluations;
+  if (again.cost < fit.cost) {
+    fit = std::move(again);
+    restarted = true;
+  }
+  return failed;
+}
 }  // namespace
 
 void keepLargestConfounding(std::vector<std::pair<std::string, double>>& v) {
@@ -247,7 +277,7 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
         const FittedParameter& fp = cand.fitted[i];
         v.params.push_back({fp.name, fp.unit, start[i], NAN, fp.null_value, false, NAN});
       }
-      scoreCandidate(v, {}, opt);
+      scoreCandidate(v, opt);
       return v;
     }
     // Listed only when some flights are blind, not all (then the candidate acts on none).
@@ -270,51 +300,7 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
     v.simulations = joint.simulations() + sims;
     return v;
   }
-  const std::size_t at = s.joint_fit ? 0 : nt;  // the effect's parameters in fit.x
-  const std::vector<double> theta(fit.x.begin() + static_cast<long>(at), fit.x.begin() + static_cast<long>(at + ne));
   v.diverged_evaluations = fit.failed_evaluations;
-  if (s.joint_fit) {
-    // pds_fit's cost is the free flight's: the view's is taken with the joint table.
-    joint.base_table = &v.table;
-    v.cost_after = joint.cost(theta);
-  } else {
-    v.cost_after = nt > 0 ? joint.cost(fit.x) : fit.cost;  // the data's cost: lm's includes the priors' rows
-  }
-  v.lm_cost_history = fit.cost_history;
-  v.cost_reduction_pct = s.cost_before > 0.0 ? 100.0 * (s.cost_before - v.cost_after) / s.cost_before : 0.0;
-  // The state each run starts from is the record's, noise and all; with the table fitted jointly
-  // the Jacobian also holds the table's columns, and this part is not measured.
-  std::vector<double> start_var;
-  if (s.start_state_variance && nt == 0 && !s.joint_fit) start_var = s.start_state_variance(cand.spec(theta), fit, sims);
-  for (std::size_t i = 0; i < ne; ++i) {
-    const FittedParameter& fp = cand.fitted[i];
-    ParameterEstimate pe{fp.name, fp.unit, theta[i], fit.std_error[at + i], fp.null_value, fit.at_bound[at + i], NAN};
-    if (i < start_var.size()) {
-      pe.start_state_std_error = std::sqrt(start_var[i]);
-      pe.std_error = std::hypot(pe.std_error, pe.start_state_std_error);
-    }
-    if (fp.tests_presence) pe.z = std::abs(pe.value - fp.null_value) / std::max(pe.std_error, 1e-300);
-    v.params.push_back(pe);
-  }
-  if (nt > 0) {
-    // The nuisance table stays the view's: not flagged aero_refitted, so the overlay adds only the
-    // effect and the simulated before/after keeps the scenario's table.
-    v.table = joint.tableAt(fit.x);
-    const Eigen::MatrixXd& cov = fit.covariance;
-    if (cov.rows() == static_cast<Eigen::Index>(nt + ne))
-      for (std::size_t k = 0; k < nt; ++k) {
-        double best = 0.0;
-        const auto a = static_cast<Eigen::Index>(k);
-        for (std::size_t j = 0; j < ne; ++j) {
-          const auto b = static_cast<Eigen::Index>(nt + j);
-          const double c = std::abs(cov(a, b)) / std::sqrt(cov(a, a) * cov(b, b));
-          if (std::isfinite(c)) best = std::max(best, c);
-        }
-        v.confounded.emplace_back(s.nuisance_table[k].entry.name, best);
-      }
-    keepLargestConfounding(v.confounded);
-  }
-
   // Held out: the candidate fitted (with the nuisance entries) without the test part, then the test
   // part scored with the candidate held at those values (the nuisance entries refitted there alone),
   // against the base model's score there. With pds_fit's table (--refit-aero), a split that holds out
@@ -326,7 +312,6 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
   const aero::AeroTable* joint_table = s.joint_fit ? &v.table : nullptr;
   LmOptions lm = quietLm(opt);
   if (view.simulationsPerEvaluation() > 0) lm.max_iterations = std::min(kHeldOutIterations, opt.lm.max_iterations);
-  std::vector<std::vector<double>> subset_estimates;
   double reduction_sum = 0.0;
   try {
     for (const HeldOutSplit& sp : s.splits) {
@@ -369,7 +354,7 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
         th.assign(ft.x.begin() + static_cast<long>(nt), ft.x.end());
         v.diverged_evaluations += ft.failed_evaluations;
       }
-      subset_estimates.push_back(th);
+      v.held_out_estimates.push_back({sp.train, th});
       FitProblem test(view, sp.test, pointers(sp.test_masks));
       test.table = s.nuisance_table;
       test.held = {cand.spec(th)};
@@ -380,13 +365,71 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
     }
   } catch (const std::exception& e) {  // a held-out fit the model cannot start: this candidate only
     v.failed = true;
+    v.cost_after = s.cost_before;
     v.failure = std::string("held-out fit: ") + e.what();
     v.simulations = joint.simulations() + sims;
     return v;
   }
+  // The in-sample estimate is the lowest cost the judge found (not with pds_fit's table: each
+  // restart there would be another table fit).
+  if (!s.joint_fit) {
+    try {
+      v.diverged_evaluations += restartFromHeldOut(joint, v.held_out_estimates, quietLm(opt), fit, v.restarted_from_held_out);
+    } catch (const std::exception& e) {
+      v.failed = true;
+      v.cost_after = s.cost_before;
+      v.failure = std::string("restart from a held-out estimate: ") + e.what();
+      v.simulations = joint.simulations() + sims;
+      return v;
+    }
+  }
+  const std::size_t at = s.joint_fit ? 0 : nt;  // the effect's parameters in fit.x
+  const std::vector<double> theta(fit.x.begin() + static_cast<long>(at), fit.x.begin() + static_cast<long>(at + ne));
+  if (s.joint_fit) {
+    // pds_fit's cost is the free flight's: the view's is taken with the joint table.
+    joint.base_table = &v.table;
+    v.cost_after = joint.cost(theta);
+  } else {
+    v.cost_after = nt > 0 ? joint.cost(fit.x) : fit.cost;  // the data's cost: lm's includes the priors' rows
+  }
+  v.lm_cost_history = fit.cost_history;
+  v.cost_reduction_pct = s.cost_before > 0.0 ? 100.0 * (s.cost_before - v.cost_after) / s.cost_before : 0.0;
+  // The state each run starts from is the record's, noise and all; with the table fitted jointly
+  // the Jacobian also holds the table's columns, and this part is not measured.
+  std::vector<double> start_var;
+  if (s.start_state_variance && nt == 0 && !s.joint_fit) start_var = s.start_state_variance(cand.spec(theta), fit, sims);
+  for (std::size_t i = 0; i < ne; ++i) {
+    const FittedParameter& fp = cand.fitted[i];
+    ParameterEstimate pe{fp.name, fp.unit, theta[i], fit.std_error[at + i], fp.null_value, fit.at_bound[at + i], NAN};
+    if (i < start_var.size()) {
+      pe.start_state_std_error = std::sqrt(start_var[i]);
+      pe.std_error = std::hypot(pe.std_error, pe.start_state_std_error);
+    }
+    if (fp.tests_presence) pe.z = std::abs(pe.value - fp.null_value) / std::max(pe.std_error, 1e-300);
+    v.params.push_back(pe);
+  }
+  if (nt > 0) {
+    // The nuisance table stays the view's: not flagged aero_refitted, so the overlay adds only the
+    // effect and the simulated before/after keeps the scenario's table.
+    v.table = joint.tableAt(fit.x);
+    const Eigen::MatrixXd& cov = fit.covariance;
+    if (cov.rows() == static_cast<Eigen::Index>(nt + ne))
+      for (std::size_t k = 0; k < nt; ++k) {
+        double best = 0.0;
+        const auto a = static_cast<Eigen::Index>(k);
+        for (std::size_t j = 0; j < ne; ++j) {
+          const auto b = static_cast<Eigen::Index>(nt + j);
+          const double c = std::abs(cov(a, b)) / std::sqrt(cov(a, a) * cov(b, b));
+          if (std::isfinite(c)) best = std::max(best, c);
+        }
+        v.confounded.emplace_back(s.nuisance_table[k].entry.name, best);
+      }
+    keepLargestConfounding(v.confounded);
+  }
+
   v.held_out_reduction_pct = s.splits.empty() ? 0.0 : reduction_sum / static_cast<double>(s.splits.size());
   v.simulations = joint.simulations() + sims;
-  scoreCandidate(v, subset_estimates, opt);
+  scoreCandidate(v, opt);
   return v;
 }
 

@@ -211,16 +211,15 @@ AeroFitOptions refitOptions(const DiagnosisOptions& opt, int threads) {
   return a;
 }
 
-void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>& subset_estimates,
-                    const DiagnosisOptions& opt) {
+void scoreCandidate(CandidateVerdict& v, const DiagnosisOptions& opt) {
   // The residual-based standard error (with the start state's part) misses what differs from flight
-  // to flight (wind, sensor biases, the model's mismatch): add the jackknife spread of the subset
-  // fits (Efron & Stein 1981).
-  const double g = static_cast<double>(subset_estimates.size());
+  // to flight (wind, sensor biases, the model's mismatch): add the jackknife spread of the held-out
+  // estimates (Efron & Stein 1981).
+  const double g = static_cast<double>(v.held_out_estimates.size());
   for (std::size_t i = 0; i < v.params.size() && g >= 2.0; ++i) {
     double mean = 0.0, ss = 0.0;
-    for (const auto& e : subset_estimates) mean += e[i] / g;
-    for (const auto& e : subset_estimates) ss += (e[i] - mean) * (e[i] - mean);
+    for (const auto& e : v.held_out_estimates) mean += e.values[i] / g;
+    for (const auto& e : v.held_out_estimates) ss += (e.values[i] - mean) * (e.values[i] - mean);
     const double jack_var = (g - 1.0) / g * ss;
     ParameterEstimate& pe = v.params[i];
     pe.std_error = std::sqrt(pe.std_error * pe.std_error + jack_var);

@@ -147,6 +147,14 @@ struct CandidateVerdict {
   long simulations = 0;
   long diverged_evaluations = 0;  // parameter sets where the model diverged: counted as infinite cost
   std::vector<double> lm_cost_history;
+  // Each held-out fit's estimate (the effect's parameters) and the flights it was fitted on (one
+  // flight: each half of its alternate windows); a training part the candidate cannot act on has none.
+  struct HeldOutEstimate {
+    std::vector<std::size_t> trained_on;
+    std::vector<double> values;
+  };
+  std::vector<HeldOutEstimate> held_out_estimates;
+  bool restarted_from_held_out = false;  // restarted from one of them, the joint fit ended lower
   bool aero_refitted = false;  // fitted jointly with the table (--refit-aero): `table` is that table
   aero::AeroTable table;
   WhereItActs acts;                                         // leader only
@@ -199,11 +207,11 @@ DiagnosisResult diagnoseEquationError(const std::vector<DiagnosisFlight>& flight
 std::vector<double> fittedValues(const CandidateVerdict& v);
 dynamics::EffectSpec fittedSpec(const CandidateVerdict& v);
 
-// The candidate judge's last step (candidate_judge.hpp). The jackknife spread of the subset fits
-// and (with a calibration that measured it) the model-form part added to the standard errors, then
-// the score and significance of `v` (its params and held-out reduction filled in).
-void scoreCandidate(CandidateVerdict& v, const std::vector<std::vector<double>>& subset_estimates,
-                    const DiagnosisOptions& options);
+// The candidate judge's last step (candidate_judge.hpp). The jackknife spread of the held-out
+// estimates and (with a calibration that measured it) the model-form part added to the standard
+// errors, then the score and significance of `v` (its params, held-out estimates and reduction
+// filled in).
+void scoreCandidate(CandidateVerdict& v, const DiagnosisOptions& options);
 void rankCandidates(std::vector<CandidateVerdict>& ranking);  // best first, failed last
 // Every candidate judged (in parallel, opt.threads, with a progress line each), then ranked.
 // `work` (optional, one per candidate): how long each takes, relatively; the longest are started

@@ -61,6 +61,17 @@ nlohmann::json candidateJson(const CandidateVerdict& v, const std::vector<std::s
   }
   if (v.failed) j["failure"] = v.failure;
   if (v.inert) j["inert"] = "the cost does not change anywhere in the candidate's range: not fitted";
+  if (!v.held_out_estimates.empty()) {
+    nlohmann::json held = nlohmann::json::array();
+    for (const CandidateVerdict::HeldOutEstimate& e : v.held_out_estimates) {
+      nlohmann::json trained_on = nlohmann::json::array(), values = nlohmann::json::object();
+      for (std::size_t k : e.trained_on) trained_on.push_back(flight_names.at(k));
+      for (std::size_t i = 0; i < e.values.size() && i < v.params.size(); ++i) values[v.params[i].name] = e.values[i];
+      held.push_back({{"trained_on", trained_on}, {"params", values}});
+    }
+    j["held_out_estimates"] = held;
+    j["restarted_from_held_out"] = v.restarted_from_held_out;
+  }
   if (!v.blind_flights.empty()) {
     nlohmann::json blind = nlohmann::json::array();
     for (std::size_t k : v.blind_flights) blind.push_back(flight_names.at(k));
@@ -444,7 +455,18 @@ void roundHtml(std::ostream& h, const DiagnosisResult& r, const std::vector<Diag
     h << "</li><li>confounded with table coefficients:";
     for (const auto& [entry, corr] : v.confounded) h << " " << esc(entry) << " (|corr| " << fixedText(corr, 2) << ")";
     if (v.confounded.empty()) h << " none";
-    h << "</li></ul><p>The overlay <code>overlay.yaml</code> adds it with these parameters.</p>";
+    h << "</li>";
+    // The held-out fits' values: flights that disagree say how far the estimate rests on one of them.
+    for (const CandidateVerdict::HeldOutEstimate& e : v.held_out_estimates) {
+      h << "<li>fitted on";
+      for (std::size_t k : e.trained_on) h << " " << esc(r.flight_names.at(k));
+      h << (flights.size() >= 2 ? " only:" : " (alternate windows):");
+      for (std::size_t i = 0; i < e.values.size() && i < v.params.size(); ++i)
+        h << (i ? ", " : " ") << esc(v.params[i].name) << " = " << significantText(e.values[i], 4);
+      h << "</li>";
+    }
+    if (v.restarted_from_held_out) h << "<li>restarted from a held-out fit's values, the joint fit ended lower</li>";
+    h << "</ul><p>The overlay <code>overlay.yaml</code> adds it with these parameters.</p>";
   }
   h << "<h3>Residual signature of the round's base model</h3><table><tr><th class=\"l\">where</th><th>cost</th></tr>";
   for (const auto* group : {&r.channel_cost, &r.stage_cost, &r.alpha_bin_cost})
