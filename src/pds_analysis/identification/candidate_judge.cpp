@@ -196,11 +196,70 @@ long restartFromHeldOut(const FitProblem& joint, const std::vector<CandidateVerd
   }
   return failed;
 }
+
+// The in-sample part of the verdict from the joint fit (with pds_fit's table: v.table, the joint
+// table): the view's cost after, the estimates with the start state's part of their errors, and
+// with nuisance entries their table and confounding.
+void recordInSample(const JudgeSetup& s, const EffectCandidate& cand, const LmResult& fit, FitProblem& joint,
+                    CandidateVerdict& v, long& sims) {
+  const std::size_t nt = s.nuisance_table.size(), ne = cand.fitted.size();
+  const std::size_t at = s.joint_fit ? 0 : nt;  // the effect's parameters in fit.x
+  const std::vector<double> theta(fit.x.begin() + static_cast<long>(at), fit.x.begin() + static_cast<long>(at + ne));
+  if (s.joint_fit) {
+    // pds_fit's cost is the free flight's: the view's is taken with the joint table.
+    joint.base_table = &v.table;
+    v.cost_after = joint.cost(theta);
+  } else {
+    v.cost_after = nt > 0 ? joint.cost(fit.x) : fit.cost;  // the data's cost: lm's includes the priors' rows
+  }
+  v.lm_cost_history = fit.cost_history;
+  v.cost_reduction_pct = s.cost_before > 0.0 ? 100.0 * (s.cost_before - v.cost_after) / s.cost_before : 0.0;
+  // The state each run starts from is the record's, noise and all; with the table fitted jointly
+  // the Jacobian also holds the table's columns, and this part is not measured.
+  std::vector<double> start_var;
+  if (s.start_state_variance && nt == 0 && !s.joint_fit) start_var = s.start_state_variance(cand.spec(theta), fit, sims);
+  for (std::size_t i = 0; i < ne; ++i) {
+    const FittedParameter& fp = cand.fitted[i];
+    ParameterEstimate pe{fp.name, fp.unit, theta[i], fit.std_error[at + i], fp.null_value, fit.at_bound[at + i], NAN};
+    if (i < start_var.size()) {
+      pe.start_state_std_error = std::sqrt(start_var[i]);
+      pe.std_error = std::hypot(pe.std_error, pe.start_state_std_error);
+    }
+    if (fp.tests_presence) pe.z = std::abs(pe.value - fp.null_value) / std::max(pe.std_error, 1e-300);
+    v.params.push_back(pe);
+  }
+  if (nt > 0) {
+    // The nuisance table stays the view's: not flagged aero_refitted, so the overlay adds only the
+    // effect and the simulated before/after keeps the scenario's table.
+    v.table = joint.tableAt(fit.x);
+    std::vector<std::string> names;
+    for (const TableParameter& t : s.nuisance_table) names.push_back(t.entry.name);
+    v.confounded = confoundingFromCovariance(fit.covariance, names);
+  }
+}
+
 }  // namespace
 
 void keepLargestConfounding(std::vector<std::pair<std::string, double>>& v) {
   std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   v.resize(std::min(v.size(), kConfoundedShown));
+}
+
+std::vector<std::pair<std::string, double>> confoundingFromCovariance(const Eigen::MatrixXd& cov,
+                                                                      const std::vector<std::string>& table_names) {
+  std::vector<std::pair<std::string, double>> out;
+  const auto nt = static_cast<Eigen::Index>(table_names.size());
+  if (cov.rows() <= nt || cov.cols() != cov.rows()) return out;
+  for (Eigen::Index a = 0; a < nt; ++a) {
+    double best = 0.0;
+    for (Eigen::Index b = nt; b < cov.rows(); ++b) {
+      const double c = std::abs(cov(a, b)) / std::sqrt(cov(a, a) * cov(b, b));
+      if (std::isfinite(c)) best = std::max(best, c);
+    }
+    out.emplace_back(table_names[static_cast<std::size_t>(a)], best);
+  }
+  keepLargestConfounding(out);
+  return out;
 }
 
 double nuisanceBaseCost(const FitProblem& base, const DiagnosisOptions& opt, aero::AeroTable* fitted) {
@@ -261,6 +320,14 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
   joint.table = s.nuisance_table;
   joint.effects = {fittedEffectOf(cand)};
   long sims = 0;  // beyond the problems' own: pds_fit's joint fit, the start-state runs
+  // A step the model cannot take fails this candidate only, with the cost left as it was.
+  auto failed = [&](std::string why) {
+    v.failed = true;
+    v.failure = std::move(why);
+    v.cost_after = s.cost_before;
+    v.simulations = joint.simulations() + sims;
+    return v;
+  };
   LmResult fit;
   StartScan joint_scan;
   try {
@@ -294,11 +361,7 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
       fit = levenbergMarquardt(joint.lm(withNuisance(joint.table, start)), quietLm(opt));
     }
   } catch (const std::exception& e) {  // pds::Interrupted is not one: Ctrl-C still unwinds
-    v.failed = true;
-    v.failure = errorText(e);
-    v.cost_after = s.cost_before;
-    v.simulations = joint.simulations() + sims;
-    return v;
+    return failed(errorText(e));
   }
   v.diverged_evaluations = fit.failed_evaluations;
   // Held out: the candidate fitted (with the nuisance entries) without the test part, then the test
@@ -363,12 +426,8 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
       reduction_sum += sp.base_cost > 0.0 ? 100.0 * (sp.base_cost - after) / sp.base_cost : 0.0;
       sims += train.simulations() + test.simulations();
     }
-  } catch (const std::exception& e) {  // a held-out fit the model cannot start: this candidate only
-    v.failed = true;
-    v.cost_after = s.cost_before;
-    v.failure = std::string("held-out fit: ") + e.what();
-    v.simulations = joint.simulations() + sims;
-    return v;
+  } catch (const std::exception& e) {  // a held-out fit the model cannot start
+    return failed(std::string("held-out fit: ") + e.what());
   }
   // The in-sample estimate is the lowest cost the judge found (not with pds_fit's table: each
   // restart there would be another table fit).
@@ -376,57 +435,10 @@ CandidateVerdict judgeCandidate(const JudgeSetup& s, const EffectCandidate& cand
     try {
       v.diverged_evaluations += restartFromHeldOut(joint, v.held_out_estimates, quietLm(opt), fit, v.restarted_from_held_out);
     } catch (const std::exception& e) {
-      v.failed = true;
-      v.cost_after = s.cost_before;
-      v.failure = std::string("restart from a held-out estimate: ") + e.what();
-      v.simulations = joint.simulations() + sims;
-      return v;
+      return failed(std::string("restart from a held-out estimate: ") + e.what());
     }
   }
-  const std::size_t at = s.joint_fit ? 0 : nt;  // the effect's parameters in fit.x
-  const std::vector<double> theta(fit.x.begin() + static_cast<long>(at), fit.x.begin() + static_cast<long>(at + ne));
-  if (s.joint_fit) {
-    // pds_fit's cost is the free flight's: the view's is taken with the joint table.
-    joint.base_table = &v.table;
-    v.cost_after = joint.cost(theta);
-  } else {
-    v.cost_after = nt > 0 ? joint.cost(fit.x) : fit.cost;  // the data's cost: lm's includes the priors' rows
-  }
-  v.lm_cost_history = fit.cost_history;
-  v.cost_reduction_pct = s.cost_before > 0.0 ? 100.0 * (s.cost_before - v.cost_after) / s.cost_before : 0.0;
-  // The state each run starts from is the record's, noise and all; with the table fitted jointly
-  // the Jacobian also holds the table's columns, and this part is not measured.
-  std::vector<double> start_var;
-  if (s.start_state_variance && nt == 0 && !s.joint_fit) start_var = s.start_state_variance(cand.spec(theta), fit, sims);
-  for (std::size_t i = 0; i < ne; ++i) {
-    const FittedParameter& fp = cand.fitted[i];
-    ParameterEstimate pe{fp.name, fp.unit, theta[i], fit.std_error[at + i], fp.null_value, fit.at_bound[at + i], NAN};
-    if (i < start_var.size()) {
-      pe.start_state_std_error = std::sqrt(start_var[i]);
-      pe.std_error = std::hypot(pe.std_error, pe.start_state_std_error);
-    }
-    if (fp.tests_presence) pe.z = std::abs(pe.value - fp.null_value) / std::max(pe.std_error, 1e-300);
-    v.params.push_back(pe);
-  }
-  if (nt > 0) {
-    // The nuisance table stays the view's: not flagged aero_refitted, so the overlay adds only the
-    // effect and the simulated before/after keeps the scenario's table.
-    v.table = joint.tableAt(fit.x);
-    const Eigen::MatrixXd& cov = fit.covariance;
-    if (cov.rows() == static_cast<Eigen::Index>(nt + ne))
-      for (std::size_t k = 0; k < nt; ++k) {
-        double best = 0.0;
-        const auto a = static_cast<Eigen::Index>(k);
-        for (std::size_t j = 0; j < ne; ++j) {
-          const auto b = static_cast<Eigen::Index>(nt + j);
-          const double c = std::abs(cov(a, b)) / std::sqrt(cov(a, a) * cov(b, b));
-          if (std::isfinite(c)) best = std::max(best, c);
-        }
-        v.confounded.emplace_back(s.nuisance_table[k].entry.name, best);
-      }
-    keepLargestConfounding(v.confounded);
-  }
-
+  recordInSample(s, cand, fit, joint, v, sims);
   v.held_out_reduction_pct = s.splits.empty() ? 0.0 : reduction_sum / static_cast<double>(s.splits.size());
   v.simulations = joint.simulations() + sims;
   scoreCandidate(v, opt);

@@ -78,6 +78,11 @@ std::vector<std::pair<std::string, double>> tableConfounding(const ResidualView&
                                                              int threads, long& simulations);
 // Sorts table-entry confounding largest first and keeps the five largest (what a verdict shows).
 void keepLargestConfounding(std::vector<std::pair<std::string, double>>& confounded);
+// Each table entry's largest |correlation| with the effect's parameters, the five largest, from a
+// fit's covariance whose first rows are the entries `table_names` and the others the effect's
+// parameters (empty when it has no such rows: a fit without a covariance).
+std::vector<std::pair<std::string, double>> confoundingFromCovariance(const Eigen::MatrixXd& covariance,
+                                                                      const std::vector<std::string>& table_names);
 // The base model's residual signature into res (channel, stage, alpha bin), `table` as above.
 void residualSignature(const ResidualView& view, const aero::AeroTable* table, DiagnosisResult& res);
 

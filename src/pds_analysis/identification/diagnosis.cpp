@@ -58,17 +58,9 @@ TableJointFit jointFit(const std::vector<DiagnosisFlight>& flights, const Effect
     out.fit.at_bound.push_back(p.at_bound);
   }
   out.table = r.table;
-  const std::size_t ne = r.effect_parameters.size(), n = r.fitted_names.size();
-  if (static_cast<std::size_t>(r.correlation.rows()) == n)
-    for (std::size_t e = 0; e + ne < n; ++e) {
-      double best = 0.0;
-      for (std::size_t j = n - ne; j < n; ++j) {
-        const double c = std::abs(r.correlation(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(j)));
-        if (std::isfinite(c)) best = std::max(best, c);
-      }
-      out.confounded.emplace_back(r.fitted_names[e], best);
-    }
-  keepLargestConfounding(out.confounded);
+  const std::vector<std::string> table_names(r.fitted_names.begin(),
+                                             r.fitted_names.end() - static_cast<long>(r.effect_parameters.size()));
+  out.confounded = confoundingFromCovariance(r.covariance, table_names);
   return out;
 }
 
